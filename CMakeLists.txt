@@ -1,0 +1,61 @@
+cmake_minimum_required(VERSION 3.25)
+project(ccpilot VERSION 0.1.0 LANGUAGES CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# The app and the benchmark land directly in the build directory (build/ccpilot).
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(CLI11 CONFIG REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(SUMO CONFIG REQUIRED PATHS /usr/share/sumo/cmake)
+find_package(GTest REQUIRED)
+find_package(benchmark REQUIRED)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+
+# Layers, each depending only on those below it:
+# geometry (std + Eigen) <- control <- sumo (the only libsumo/libtraci user) <- app.
+function(ccpilot_layer name)
+  cmake_parse_arguments(L "" "" "DEPS" ${ARGN})
+  file(GLOB sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/${name}/*.cpp)
+  add_library(ccpilot_${name} STATIC ${sources})
+  target_include_directories(ccpilot_${name} PUBLIC ${PROJECT_SOURCE_DIR}/include)
+  target_link_libraries(ccpilot_${name} PUBLIC ${L_DEPS})
+  set_target_properties(ccpilot_${name} PROPERTIES LINKER_LANGUAGE CXX)
+endfunction()
+
+ccpilot_layer(geometry DEPS Eigen3::Eigen)
+ccpilot_layer(control DEPS ccpilot_geometry nlohmann_json::nlohmann_json)
+ccpilot_layer(sumo DEPS ccpilot_control SUMO::libsumocpp SUMO::libtracicpp nlohmann_json::nlohmann_json)
+ccpilot_layer(app DEPS ccpilot_sumo CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_compile_definitions(ccpilot_app PRIVATE
+  CCPILOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" CCPILOT_VERSION="${PROJECT_VERSION}")
+
+add_executable(ccpilot apps/ccpilot_main.cpp)
+target_link_libraries(ccpilot PRIVATE ccpilot_app)
+
+file(GLOB bench_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/bench/*.cpp)
+add_executable(ccpilot_bench ${bench_sources})
+target_link_libraries(ccpilot_bench PRIVATE ccpilot_sumo benchmark::benchmark)
+
+enable_testing()
+include(GoogleTest)
+foreach(layer geometry control sumo app)
+  file(GLOB test_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/${layer}/*.cpp)
+  if(test_sources)
+    add_executable(test_${layer} ${test_sources})
+    target_link_libraries(test_${layer} PRIVATE ccpilot_${layer} GTest::gtest GTest::gtest_main)
+    target_compile_definitions(test_${layer} PRIVATE
+      CCPILOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" CCPILOT_BINARY="$<TARGET_FILE:ccpilot>")
+    add_dependencies(test_${layer} ccpilot)
+    # One process per test: libsumo holds one simulation per process.
+    gtest_discover_tests(test_${layer} TEST_PREFIX "${layer}." DISCOVERY_TIMEOUT 60
+      PROPERTIES LABELS ${layer} ENVIRONMENT "SUMO_HOME=/usr/share/sumo")
+  endif()
+endforeach()

@@ -1,0 +1,58 @@
+#pragma once
+#include <string>
+#include <string_view>
+
+#include "ccpilot/geometry/configuration.hpp"
+#include "ccpilot/geometry/path.hpp"
+
+namespace ccpilot::geometry {
+
+/// |κ| ≤ kappa_max and, on every clothoid, sigma_min ≤ |σ| ≤ sigma_max.
+struct CurvatureBounds {
+  double kappa_max = 1.0;  ///< [1/m]
+  double sigma_min = 0.1;  ///< [1/m²]
+  double sigma_max = 1.0;  ///< [1/m²]
+};
+
+/// The paper's design parameters α ∈ [0, 1] for clothoids A1, A2, B1, B2:
+/// σ = α (σmax − σmin) + σmin (eq. 2–5).
+struct ClothoidAlphas {
+  double a1 = 0.5;
+  double a2 = 0.5;
+  double b1 = 0.5;
+  double b2 = 0.5;
+};
+
+/// Sharpness of a clothoid chosen by α (eq. 2–5).
+double sharpnessFromAlpha(double alpha, const CurvatureBounds& bounds);
+
+enum class PlanStatus { ok, no_solution, error };
+std::string_view toString(PlanStatus status);
+
+/// Outcome of a planning query. "No feasible path" is a normal result.
+struct PlanResult {
+  PlanStatus status = PlanStatus::error;
+  std::string message;
+  Path path;
+  bool ok() const { return status == PlanStatus::ok; }
+};
+
+/// SCC path (paper §2.2): line, clothoid A1, arc, clothoid A2, line, from
+/// start to goal, both with κ = 0. Line lengths are solved exactly; no_solution
+/// when one would be negative.
+PlanResult planScc(const Configuration& start, const Configuration& goal,
+                   const CurvatureBounds& bounds, double alpha1 = 0.5, double alpha2 = 0.5);
+
+/// Shortest DCC path (paper §2.2, eq. 13–24) from start to goal, each with any
+/// admissible curvature: starts exactly at start.kappa, ends exactly at goal.kappa.
+PlanResult planDcc(const Configuration& start, const Configuration& goal,
+                   const CurvatureBounds& bounds, const ClothoidAlphas& alphas = {});
+
+/// Line-free DCC for lane changes: four clothoids (plus arcs where |κ| reaches
+/// kappa_max) of one common sharpness, solved for that sharpness and θC so the
+/// path ends exactly at goal. Picks the smallest sharpness that works; ok only
+/// if it lies in [sigma_min, sigma_max].
+PlanResult planSmoothDcc(const Configuration& start, const Configuration& goal,
+                         const CurvatureBounds& bounds);
+
+}  // namespace ccpilot::geometry

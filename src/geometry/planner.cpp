@@ -1,0 +1,589 @@
+#include "ccpilot/geometry/planner.hpp"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <optional>
+#include <sstream>
+
+#include "ccpilot/geometry/fresnel.hpp"
+
+namespace ccpilot::geometry {
+namespace {
+
+using Vec = Eigen::Vector2d;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+Vec unit(double theta) { return {std::cos(theta), std::sin(theta)}; }
+double cross(const Vec& a, const Vec& b) { return a.x() * b.y() - a.y() * b.x(); }
+Vec rotate(const Vec& v, double theta) {
+  const double c = std::cos(theta), s = std::sin(theta);
+  return {c * v.x() - s * v.y(), s * v.x() + c * v.y()};
+}
+double sinc(double z) { return std::abs(z) < 1e-8 ? 1.0 - z * z / 6.0 : std::sin(z) / z; }
+Vec position(const Configuration& q) { return {q.x, q.y}; }
+
+// Relative slack for lengths and bounds that come out of rounding.
+constexpr double kRoundingSlack = 1e-12;
+// A plan must land on its goal this closely, or it is reported as an error.
+constexpr double kClosureTolerance = 1e-8;  // [m] and [rad]
+
+// ---------------------------------------------------------------- SCC turn
+// One turn of an SCC path (paper §2.2): clothoid 0 → ±k, arc ±k, clothoid ±k → 0.
+struct Turn {
+  double sign = 0.0;  // +1 left, −1 right, 0 when there is no turn
+  double peak = 0.0;  // k ≥ 0
+  double sigma1 = 0.0, sigma2 = 0.0;
+  double length1 = 0.0, arc_length = 0.0, length2 = 0.0;
+  Vec displacement = Vec::Zero();  // start → end in the frame of the start heading
+  double length() const { return length1 + arc_length + length2; }
+};
+
+Turn makeTurn(double deflection, double sigma1, double sigma2, double kappa_max) {
+  Turn t;
+  const double magnitude = std::abs(deflection);
+  if (magnitude == 0.0) return t;
+  t.sign = deflection > 0.0 ? 1.0 : -1.0;
+  t.sigma1 = sigma1;
+  t.sigma2 = sigma2;
+  // Peak curvature (eq. 6–7) and clothoid deflections k²/(2σ) (eq. 12).
+  t.peak = std::min({std::sqrt(sigma1 * magnitude), std::sqrt(sigma2 * magnitude), kappa_max});
+  t.length1 = t.peak / sigma1;
+  t.length2 = t.peak / sigma2;
+  const double turn1 = t.peak * t.peak / (2.0 * sigma1);
+  const double turn2 = t.peak * t.peak / (2.0 * sigma2);
+  double arc_turn = magnitude - turn1 - turn2;
+  if (arc_turn < kRoundingSlack * magnitude) arc_turn = 0.0;
+  t.arc_length = arc_turn / t.peak;
+  // Clothoid end points by Fresnel integrals (eq. 10–11); A2 is A1's mirror walked backwards.
+  const FresnelCS f1 = fresnel(t.peak / std::sqrt(kPi * sigma1));
+  const FresnelCS f2 = sigma1 == sigma2 ? f1 : fresnel(t.peak / std::sqrt(kPi * sigma2));
+  const Vec first = std::sqrt(kPi / sigma1) * Vec(f1.c, t.sign * f1.s);
+  const Vec arc = t.arc_length * sinc(0.5 * arc_turn) * unit(t.sign * (turn1 + 0.5 * arc_turn));
+  const Vec second = rotate(std::sqrt(kPi / sigma2) * Vec(f2.c, -t.sign * f2.s), deflection);
+  t.displacement = first + arc + second;
+  return t;
+}
+
+void appendSegment(std::vector<Segment>& out, double length, double kappa, double sigma) {
+  if (length > 0.0) out.push_back({length, kappa, sigma});
+}
+
+void appendTurn(std::vector<Segment>& out, const Turn& t) {
+  appendSegment(out, t.length1, 0.0, t.sign * t.sigma1);
+  appendSegment(out, t.arc_length, t.sign * t.peak, 0.0);
+  appendSegment(out, t.length2, t.sign * t.peak, -t.sign * t.sigma2);
+}
+
+// ------------------------------------------------------ curvature at the ends
+// How the path leaves the start (or reaches the goal) when its curvature is not 0.
+enum class EndKind {
+  plain,     // κ = 0 there: the DCC core starts (ends) right at it
+  sitting,   // on clothoid A1 (B2), as the paper assumes (eq. 22–23)
+  transition // unwind κR to 0 (wind up 0 → κT) with an admissible clothoid first
+};
+
+struct End {
+  EndKind kind = EndKind::plain;
+  Configuration core;             // qA (qB): κ = 0
+  bool line_allowed = true;       // lA (lB) may be > 0
+  double required_sign = 0.0;     // sitting: the turn must bend this way ...
+  double required_peak = 0.0;     // ... and reach this |κ|
+  double skipped_length = 0.0;    // sitting: part of A1 (B2) behind the start (past the goal)
+  Segment transition;             // transition: the clothoid driven before qA (after qB)
+};
+
+// The start side: `q` is the start configuration; A1 has sharpness sigma_sit.
+End makeStartEnd(EndKind kind, const Configuration& q, double sigma_sit, double sigma_transition) {
+  End e;
+  e.kind = kind;
+  e.core = q;
+  if (kind == EndKind::plain) return e;
+  const double sign = q.kappa > 0.0 ? 1.0 : -1.0;
+  if (kind == EndKind::sitting) {
+    // Walk A1 back to κ = 0 for its origin qA (eq. 22); lA = 0.
+    e.skipped_length = std::abs(q.kappa) / sigma_sit;
+    e.core = advance(q, sign * sigma_sit, -e.skipped_length);
+    e.line_allowed = false;
+    e.required_sign = sign;
+    e.required_peak = std::abs(q.kappa);
+  } else {
+    e.transition = {std::abs(q.kappa) / sigma_transition, q.kappa, -sign * sigma_transition};
+    e.core = advance(q, e.transition.sigma, e.transition.length);
+  }
+  e.core.kappa = 0.0;
+  return e;
+}
+
+// The goal side: `q` is the goal configuration; B2 has sharpness sigma_sit.
+End makeGoalEnd(EndKind kind, const Configuration& q, double sigma_sit, double sigma_transition) {
+  End e;
+  e.kind = kind;
+  e.core = q;
+  if (kind == EndKind::plain) return e;
+  const double sign = q.kappa > 0.0 ? 1.0 : -1.0;
+  if (kind == EndKind::sitting) {
+    // Walk B2 on to κ = 0 for the virtual end qB (eq. 23); lB = 0.
+    e.skipped_length = std::abs(q.kappa) / sigma_sit;
+    e.core = advance(q, -sign * sigma_sit, e.skipped_length);
+    e.line_allowed = false;
+    e.required_sign = sign;
+    e.required_peak = std::abs(q.kappa);
+  } else {
+    const double length = std::abs(q.kappa) / sigma_transition;
+    e.transition = {length, 0.0, sign * sigma_transition};
+    e.core = advance(q, e.transition.sigma, -length);
+  }
+  e.core.kappa = 0.0;
+  return e;
+}
+
+std::vector<EndKind> endKinds(double kappa) {
+  if (kappa == 0.0) return {EndKind::plain};
+  return {EndKind::sitting, EndKind::transition};
+}
+
+double fixedLength(const End& e) {
+  return (e.kind == EndKind::transition ? e.transition.length : 0.0) - e.skipped_length;
+}
+
+bool turnMeets(const Turn& t, const End& e) {
+  if (e.kind != EndKind::sitting) return true;
+  return t.sign == e.required_sign && t.peak >= e.required_peak * (1.0 - kRoundingSlack);
+}
+
+// ------------------------------------------------------------ the DCC core
+struct Sharpness {
+  double a1, a2, b1, b2;
+};
+
+// A DCC between two κ = 0 configurations qA, qB (paper eq. 13–17).
+struct Core {
+  const End& start;
+  const End& goal;
+  Sharpness sigma;
+  double kappa_max;
+
+  struct Eval {
+    Turn a, b;
+    Vec residual;  // R(θC) of eq. 17: what the lines lA, lC, lB must cover
+    bool valid = false;
+  };
+
+  Eval evaluate(double theta_c) const {
+    Eval e;
+    const double theta_a = start.core.theta, theta_b = goal.core.theta;
+    e.a = makeTurn(wrapAngle(theta_c - theta_a), sigma.a1, sigma.a2, kappa_max);
+    e.b = makeTurn(wrapAngle(theta_b - theta_c), sigma.b1, sigma.b2, kappa_max);
+    e.valid = turnMeets(e.a, start) && turnMeets(e.b, goal);
+    e.residual = position(goal.core) - position(start.core) - rotate(e.a.displacement, theta_a) -
+                 rotate(e.b.displacement, theta_c);
+    return e;
+  }
+};
+
+// Which line is forced to zero (eq. 15–16 then is a 2×2 linear system).
+enum class ZeroLine { b, a, c };
+
+struct LineLengths {
+  double a = 0.0, c = 0.0, b = 0.0;
+};
+
+// Solves R = l1 u(θ1) + l2 u(θ2); nullopt when singular or a length is negative.
+std::optional<std::array<double, 2>> solveTwoLines(const Vec& r, double theta1, double theta2) {
+  const Vec u1 = unit(theta1), u2 = unit(theta2);
+  const double det = cross(u1, u2);
+  if (std::abs(det) < 1e-12) return std::nullopt;
+  std::array<double, 2> l{cross(r, u2) / det, cross(u1, r) / det};
+  const double slack = kRoundingSlack * (1.0 + r.norm());
+  for (double& v : l) {
+    if (v < -slack) return std::nullopt;
+    v = std::max(v, 0.0);
+  }
+  return l;
+}
+
+std::optional<LineLengths> lineLengths(const Core& core, const Core::Eval& e, ZeroLine zero,
+                                       double theta_c) {
+  const double theta_a = core.start.core.theta, theta_b = core.goal.core.theta;
+  if (!e.valid) return std::nullopt;
+  switch (zero) {
+    case ZeroLine::b:
+      if (!core.start.line_allowed) return std::nullopt;
+      if (auto l = solveTwoLines(e.residual, theta_a, theta_c)) return LineLengths{(*l)[0], (*l)[1], 0.0};
+      return std::nullopt;
+    case ZeroLine::a:
+      if (!core.goal.line_allowed) return std::nullopt;
+      if (auto l = solveTwoLines(e.residual, theta_c, theta_b)) return LineLengths{0.0, (*l)[0], (*l)[1]};
+      return std::nullopt;
+    case ZeroLine::c:
+      if (!core.start.line_allowed || !core.goal.line_allowed) return std::nullopt;
+      if (auto l = solveTwoLines(e.residual, theta_a, theta_b)) return LineLengths{(*l)[0], 0.0, (*l)[1]};
+      return std::nullopt;
+  }
+  return std::nullopt;
+}
+
+struct CoreSolution {
+  double theta_c = 0.0;
+  LineLengths lines;
+  Turn a, b;
+  double length = kInf;  // total, including transitions, minus skipped parts
+};
+
+double totalLength(const Core& core, const Core::Eval& e, const LineLengths& l) {
+  return l.a + l.b + l.c + e.a.length() + e.b.length() + fixedLength(core.start) +
+         fixedLength(core.goal);
+}
+
+void keepIfShorter(CoreSolution& best, const Core& core, const Core::Eval& e,
+                   const LineLengths& l, double theta_c) {
+  const double length = totalLength(core, e, l);
+  if (length < best.length) best = {theta_c, l, e.a, e.b, length};
+}
+
+constexpr int kScanSamples = 32;       // coarse scan of θC over a full turn
+constexpr int kRefineIterations = 28;  // golden-section steps per bracket
+
+// θC for the scan sample i: deflection of turn A in (−π, π), away from ±π and 0.
+double scanAngle(const Core& core, int i) {
+  return core.start.core.theta - kPi + (i + 0.5) * (2.0 * kPi / kScanSamples);
+}
+
+// Minimises the length over θC for one choice of zero line (eq. 18): bracket
+// on the scan, then golden-section refinement around the best samples.
+void minimiseLength(const Core& core, const std::array<Core::Eval, kScanSamples>& scan,
+                    ZeroLine zero, CoreSolution& best) {
+  std::array<double, kScanSamples> length;
+  for (int i = 0; i < kScanSamples; ++i) {
+    const double theta_c = scanAngle(core, i);
+    const auto l = lineLengths(core, scan[i], zero, theta_c);
+    length[i] = l ? totalLength(core, scan[i], *l) : kInf;
+    if (l) keepIfShorter(best, core, scan[i], *l, theta_c);
+  }
+  const double step = 2.0 * kPi / kScanSamples;
+  auto objective = [&](double theta_c, CoreSolution& sink) {
+    const Core::Eval e = core.evaluate(theta_c);
+    const auto l = lineLengths(core, e, zero, theta_c);
+    if (!l) return kInf;
+    keepIfShorter(sink, core, e, *l, theta_c);
+    return totalLength(core, e, *l);
+  };
+  for (int i = 0; i < kScanSamples; ++i) {
+    if (!std::isfinite(length[i])) continue;
+    const double left = i > 0 ? length[i - 1] : kInf;
+    const double right = i + 1 < kScanSamples ? length[i + 1] : kInf;
+    if (length[i] > left || length[i] > right) continue;  // not a local minimum of the scan
+    const double golden = 0.5 * (std::sqrt(5.0) - 1.0);
+    double lo = scanAngle(core, i) - step, hi = scanAngle(core, i) + step;
+    double x1 = hi - golden * (hi - lo), x2 = lo + golden * (hi - lo);
+    double f1 = objective(x1, best), f2 = objective(x2, best);
+    for (int k = 0; k < kRefineIterations; ++k) {
+      if (f1 <= f2) {
+        hi = x2; x2 = x1; f2 = f1;
+        x1 = hi - golden * (hi - lo); f1 = objective(x1, best);
+      } else {
+        lo = x1; x1 = x2; f1 = f2;
+        x2 = lo + golden * (hi - lo); f2 = objective(x2, best);
+      }
+    }
+  }
+}
+
+// Where the shortest path has a single line, the minimum of eq. 18 sits on the
+// boundary of the two-line feasible set; solve it directly: R(θC) ∥ u(θ_line)
+// (for lC alone this is eq. 24), by bracketing sign changes of
+// cross(u(θ_line), R(θC)) on the scan and regula falsi (Illinois).
+enum class LineSlot { a, c, b };
+
+bool slotAllowed(const Core& core, LineSlot slot) {
+  if (slot == LineSlot::a) return core.start.line_allowed;
+  if (slot == LineSlot::b) return core.goal.line_allowed;
+  return true;
+}
+
+void solveSingleLine(const Core& core, const std::array<Core::Eval, kScanSamples>& scan,
+                     LineSlot slot, CoreSolution& best) {
+  auto direction = [&](double theta_c) {
+    if (slot == LineSlot::a) return unit(core.start.core.theta);
+    if (slot == LineSlot::b) return unit(core.goal.core.theta);
+    return unit(theta_c);
+  };
+  auto misalignment = [&](const Core::Eval& e, double theta_c) {
+    return cross(direction(theta_c), e.residual);
+  };
+  for (int i = 0; i + 1 < kScanSamples; ++i) {
+    if (!scan[i].valid || !scan[i + 1].valid) continue;
+    double lo = scanAngle(core, i), hi = scanAngle(core, i + 1);
+    double g_lo = misalignment(scan[i], lo), g_hi = misalignment(scan[i + 1], hi);
+    if (g_lo * g_hi > 0.0) continue;
+    Core::Eval e;
+    double theta_c = lo, g = g_lo;
+    int side = 0;  // Illinois modification: halve the value of an end kept twice
+    for (int k = 0; k < 100; ++k) {
+      theta_c = g_hi == g_lo ? 0.5 * (lo + hi) : (lo * g_hi - hi * g_lo) / (g_hi - g_lo);
+      e = core.evaluate(theta_c);
+      if (!e.valid) break;
+      g = misalignment(e, theta_c);
+      if (std::abs(g) < 1e-13 * (1.0 + e.residual.norm()) || hi - lo < 1e-15) break;
+      if (g * g_hi > 0.0) {
+        hi = theta_c; g_hi = g;
+        if (side == -1) g_lo *= 0.5;
+        side = -1;
+      } else {
+        lo = theta_c; g_lo = g;
+        if (side == 1) g_hi *= 0.5;
+        side = 1;
+      }
+    }
+    if (!e.valid || std::abs(g) > kClosureTolerance) continue;  // a jump, not a root
+    const double length = direction(theta_c).dot(e.residual);
+    if (length < -kRoundingSlack * (1.0 + e.residual.norm())) continue;
+    LineLengths lines;
+    (slot == LineSlot::a ? lines.a : slot == LineSlot::c ? lines.c : lines.b) = std::max(length, 0.0);
+    keepIfShorter(best, core, e, lines, theta_c);
+  }
+}
+
+CoreSolution solveCore(const Core& core) {
+  std::array<Core::Eval, kScanSamples> scan;
+  for (int i = 0; i < kScanSamples; ++i) scan[i] = core.evaluate(scanAngle(core, i));
+  CoreSolution best;
+  for (LineSlot slot : {LineSlot::a, LineSlot::c, LineSlot::b})
+    if (slotAllowed(core, slot)) solveSingleLine(core, scan, slot, best);
+  for (ZeroLine zero : {ZeroLine::b, ZeroLine::a, ZeroLine::c}) minimiseLength(core, scan, zero, best);
+  return best;
+}
+
+// Lays out the segments of a solved core between the actual start and goal.
+Path assemble(const Configuration& start, const End& s, const End& g, const CoreSolution& sol) {
+  std::vector<Segment> segments;
+  if (s.kind == EndKind::transition) segments.push_back(s.transition);
+  appendSegment(segments, sol.lines.a, 0.0, 0.0);
+  appendTurn(segments, sol.a);
+  appendSegment(segments, sol.lines.c, 0.0, 0.0);
+  appendTurn(segments, sol.b);
+  appendSegment(segments, sol.lines.b, 0.0, 0.0);
+  if (g.kind == EndKind::transition) segments.push_back(g.transition);
+  if (s.kind == EndKind::sitting) {
+    // Drop the part of A1 behind the start; the path starts exactly at κR.
+    Segment& first = segments.front();
+    first.length = std::max(0.0, first.length - s.skipped_length);
+    first.kappa = start.kappa;
+  }
+  if (g.kind == EndKind::sitting) {
+    Segment& last = segments.back();
+    last.length = std::max(0.0, last.length - g.skipped_length);
+  }
+  std::erase_if(segments, [](const Segment& seg) { return seg.length <= 0.0; });
+  return Path(start, std::move(segments));
+}
+
+// ------------------------------------------------------------- validation
+std::optional<std::string> checkConfiguration(const Configuration& q, const char* name,
+                                              double kappa_max) {
+  const std::array<std::pair<const char*, double>, 4> fields{
+      {{"x", q.x}, {"y", q.y}, {"theta", q.theta}, {"kappa", q.kappa}}};
+  for (const auto& [field, value] : fields) {
+    if (!std::isfinite(value)) {
+      std::ostringstream msg;
+      msg << name << "." << field << " must be finite (got " << value << ")";
+      return msg.str();
+    }
+  }
+  if (std::abs(q.kappa) > kappa_max) {
+    std::ostringstream msg;
+    msg << "|" << name << ".kappa| = " << std::abs(q.kappa) << " exceeds kappa_max = " << kappa_max;
+    return msg.str();
+  }
+  return std::nullopt;
+}
+
+std::optional<std::string> checkBounds(const CurvatureBounds& b) {
+  std::ostringstream msg;
+  if (!std::isfinite(b.kappa_max) || b.kappa_max <= 0.0)
+    msg << "kappa_max must be finite and > 0 (got " << b.kappa_max << ")";
+  else if (!std::isfinite(b.sigma_min) || b.sigma_min <= 0.0)
+    msg << "sigma_min must be finite and > 0 (got " << b.sigma_min << ")";
+  else if (!std::isfinite(b.sigma_max) || b.sigma_max < b.sigma_min)
+    msg << "sigma_max must be finite and >= sigma_min (got sigma_min = " << b.sigma_min
+        << ", sigma_max = " << b.sigma_max << ")";
+  else
+    return std::nullopt;
+  return msg.str();
+}
+
+std::optional<std::string> checkAlpha(double alpha, const char* name) {
+  if (std::isfinite(alpha) && alpha >= 0.0 && alpha <= 1.0) return std::nullopt;
+  std::ostringstream msg;
+  msg << "alpha " << name << " must be in [0, 1] (got " << alpha << ")";
+  return msg.str();
+}
+
+std::optional<std::string> checkQuery(const Configuration& start, const Configuration& goal,
+                                      const CurvatureBounds& bounds,
+                                      std::initializer_list<std::pair<const char*, double>> alphas) {
+  if (auto e = checkBounds(bounds)) return e;
+  if (auto e = checkConfiguration(start, "start", bounds.kappa_max)) return e;
+  if (auto e = checkConfiguration(goal, "goal", bounds.kappa_max)) return e;
+  for (const auto& [name, value] : alphas)
+    if (auto e = checkAlpha(value, name)) return e;
+  return std::nullopt;
+}
+
+PlanResult errorResult(std::string message) { return {PlanStatus::error, std::move(message), {}}; }
+PlanResult noSolution(std::string message) { return {PlanStatus::no_solution, std::move(message), {}}; }
+
+// Every ok path is checked against its goal: a miss is a bug, never a result.
+PlanResult verified(Path path, const Configuration& goal) {
+  const Configuration end = path.end();
+  const double miss = std::hypot(end.x - goal.x, end.y - goal.y);
+  const double heading_miss = std::abs(wrapAngle(end.theta - goal.theta));
+  const double scale = 1.0 + path.length();
+  if (!(miss <= kClosureTolerance * scale) || !(heading_miss <= kClosureTolerance)) {
+    std::ostringstream msg;
+    msg << "internal error: path misses the goal by " << miss << " m, " << heading_miss << " rad";
+    return errorResult(msg.str());
+  }
+  return {PlanStatus::ok, "", std::move(path)};
+}
+
+}  // namespace
+
+double sharpnessFromAlpha(double alpha, const CurvatureBounds& bounds) {
+  return alpha * (bounds.sigma_max - bounds.sigma_min) + bounds.sigma_min;
+}
+
+std::string_view toString(PlanStatus status) {
+  switch (status) {
+    case PlanStatus::ok: return "ok";
+    case PlanStatus::no_solution: return "no_solution";
+    case PlanStatus::error: return "error";
+  }
+  return "error";
+}
+
+PlanResult planScc(const Configuration& start, const Configuration& goal,
+                   const CurvatureBounds& bounds, double alpha1, double alpha2) {
+  if (auto e = checkQuery(start, goal, bounds, {{"a1", alpha1}, {"a2", alpha2}})) return errorResult(*e);
+  if (start.kappa != 0.0 || goal.kappa != 0.0)
+    return errorResult("an SCC path needs start.kappa = goal.kappa = 0 (use planDcc)");
+  const double deflection = wrapAngle(goal.theta - start.theta);
+  const Turn turn = makeTurn(deflection, sharpnessFromAlpha(alpha1, bounds),
+                             sharpnessFromAlpha(alpha2, bounds), bounds.kappa_max);
+  const Vec r = position(goal) - position(start) - rotate(turn.displacement, start.theta);
+  std::vector<Segment> segments;
+  if (deflection == 0.0) {
+    const Vec u = unit(start.theta);
+    if (std::abs(cross(u, r)) > kClosureTolerance || u.dot(r) < 0.0)
+      return noSolution("goal has the start heading but is not straight ahead");
+    appendSegment(segments, u.dot(r), 0.0, 0.0);
+  } else {
+    const auto lines = solveTwoLines(r, start.theta, goal.theta);
+    if (!lines) return noSolution("the turn cannot be joined to both configurations by lines of length >= 0");
+    appendSegment(segments, (*lines)[0], 0.0, 0.0);
+    appendTurn(segments, turn);
+    appendSegment(segments, (*lines)[1], 0.0, 0.0);
+  }
+  return verified(Path(start, std::move(segments)), goal);
+}
+
+PlanResult planDcc(const Configuration& start, const Configuration& goal,
+                   const CurvatureBounds& bounds, const ClothoidAlphas& alphas) {
+  if (auto e = checkQuery(start, goal, bounds,
+                          {{"a1", alphas.a1}, {"a2", alphas.a2}, {"b1", alphas.b1}, {"b2", alphas.b2}}))
+    return errorResult(*e);
+  const Sharpness sigma{sharpnessFromAlpha(alphas.a1, bounds), sharpnessFromAlpha(alphas.a2, bounds),
+                        sharpnessFromAlpha(alphas.b1, bounds), sharpnessFromAlpha(alphas.b2, bounds)};
+  CoreSolution best;
+  End best_start, best_goal;
+  for (EndKind sk : endKinds(start.kappa)) {
+    // A transition at the start plays the role of a previous turn's A2; at the goal, B1's.
+    const End s = makeStartEnd(sk, start, sigma.a1, sigma.a2);
+    for (EndKind gk : endKinds(goal.kappa)) {
+      const End g = makeGoalEnd(gk, goal, sigma.b2, sigma.b1);
+      const CoreSolution sol = solveCore(Core{s, g, sigma, bounds.kappa_max});
+      if (sol.length < best.length) {
+        best = sol;
+        best_start = s;
+        best_goal = g;
+      }
+    }
+  }
+  if (!std::isfinite(best.length)) return noSolution("no DCC path satisfies the bounds for this query");
+  return verified(assemble(start, best_start, best_goal, best), goal);
+}
+
+PlanResult planSmoothDcc(const Configuration& start, const Configuration& goal,
+                         const CurvatureBounds& bounds) {
+  if (auto e = checkQuery(start, goal, bounds, {})) return errorResult(*e);
+  struct Candidate {
+    double sigma = kInf;
+    End s, g;
+    CoreSolution sol;
+  };
+  Candidate best;
+  for (EndKind sk : endKinds(start.kappa)) {
+    for (EndKind gk : endKinds(goal.kappa)) {
+      // Residual of eq. 17 with every line at zero, as a function of (ln σ, θC).
+      auto residual = [&](double log_sigma, double theta_c, Candidate& c) {
+        const double sigma = std::exp(log_sigma);
+        c.sigma = sigma;
+        c.s = makeStartEnd(sk, start, sigma, sigma);
+        c.g = makeGoalEnd(gk, goal, sigma, sigma);
+        const Core core{c.s, c.g, {sigma, sigma, sigma, sigma}, bounds.kappa_max};
+        const Core::Eval e = core.evaluate(theta_c);
+        c.sol = {theta_c, {}, e.a, e.b, e.valid ? totalLength(core, e, {}) : kInf};
+        return e.residual;
+      };
+      // Small-angle guess: the symmetric four-clothoid lane change, σ ≈ 32 d / L³.
+      Candidate c;
+      residual(std::log(bounds.sigma_max), 0.0, c);
+      const Vec chord = rotate(position(c.g.core) - position(c.s.core), -c.s.core.theta);
+      if (chord.x() <= 0.0 || chord.y() == 0.0) continue;
+      const double lateral = std::abs(chord.y()), ahead = chord.x();
+      Eigen::Vector2d x(std::log(32.0 * lateral / (ahead * ahead * ahead)),
+                        c.s.core.theta + 2.0 * std::atan2(chord.y(), ahead) -
+                            0.5 * wrapAngle(c.g.core.theta - c.s.core.theta));
+      Vec f = residual(x[0], x[1], c);
+      const double tolerance = 1e-11 * (1.0 + chord.norm());
+      for (int iteration = 0; iteration < 60 && f.norm() > tolerance; ++iteration) {
+        Eigen::Matrix2d jacobian;
+        const double h = 1e-7;
+        Candidate probe;
+        jacobian.col(0) = (residual(x[0] + h, x[1], probe) - f) / h;
+        jacobian.col(1) = (residual(x[0], x[1] + h, probe) - f) / h;
+        if (std::abs(jacobian.determinant()) < 1e-300) break;
+        Eigen::Vector2d delta = -jacobian.partialPivLu().solve(f);
+        const double limit = std::max(std::abs(delta[0]) / 2.0, std::abs(delta[1]) / 0.3);
+        if (limit > 1.0) delta /= limit;  // keep each Newton step local
+        double lambda = 1.0;
+        Candidate trial;
+        Vec f_trial = residual(x[0] + delta[0], x[1] + delta[1], trial);
+        while (f_trial.norm() >= f.norm() && lambda > 1e-4) {
+          lambda *= 0.5;
+          f_trial = residual(x[0] + lambda * delta[0], x[1] + lambda * delta[1], trial);
+        }
+        if (f_trial.norm() >= f.norm()) break;
+        x += lambda * delta;
+        f = f_trial;
+        c = trial;
+      }
+      if (f.norm() > tolerance || !std::isfinite(c.sol.length)) continue;
+      if (c.sigma < best.sigma) best = c;
+    }
+  }
+  if (!std::isfinite(best.sigma)) return noSolution("no line-free DCC path reaches the goal");
+  const double slack = kRoundingSlack * bounds.sigma_max;
+  if (best.sigma > bounds.sigma_max + slack || best.sigma < bounds.sigma_min - slack) {
+    std::ostringstream msg;
+    msg << "the line-free path needs sharpness " << best.sigma << " 1/m^2, outside ["
+        << bounds.sigma_min << ", " << bounds.sigma_max << "]";
+    return noSolution(msg.str());
+  }
+  return verified(assemble(start, best.s, best.g, best.sol), goal);
+}
+
+}  // namespace ccpilot::geometry
