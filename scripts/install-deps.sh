@@ -5,7 +5,7 @@ set -euo pipefail
 packages=(
   cmake g++ make
   libeigen3-dev libgtest-dev libgmock-dev libbenchmark-dev
-  libcli11-dev nlohmann-json3-dev
+  libcli11-dev nlohmann-json3-dev libpugixml-dev
   sumo sumo-tools
   python3 python3-matplotlib python3-numpy python3-mpmath
   xvfb xauth

@@ -4,14 +4,15 @@
 // counter-clockwise from +x [rad]; lateral quantities positive = to the left.
 //
 // Stencils. A derivative of order m at sample i is the m-th derivative of the
-// polynomial through the narrowest window of samples that is centred on i and
-// second-order accurate: 3 samples (i−1..i+1) for m = 1, 2 and 5 samples (i−2..i+2)
-// for m = 3. Centred, the second derivative is exact for cubics and the third for
-// quartics, so a constant-jerk profile is reproduced exactly (up to rounding).
-// Ends: where a window would leave the data it is shifted inward (one-sided, same
-// width). The first derivative stays second-order there, the third derivative stays
-// exact for quartics (for cubics when only 4 samples exist), but the second
-// derivative at the first/last sample equals its neighbour's (first-order).
+// polynomial through a window of samples. Where it fits, the window is the narrowest
+// one centred on i that is second-order accurate: 3 samples (i-1..i+1) for m = 1, 2
+// and 5 samples (i-2..i+2) for m = 3. Centred, the second derivative is exact for
+// cubics and the third for quartics, so a constant-jerk profile is reproduced
+// exactly (up to rounding). Near the ends the window is the first (last) m + 2
+// samples (one-sided, still second-order): the second derivative there is exact for
+// cubics, the third for quartics; with only 4 samples the third derivative uses all
+// four (first-order, exact for cubics). The first derivative is exact for quadratics
+// everywhere (a cubic's velocity is off by h^2 y'''/6, far below comfort resolution).
 #include <optional>
 #include <vector>
 
@@ -91,7 +92,7 @@ struct ComfortAnalysis {
 /// fixed reference lane centre (positive = left), continuous across lane changes.
 /// Throws std::invalid_argument (naming the problem and the sample index) unless
 /// there are ≥ 4 samples, all values finite, t strictly increasing with a uniform
-/// step (each within 0.1 % of the mean), the offset series matches in length, and
+/// step (each within 0.1 % of the median step), the offset series matches in length, and
 /// the options are positive (window) / non-negative (speed) and finite.
 ComfortAnalysis analyzeComfort(const std::vector<TimedPose>& trajectory,
                                const ComfortOptions& options = {},
