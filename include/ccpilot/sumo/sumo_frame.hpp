@@ -25,6 +25,10 @@ double toSumoAngleDeg(double heading_rad);
 /// finite value]. Throws std::invalid_argument on a non-finite angle.
 double fromSumoAngleDeg(double sumo_angle_deg);
 
+/// moveToXY keepRoute value that puts the vehicle exactly at the sent x, y and
+/// angle, offsets between lanes included (bit 2); 0 and 1 snap it to a lane centre.
+inline constexpr int kMoveToXYKeepExactPose = 2;
+
 /// A vehicle's rectangle in the ccpilot frame, corners counter-clockwise:
 /// front right, front left, rear left, rear right.
 struct Footprint {
