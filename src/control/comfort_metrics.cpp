@@ -12,7 +12,7 @@
 namespace ccpilot::control {
 namespace {
 
-/// Allowed deviation of any sampling step from the mean step, relative.
+/// Allowed deviation of any sampling step from the median step, relative.
 constexpr double kStepRelativeTolerance = 1e-3;
 constexpr std::size_t kMinSamples = 4;
 constexpr int kMaxStencilWidth = 5;
@@ -50,24 +50,22 @@ double validatedStep(const std::vector<TimedPose>& trajectory) {
   const double median_step = sorted_steps[sorted_steps.size() / 2];
   for (std::size_t i = 1; i < trajectory.size(); ++i)
     if (std::abs(steps[i - 1] - median_step) > kStepRelativeTolerance * median_step)
-      reject("trajectory[", i, "]: step ", steps[i - 1], " s from the previous sample differs from the median step ",
-             median_step, " s by more than ", kStepRelativeTolerance * 100.0, " %");
-  const double step = (trajectory.back().t - trajectory.front().t) /
-                      static_cast<double>(trajectory.size() - 1);
-  return step;
+      reject("trajectory[", i, "]: step ", steps[i - 1],
+             " s from the previous sample differs from the median step ", median_step, " s by more than ",
+             kStepRelativeTolerance * 100.0, " %");
+  // The mean step is the least affected by rounding in printed times.
+  return (trajectory.back().t - trajectory.front().t) / static_cast<double>(trajectory.size() - 1);
 }
 
 void validate(const ComfortOptions& options, const std::vector<double>& road_lateral_offset,
               std::size_t sample_count) {
   if (!(std::isfinite(options.jerk_average_window_s) && options.jerk_average_window_s > 0.0))
-    reject("options.jerk_average_window_s must be positive and finite, got ",
-           options.jerk_average_window_s);
+    reject("options.jerk_average_window_s must be positive and finite, got ", options.jerk_average_window_s);
   if (!(std::isfinite(options.min_speed_mps) && options.min_speed_mps >= 0.0))
     reject("options.min_speed_mps must be non-negative and finite, got ", options.min_speed_mps);
   if (road_lateral_offset.empty()) return;
   if (road_lateral_offset.size() != sample_count)
-    reject("road_lateral_offset has ", road_lateral_offset.size(), " entries, trajectory has ",
-           sample_count);
+    reject("road_lateral_offset has ", road_lateral_offset.size(), " entries, trajectory has ", sample_count);
   for (std::size_t i = 0; i < road_lateral_offset.size(); ++i)
     if (!std::isfinite(road_lateral_offset[i]))
       reject("road_lateral_offset[", i, "] is not finite (", road_lateral_offset[i], ")");
@@ -158,9 +156,8 @@ LateralComfort summarizeLateral(const std::vector<double>& acceleration, const s
   figures.rms_jerk = rms(jerk);
   // Complete windows end at index window − 1 or later; a short trajectory is one window.
   const std::size_t first_complete = std::min(window, jerk_average.size()) - 1;
-  figures.peak_average_abs_jerk =
-      *std::max_element(jerk_average.begin() + static_cast<std::ptrdiff_t>(first_complete),
-                        jerk_average.end());
+  figures.peak_average_abs_jerk = *std::max_element(
+      jerk_average.begin() + static_cast<std::ptrdiff_t>(first_complete), jerk_average.end());
   return figures;
 }
 
@@ -222,12 +219,13 @@ ComfortAnalysis analyzeComfort(const std::vector<TimedPose>& trajectory, const C
     }
   }
 
-  const auto window = static_cast<std::size_t>(
-      std::max(1.0, std::round(options.jerk_average_window_s / step)));
+  const auto window =
+      static_cast<std::size_t>(std::max(1.0, std::round(options.jerk_average_window_s / step)));
   series.lateral_jerk_average = trailingAverageAbs(series.lateral_jerk, window);
 
   ComfortSummary summary;
-  summary.lateral = summarizeLateral(series.lateral_acceleration, series.lateral_jerk, series.lateral_jerk_average, window);
+  summary.lateral =
+      summarizeLateral(series.lateral_acceleration, series.lateral_jerk, series.lateral_jerk_average, window);
   if (!road_lateral_offset.empty()) {
     series.road_lateral_acceleration = derivative(road_lateral_offset, 2, step);
     series.road_lateral_jerk = derivative(road_lateral_offset, 3, step);

@@ -12,9 +12,9 @@
 namespace ccpilot::control {
 namespace {
 
-constexpr double kStep = 0.1;           // [s], SUMO's usual control step
-constexpr double kRoundingTol = 1e-9;   // for results that are exact up to rounding
-constexpr double kLaneWidth = 3.5;      // [m]
+constexpr double kStep = 0.1;          // [s], SUMO's usual control step
+constexpr double kRoundingTol = 1e-9;  // for results that are exact up to rounding
+constexpr double kLaneWidth = 3.5;     // [m]
 
 /// Position of an analytic trajectory at time t; heading from its exact velocity.
 struct Motion {
@@ -45,9 +45,10 @@ Motion straight(double psi, std::function<double(double)> s, std::function<doubl
 
 TEST(ComfortMetrics, StraightLineAtConstantSpeedHasNoAccelerationJerkOrCurvature) {
   constexpr double kSpeed = 15.0, kDirection = 0.7;
-  const auto poses = sampleMotion(straight(kDirection, [](double t) { return kSpeed * t; },
-                                           [](double) { return kSpeed; }),
-                                  5.0);
+  const auto poses =
+      sampleMotion(straight(
+                       kDirection, [](double t) { return kSpeed * t; }, [](double) { return kSpeed; }),
+                   5.0);
   const auto analysis = analyzeComfort(poses);
   const auto& series = analysis.series;
   ASSERT_EQ(series.t.size(), poses.size());
@@ -79,10 +80,11 @@ TEST(ComfortMetrics, StraightLineAtConstantSpeedHasNoAccelerationJerkOrCurvature
 TEST(ComfortMetrics, ConstantLongitudinalJerkIsExactOnAStraightLine) {
   // s = v0 t + J t³/6: a cubic, so acceleration and jerk are exact at every sample.
   constexpr double kSpeed = 20.0, kJerk = 1.5, kDirection = -2.0;
-  const auto poses = sampleMotion(
-      straight(kDirection, [](double t) { return kSpeed * t + kJerk * t * t * t / 6.0; },
-               [](double t) { return kSpeed + kJerk * t * t / 2.0; }),
-      3.0);
+  const auto poses =
+      sampleMotion(straight(
+                       kDirection, [](double t) { return kSpeed * t + kJerk * t * t * t / 6.0; },
+                       [](double t) { return kSpeed + kJerk * t * t / 2.0; }),
+                   3.0);
   const auto analysis = analyzeComfort(poses);
   for (std::size_t i = 0; i < poses.size(); ++i) {
     EXPECT_NEAR(analysis.series.longitudinal_acceleration[i], kJerk * poses[i].t, 1e-7) << i;
@@ -98,8 +100,9 @@ TEST(ComfortMetrics, AccelerationAndDecelerationAreReportedSeparately) {
   // From rest: the first samples are slower than min_speed_mps, so the direction of
   // travel comes from the heading there; positions are quadratic, hence exact.
   constexpr double kDirection = 1.0;
-  auto launch_poses = sampleMotion(straight(kDirection, [](double t) { return kAcceleration * t * t / 2.0; },
-                                            [](double t) { return kAcceleration * t; }),
+  auto launch_poses = sampleMotion(straight(
+                                       kDirection, [](double t) { return kAcceleration * t * t / 2.0; },
+                                       [](double t) { return kAcceleration * t; }),
                                    4.0);
   launch_poses[0].heading = kDirection;  // at rest the velocity has no direction to take it from
   const auto launch = analyzeComfort(launch_poses);
@@ -110,10 +113,11 @@ TEST(ComfortMetrics, AccelerationAndDecelerationAreReportedSeparately) {
   EXPECT_NEAR(launch.summary.lateral.peak_abs_acceleration, 0.0, kRoundingTol);
   EXPECT_EQ(launch.series.curvature[0], 0.0);  // undefined while stopped
 
-  const auto braking = analyzeComfort(sampleMotion(
-      straight(0.0, [](double t) { return kSpeed * t - kDeceleration * t * t / 2.0; },
-               [](double t) { return kSpeed - kDeceleration * t; }),
-      4.0));
+  const auto braking =
+      analyzeComfort(sampleMotion(straight(
+                                      0.0, [](double t) { return kSpeed * t - kDeceleration * t * t / 2.0; },
+                                      [](double t) { return kSpeed - kDeceleration * t; }),
+                                  4.0));
   EXPECT_NEAR(braking.summary.peak_deceleration, kDeceleration, kRoundingTol);
   EXPECT_NEAR(braking.summary.peak_acceleration, 0.0, kRoundingTol);
 }
@@ -215,8 +219,7 @@ TEST(ComfortMetrics, ConstantLateralJerkProfileIsReproduced) {
   // from J by at most J·φ²/2 + J·φ/V ≈ 2e-5 + 1.4e-4 m/s³ (ratio 3e-4).
   constexpr double kSpeed = 30.0, kJerk = 0.5, kDuration = 1.0;
   constexpr double kSmallAngleTol = 2e-4;  // [m/s³], bound above with margin
-  const Motion motion{[](double t) { return kSpeed * t; },
-                      [](double t) { return kJerk * t * t * t / 6.0; },
+  const Motion motion{[](double t) { return kSpeed * t; }, [](double t) { return kJerk * t * t * t / 6.0; },
                       [](double) { return kSpeed; }, [](double t) { return kJerk * t * t / 2.0; }};
   const auto poses = sampleMotion(motion, kDuration);
   const auto analysis = analyzeComfort(poses, {}, ys(poses));
@@ -257,8 +260,8 @@ std::vector<TimedPose> laneChange(const std::function<double(double)>& offset, d
 TEST(ComfortMetrics, InstantaneousLaneChangeGivesHugeAccelerationAndJerk) {
   // SUMO's default lane change: 3.5 m between two consecutive 0.1 s samples.
   constexpr int kJumpAfter = 20;
-  const auto poses = laneChange([](double t) { return t > kJumpAfter * kStep + 0.05 ? kLaneWidth : 0.0; },
-                                4.0);
+  const auto poses =
+      laneChange([](double t) { return t > kJumpAfter * kStep + 0.05 ? kLaneWidth : 0.0; }, 4.0);
   const auto analysis = analyzeComfort(poses, {}, ys(poses));
   const auto& summary = analysis.summary;
   // Second difference ±w/h² at the samples either side of the jump, where the
@@ -290,9 +293,7 @@ TEST(ComfortMetrics, ConstantLateralSpeedRampSpikesAtTheCorners) {
   // SUMO's --lanechange.duration 3: lateral speed w/3 for 3 s, starting at t = 1 s.
   constexpr double kStart = 1.0, kDuration = 3.0;
   constexpr double kLateralSpeed = kLaneWidth / kDuration;
-  const auto offset = [](double t) {
-    return std::clamp((t - kStart) * kLateralSpeed, 0.0, kLaneWidth);
-  };
+  const auto offset = [](double t) { return std::clamp((t - kStart) * kLateralSpeed, 0.0, kLaneWidth); };
   const auto poses = laneChange(offset, 6.0);
   const auto analysis = analyzeComfort(poses, {}, ys(poses));
   const auto& series = analysis.series;

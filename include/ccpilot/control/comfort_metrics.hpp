@@ -39,17 +39,17 @@ struct ComfortOptions {
 struct ComfortSeries {
   double step_s = 0.0;  ///< mean sampling step
   std::vector<double> t;
-  std::vector<double> speed;                     ///< [m/s]
-  std::vector<double> longitudinal_acceleration; ///< along the direction of travel [m/s²]
-  std::vector<double> lateral_acceleration;      ///< cross(v̂, a), positive = left [m/s²]
-  std::vector<double> longitudinal_jerk;         ///< d(longitudinal_acceleration)/dt [m/s³]
-  std::vector<double> lateral_jerk;              ///< d(lateral_acceleration)/dt [m/s³]
+  std::vector<double> speed;                      ///< [m/s]
+  std::vector<double> longitudinal_acceleration;  ///< along the direction of travel [m/s²]
+  std::vector<double> lateral_acceleration;       ///< cross(v̂, a), positive = left [m/s²]
+  std::vector<double> longitudinal_jerk;          ///< d(longitudinal_acceleration)/dt [m/s³]
+  std::vector<double> lateral_jerk;               ///< d(lateral_acceleration)/dt [m/s³]
   /// Trailing moving average of |lateral_jerk| over the window ending at the sample;
   /// over the samples available where the window would start before the first one.
-  std::vector<double> lateral_jerk_average;      ///< [m/s³]
-  std::vector<double> yaw_rate;                  ///< d(heading)/dt [rad/s]
-  std::vector<double> curvature;                 ///< κ = a_lat / v² [1/m]
-  std::vector<double> sharpness;                 ///< σ = dκ/ds [1/m²]
+  std::vector<double> lateral_jerk_average;  ///< [m/s³]
+  std::vector<double> yaw_rate;              ///< d(heading)/dt [rad/s]
+  std::vector<double> curvature;             ///< κ = a_lat / v² [1/m]
+  std::vector<double> sharpness;             ///< σ = dκ/ds [1/m²]
   /// Road frame, only when a lateral offset series was supplied (else empty):
   /// second and third time derivatives of the offset from the reference lane centre.
   std::vector<double> road_lateral_acceleration;  ///< [m/s²]
@@ -69,17 +69,17 @@ struct LateralComfort {
 };
 
 struct ComfortSummary {
-  LateralComfort lateral;                     ///< vehicle frame
+  LateralComfort lateral;                      ///< vehicle frame
   std::optional<LateralComfort> road_lateral;  ///< only with a lateral offset series
-  double peak_acceleration = 0.0;        ///< max(a_long, 0) [m/s²]
-  double peak_deceleration = 0.0;        ///< max(−a_long, 0), as a magnitude [m/s²]
-  double peak_abs_longitudinal_jerk = 0.0;  ///< [m/s³]
-  double peak_abs_yaw_rate = 0.0;        ///< [rad/s]
+  double peak_acceleration = 0.0;              ///< max(a_long, 0) [m/s²]
+  double peak_deceleration = 0.0;              ///< max(−a_long, 0), as a magnitude [m/s²]
+  double peak_abs_longitudinal_jerk = 0.0;     ///< [m/s³]
+  double peak_abs_yaw_rate = 0.0;              ///< [rad/s]
   /// Curvature figures use only samples faster than ComfortOptions::min_speed_mps
   /// (steps: pairs of consecutive such samples).
-  double peak_abs_curvature = 0.0;       ///< [1/m]
-  double peak_abs_sharpness = 0.0;       ///< [1/m²]
-  double max_curvature_step = 0.0;       ///< max |κ(i+1) − κ(i)| [1/m]
+  double peak_abs_curvature = 0.0;  ///< [1/m]
+  double peak_abs_sharpness = 0.0;  ///< [1/m²]
+  double max_curvature_step = 0.0;  ///< max |κ(i+1) − κ(i)| [1/m]
 };
 
 struct ComfortAnalysis {
@@ -94,8 +94,7 @@ struct ComfortAnalysis {
 /// there are ≥ 4 samples, all values finite, t strictly increasing with a uniform
 /// step (each within 0.1 % of the median step), the offset series matches in length, and
 /// the options are positive (window) / non-negative (speed) and finite.
-ComfortAnalysis analyzeComfort(const std::vector<TimedPose>& trajectory,
-                               const ComfortOptions& options = {},
+ComfortAnalysis analyzeComfort(const std::vector<TimedPose>& trajectory, const ComfortOptions& options = {},
                                const std::vector<double>& road_lateral_offset = {});
 
 }  // namespace ccpilot::control
