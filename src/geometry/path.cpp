@@ -77,7 +77,7 @@ Configuration advance(const Configuration& q, double sigma, double s) {
     r.theta += b + 0.5 * a;
     r.kappa += sigma * piece;
   }
-  r.theta = wrapAngle(r.theta);
+  r.theta = wrapAngle(q.theta + q.kappa * s + 0.5 * sigma * s * s);  // exact, not accumulated
   r.kappa = kappa_end;
   return r;
 }

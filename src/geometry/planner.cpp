@@ -377,7 +377,10 @@ Path assemble(const Configuration& start, const End& s, const End& g, const Core
     Segment& last = segments.back();
     last.length = std::max(0.0, last.length - g.skipped_length);
   }
-  std::erase_if(segments, [](const Segment& seg) { return seg.length <= 0.0; });
+  // Pieces shorter than this are rounding left-overs of a vanishing turn; their
+  // curvature change (≤ σmax·1e-9) is far below any tolerance.
+  constexpr double kNegligibleLength = 1e-9;  // [m]
+  std::erase_if(segments, [](const Segment& seg) { return seg.length <= kNegligibleLength; });
   return Path(start, std::move(segments));
 }
 
@@ -517,7 +520,7 @@ PlanResult planDcc(const Configuration& start, const Configuration& goal,
 }
 
 PlanResult planSmoothDcc(const Configuration& start, const Configuration& goal,
-                         const CurvatureBounds& bounds) {
+                         const CurvatureBounds& bounds, double sigma_hint) {
   if (auto e = checkQuery(start, goal, bounds, {})) return errorResult(*e);
   struct Candidate {
     double sigma = kInf;
@@ -538,41 +541,68 @@ PlanResult planSmoothDcc(const Configuration& start, const Configuration& goal,
         c.sol = {theta_c, {}, e.a, e.b, e.valid ? totalLength(core, e, {}) : kInf};
         return e.residual;
       };
-      // Small-angle guess: the symmetric four-clothoid lane change, σ ≈ 32 d / L³.
-      Candidate c;
-      residual(std::log(bounds.sigma_max), 0.0, c);
-      const Vec chord = rotate(position(c.g.core) - position(c.s.core), -c.s.core.theta);
-      if (chord.x() <= 0.0 || chord.y() == 0.0) continue;
-      const double lateral = std::abs(chord.y()), ahead = chord.x();
-      Eigen::Vector2d x(std::log(32.0 * lateral / (ahead * ahead * ahead)),
-                        c.s.core.theta + 2.0 * std::atan2(chord.y(), ahead) -
-                            0.5 * wrapAngle(c.g.core.theta - c.s.core.theta));
-      Vec f = residual(x[0], x[1], c);
-      const double tolerance = 1e-11 * (1.0 + chord.norm());
-      for (int iteration = 0; iteration < 60 && f.norm() > tolerance; ++iteration) {
-        Eigen::Matrix2d jacobian;
-        const double h = 1e-7;
-        Candidate probe;
-        jacobian.col(0) = (residual(x[0] + h, x[1], probe) - f) / h;
-        jacobian.col(1) = (residual(x[0], x[1] + h, probe) - f) / h;
-        if (std::abs(jacobian.determinant()) < 1e-300) break;
-        Eigen::Vector2d delta = -jacobian.partialPivLu().solve(f);
-        const double limit = std::max(std::abs(delta[0]) / 2.0, std::abs(delta[1]) / 0.3);
-        if (limit > 1.0) delta /= limit;  // keep each Newton step local
-        double lambda = 1.0;
-        Candidate trial;
-        Vec f_trial = residual(x[0] + delta[0], x[1] + delta[1], trial);
-        while (f_trial.norm() >= f.norm() && lambda > 1e-4) {
-          lambda *= 0.5;
-          f_trial = residual(x[0] + lambda * delta[0], x[1] + lambda * delta[1], trial);
+      // Damped Newton from (σ0, θC0); the converged candidate or nothing.
+      auto newton = [&](double sigma0, double theta_c0) -> std::optional<Candidate> {
+        Candidate c;
+        Eigen::Vector2d x(std::log(sigma0), theta_c0);
+        Vec f = residual(x[0], x[1], c);
+        const double tolerance =
+            1e-11 * (1.0 + (position(c.g.core) - position(c.s.core)).norm());
+        for (int iteration = 0; iteration < 40 && f.norm() > tolerance; ++iteration) {
+          Eigen::Matrix2d jacobian;
+          const double h = 1e-7;
+          Candidate probe;
+          jacobian.col(0) = (residual(x[0] + h, x[1], probe) - f) / h;
+          jacobian.col(1) = (residual(x[0], x[1] + h, probe) - f) / h;
+          if (!(std::abs(jacobian.determinant()) > 1e-300)) break;
+          Eigen::Vector2d delta = -jacobian.partialPivLu().solve(f);
+          const double limit = std::max(std::abs(delta[0]) / 2.0, std::abs(delta[1]) / 0.3);
+          if (limit > 1.0) delta /= limit;  // keep each Newton step local
+          double lambda = 1.0;
+          Candidate trial;
+          Vec f_trial = residual(x[0] + delta[0], x[1] + delta[1], trial);
+          while (!(f_trial.norm() < f.norm()) && lambda > 1e-4) {
+            lambda *= 0.5;
+            f_trial = residual(x[0] + lambda * delta[0], x[1] + lambda * delta[1], trial);
+          }
+          if (!(f_trial.norm() < f.norm())) break;
+          x += lambda * delta;
+          f = f_trial;
+          c = trial;
         }
-        if (f_trial.norm() >= f.norm()) break;
-        x += lambda * delta;
-        f = f_trial;
-        c = trial;
+        if (!(f.norm() <= tolerance) || !std::isfinite(c.sol.length)) return std::nullopt;
+        return c;
+      };
+      // Starting guesses: the hint first (a replan of an unchanged manoeuvre
+      // converges at once), then the small-angle symmetric lane change
+      // σ ≈ 32 d / L³ (dcc-method.md), then a spread over the bounds; θC from
+      // the chord, or a vanishing second or first turn.
+      std::vector<double> sigma_guesses;
+      if (sigma_hint > 0.0 && std::isfinite(sigma_hint)) sigma_guesses.push_back(sigma_hint);
+      {
+        Candidate c;
+        residual(std::log(sigma_hint > 0.0 ? sigma_hint : bounds.sigma_max), 0.0, c);
+        const Vec chord = rotate(position(c.g.core) - position(c.s.core), -c.s.core.theta);
+        if (chord.x() > 0.0 && chord.y() != 0.0)
+          sigma_guesses.push_back(32.0 * std::abs(chord.y()) / std::pow(chord.x(), 3));
       }
-      if (f.norm() > tolerance || !std::isfinite(c.sol.length)) continue;
-      if (c.sigma < best.sigma) best = c;
+      for (double f : {1.0, 0.3, 0.1}) sigma_guesses.push_back(bounds.sigma_max * f);
+      std::optional<Candidate> found;
+      for (double sigma0 : sigma_guesses) {
+        Candidate c;
+        residual(std::log(sigma0), 0.0, c);
+        const double theta_a = c.s.core.theta, theta_b = c.g.core.theta;
+        const Vec chord = position(c.g.core) - position(c.s.core);
+        const double theta_chord = std::atan2(chord.y(), chord.x());
+        const double theta_mid = theta_a + 2.0 * wrapAngle(theta_chord - theta_a) -
+                                 0.5 * wrapAngle(theta_b - theta_a);
+        for (double theta_c0 : {theta_mid, theta_b, theta_a}) {
+          found = newton(sigma0, theta_c0);
+          if (found) break;
+        }
+        if (found) break;
+      }
+      if (found && found->sigma < best.sigma) best = *found;
     }
   }
   if (!std::isfinite(best.sigma)) return noSolution("no line-free DCC path reaches the goal");

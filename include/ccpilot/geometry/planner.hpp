@@ -51,8 +51,9 @@ PlanResult planDcc(const Configuration& start, const Configuration& goal,
 /// Line-free DCC for lane changes: four clothoids (plus arcs where |κ| reaches
 /// kappa_max) of one common sharpness, solved for that sharpness and θC so the
 /// path ends exactly at goal. Picks the smallest sharpness that works; ok only
-/// if it lies in [sigma_min, sigma_max].
+/// if it lies in [sigma_min, sigma_max]. `sigma_hint` (> 0) is a first guess
+/// of the sharpness, e.g. the previous plan's when replanning a manoeuvre.
 PlanResult planSmoothDcc(const Configuration& start, const Configuration& goal,
-                         const CurvatureBounds& bounds);
+                         const CurvatureBounds& bounds, double sigma_hint = 0.0);
 
 }  // namespace ccpilot::geometry

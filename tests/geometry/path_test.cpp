@@ -1,0 +1,105 @@
+#include "ccpilot/geometry/path.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "path_checks.hpp"
+
+namespace ccpilot::geometry {
+namespace {
+
+constexpr double kExactTolerance = 1e-9;  // [m], closed form vs quadrature
+
+TEST(Advance, MatchesQuadratureOnRandomPieces) {
+  const unsigned seed = 20261214;
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int i = 0; i < 20000; ++i) {
+    Configuration q{10 * unit(rng) - 5, 10 * unit(rng) - 5, 2 * kPi * unit(rng) - kPi, 0.0};
+    // Curvature and sharpness over many decades, both signs; lengths to 300 m.
+    const double kappa_scale = std::pow(10.0, -4.0 + 4.0 * unit(rng));
+    const double sigma_scale = std::pow(10.0, -8.0 + 8.5 * unit(rng));
+    q.kappa = kappa_scale * (2 * unit(rng) - 1);
+    const double sigma = i % 7 == 0 ? 0.0 : sigma_scale * (2 * unit(rng) - 1);
+    // Lengths up to 300 m, with at most ~30 rad of heading change.
+    const double s_max = std::min(300.0, 30.0 / (kappa_scale + std::sqrt(sigma_scale)));
+    double s = 0.01 + s_max * unit(rng);
+    if (i % 5 == 0) s = -s;  // walking back along the piece
+    const Configuration exact = advance(q, sigma, s);
+    const Configuration reference = testing::integrateSegment(q, sigma, s);
+    ASSERT_NEAR(exact.x, reference.x, kExactTolerance) << "seed " << seed << " i " << i;
+    ASSERT_NEAR(exact.y, reference.y, kExactTolerance) << "seed " << seed << " i " << i;
+    ASSERT_NEAR(wrapAngle(exact.theta - reference.theta), 0.0, 1e-12) << "i " << i;
+    ASSERT_NEAR(exact.kappa, reference.kappa, 1e-15) << "i " << i;
+  }
+}
+
+TEST(Advance, ClothoidFromZeroLandsOnFresnelClosedForm) {
+  // Annex A: from κ = 0 with sharpness σ, after ℓ: (√(π/σ) C(γ), √(π/σ) S(γ)), γ = ℓ√(σ/π).
+  const double sigma = 0.5, length = 3.0;
+  const Configuration q = advance({0, 0, 0, 0}, sigma, length);
+  const Configuration reference = testing::integrateSegment({0, 0, 0, 0}, sigma, length);
+  EXPECT_NEAR(q.x, reference.x, 1e-12);
+  EXPECT_NEAR(q.y, reference.y, 1e-12);
+  EXPECT_NEAR(q.theta, sigma * length * length / 2, 1e-15);
+  EXPECT_NEAR(q.kappa, sigma * length, 1e-15);
+}
+
+TEST(WrapAngle, MapsIntoHalfOpenInterval) {
+  EXPECT_DOUBLE_EQ(wrapAngle(kPi), kPi);
+  EXPECT_DOUBLE_EQ(wrapAngle(-kPi), kPi);
+  EXPECT_NEAR(wrapAngle(3 * kPi / 2), -kPi / 2, 1e-15);
+  EXPECT_NEAR(wrapAngle(-7.0), -7.0 + 2 * kPi, 1e-15);
+}
+
+Path examplePath() {
+  return Path({1, 2, 0.3, 0.0}, {{2.0, 0.0, 0.0}, {1.5, 0.0, 0.4}, {1.0, 0.6, 0.0}, {1.5, 0.6, -0.4}});
+}
+
+TEST(Path, LengthEndAndAtAgree) {
+  const Path p = examplePath();
+  EXPECT_DOUBLE_EQ(p.length(), 6.0);
+  const Configuration end = p.end();
+  const Configuration at_end = p.at(p.length());
+  EXPECT_NEAR(end.x, at_end.x, 1e-12);
+  EXPECT_NEAR(end.y, at_end.y, 1e-12);
+  EXPECT_NEAR(end.kappa, 0.0, 1e-15);
+  EXPECT_EQ(p.at(-1.0).x, p.start().x);  // clamped
+  EXPECT_DOUBLE_EQ(p.sigmaAt(2.5), 0.4);
+  EXPECT_DOUBLE_EQ(p.sigmaAt(4.0), 0.0);
+  EXPECT_DOUBLE_EQ(p.sigmaAt(5.0), -0.4);
+  EXPECT_DOUBLE_EQ(p.sigmaAt(6.5), 0.0);
+}
+
+TEST(Path, SampleCoversPathAndEndsAtEnd) {
+  const Path p = examplePath();
+  const auto samples = p.sample(0.25);
+  ASSERT_EQ(samples.size(), 25u);  // 0, 0.25, … 5.75 and the end at 6
+  EXPECT_DOUBLE_EQ(samples.front().s, 0.0);
+  EXPECT_DOUBLE_EQ(samples.back().s, 6.0);
+  for (std::size_t i = 1; i < samples.size(); ++i) {
+    const double chord = std::hypot(samples[i].q.x - samples[i - 1].q.x, samples[i].q.y - samples[i - 1].q.y);
+    EXPECT_LE(chord, samples[i].s - samples[i - 1].s + 1e-12);
+  }
+  EXPECT_TRUE(p.sample(0.0).empty());
+}
+
+TEST(Path, HeadAndTailSplitThePath) {
+  const Path p = examplePath();
+  for (double s : {0.0, 1.0, 2.0, 2.7, 5.9, 6.0}) {
+    const Path head = p.head(s), tail = p.tail(s);
+    EXPECT_NEAR(head.length() + tail.length(), p.length(), 1e-12) << s;
+    const Configuration joint = head.end();
+    EXPECT_NEAR(joint.x, tail.start().x, 1e-12) << s;
+    EXPECT_NEAR(joint.y, tail.start().y, 1e-12) << s;
+    EXPECT_NEAR(joint.kappa, tail.start().kappa, 1e-15) << s;
+    const Configuration end = tail.end(), whole = p.end();
+    EXPECT_NEAR(end.x, whole.x, 1e-12) << s;
+    EXPECT_NEAR(end.y, whole.y, 1e-12) << s;
+  }
+}
+
+}  // namespace
+}  // namespace ccpilot::geometry

@@ -1,0 +1,245 @@
+#include "ccpilot/geometry/planner.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <random>
+
+#include "path_checks.hpp"
+
+namespace ccpilot::geometry {
+namespace {
+
+using testing::pathDefects;
+
+const CurvatureBounds kPaperBounds{1.0, 0.1, 1.0};
+
+TEST(Scc, SymmetricQuarterTurn) {
+  const Configuration start{0, 0, 0, 0}, goal{5, 5, kPi / 2, 0};
+  const PlanResult r = planScc(start, goal, kPaperBounds);
+  ASSERT_TRUE(r.ok()) << r.message;
+  EXPECT_EQ(pathDefects(r.path, start, goal, kPaperBounds), "");
+  const auto& seg = r.path.segments();
+  ASSERT_EQ(seg.size(), 4u);  // line, A1, A2, line: √(0.55·π/2) < κmax, no arc
+  EXPECT_NEAR(seg.front().length, seg.back().length, 1e-12);
+  EXPECT_NEAR(seg[1].sigma, 0.55, 1e-15);  // α = 0.5 (eq. 2)
+}
+
+TEST(Scc, RejectsCurvedEndsAndReportsInfeasible) {
+  EXPECT_EQ(planScc({0, 0, 0, 0.1}, {5, 5, 1, 0}, kPaperBounds).status, PlanStatus::error);
+  // A quarter turn whose goal is too close to the start for the turn.
+  EXPECT_EQ(planScc({0, 0, 0, 0}, {0.5, 0.5, kPi / 2, 0}, kPaperBounds).status, PlanStatus::no_solution);
+  // Same heading: a straight line if ahead, nothing otherwise.
+  const PlanResult line = planScc({0, 0, 0.2, 0}, {std::cos(0.2) * 3, std::sin(0.2) * 3, 0.2, 0}, kPaperBounds);
+  ASSERT_TRUE(line.ok()) << line.message;
+  EXPECT_NEAR(line.path.length(), 3.0, 1e-12);
+  EXPECT_EQ(planScc({0, 0, 0, 0}, {3, 1, 0, 0}, kPaperBounds).status, PlanStatus::no_solution);
+}
+
+TEST(Dcc, LaneChangeIsTwoOppositeTurns) {
+  const Configuration start{0, 0, 0, 0}, goal{10, 2, 0, 0};
+  const PlanResult r = planDcc(start, goal, kPaperBounds);
+  ASSERT_TRUE(r.ok()) << r.message;
+  EXPECT_EQ(pathDefects(r.path, start, goal, kPaperBounds), "");
+  double min_kappa = 0, max_kappa = 0;
+  for (const auto& s : r.path.segments()) {
+    min_kappa = std::min(min_kappa, s.kappa + s.sigma * s.length);
+    max_kappa = std::max(max_kappa, s.kappa + s.sigma * s.length);
+  }
+  EXPECT_GT(max_kappa, 0.1);   // the curvature changes sign: SCC alone cannot do this
+  EXPECT_LT(min_kappa, -0.1);
+}
+
+TEST(Dcc, StartsAndEndsAtTheGivenCurvature) {
+  for (double kr : {-0.9, -0.3, 0.0, 0.4, 1.0}) {
+    for (double kt : {-0.5, 0.0, 0.2, 0.8}) {
+      const Configuration start{0, 0, 0.1, kr}, goal{8, -3, -0.6, kt};
+      const PlanResult r = planDcc(start, goal, kPaperBounds);
+      ASSERT_TRUE(r.ok()) << kr << " " << kt << ": " << r.message;
+      EXPECT_EQ(r.path.segments().front().kappa, kr);
+      EXPECT_EQ(pathDefects(r.path, start, goal, kPaperBounds), "") << kr << " " << kt;
+    }
+  }
+}
+
+TEST(Dcc, UnreachableGoalIsNoSolutionNotError) {
+  // A goal right behind with the opposite heading needs a loop.
+  const PlanResult r = planDcc({0, 0, 0, 0}, {-5, 0, kPi, 0}, kPaperBounds);
+  EXPECT_EQ(r.status, PlanStatus::no_solution);
+  EXPECT_FALSE(r.message.empty());
+  EXPECT_TRUE(r.path.empty());
+}
+
+// ---- randomized property test (≥ 1e5 queries) --------------------------
+struct Family {
+  const char* name;
+  int queries;
+  double min_ok_fraction;  // measured rates sit well above these floors
+};
+
+struct Query {
+  Configuration start, goal;
+  CurvatureBounds bounds;
+  ClothoidAlphas alphas;
+};
+
+Query drawQuery(int family, std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  auto between = [&](double a, double b) { return a + (b - a) * u(rng); };
+  auto sign = [&] { return u(rng) < 0.5 ? -1.0 : 1.0; };
+  Query q;
+  q.alphas = {u(rng), u(rng), u(rng), u(rng)};
+  q.bounds = kPaperBounds;
+  switch (family) {
+    case 0:  // robot-scale lane changes (paper fig. 5b)
+      q.goal = {between(3, 20), sign() * between(0.5, 4), 0, 0};
+      break;
+    case 1:  // general poses
+      q.start = {between(-5, 5), between(-5, 5), between(-kPi, kPi), 0};
+      q.goal = {between(-15, 15), between(-15, 15), between(-kPi, kPi), 0};
+      break;
+    case 2:  // curved start and goal
+      q.start = {0, 0, between(-kPi, kPi), between(-1, 1)};
+      q.goal = {between(-15, 15), between(-15, 15), between(-kPi, kPi), between(-1, 1)};
+      break;
+    case 3: {  // road scale: tiny sharpness and curvature bounds, curved ends
+      const double kappa_max = std::pow(10.0, between(-4, -2));
+      q.bounds = {kappa_max, 1e-6, std::pow(10.0, between(-5, -3))};
+      q.start = {0, 0, between(-0.05, 0.05), kappa_max * between(-0.5, 0.5)};
+      q.goal = {between(150, 500), sign() * between(2.5, 4.5), between(-0.05, 0.05),
+                kappa_max * between(-0.5, 0.5)};
+      break;
+    }
+    default:  // large sharpness: near-instant curvature changes
+      q.bounds = {between(0.5, 2), between(1, 10), between(10, 100)};
+      q.start = {0, 0, between(-kPi, kPi), 0};
+      q.goal = {between(-10, 10), between(-10, 10), between(-kPi, kPi), 0};
+      break;
+  }
+  return q;
+}
+
+TEST(DccProperty, EveryOkPathIsVerifiedByIndependentIntegration) {
+  const unsigned seed = 7071;
+  const std::array<Family, 5> families{{{"lane change", 25000, 0.85},
+                                        {"general", 25000, 0.95},
+                                        {"curved ends", 25000, 0.95},
+                                        {"road scale", 15000, 0.55},
+                                        {"large sharpness", 10000, 0.95}}};
+  int total = 0;
+  for (int f = 0; f < int(families.size()); ++f) {
+    std::mt19937_64 rng(seed + f);
+    int ok = 0;
+    for (int i = 0; i < families[f].queries; ++i, ++total) {
+      const Query q = drawQuery(f, rng);
+      const PlanResult r = planDcc(q.start, q.goal, q.bounds, q.alphas);
+      ASSERT_NE(r.status, PlanStatus::error)
+          << families[f].name << " seed " << seed + f << " query " << i << ": " << r.message;
+      if (!r.ok()) continue;
+      ++ok;
+      const std::string defects = pathDefects(r.path, q.start, q.goal, q.bounds);
+      ASSERT_EQ(defects, "") << families[f].name << " seed " << seed + f << " query " << i;
+    }
+    const double fraction = double(ok) / families[f].queries;
+    std::cout << families[f].name << ": " << ok << "/" << families[f].queries << " ok\n";
+    EXPECT_GE(fraction, families[f].min_ok_fraction) << families[f].name;
+  }
+  EXPECT_GE(total, 100000);
+}
+
+// ---- line-free DCC for lane changes ---------------------------------------
+const CurvatureBounds kRoadBounds{1.0 / (30.0 * 30.0), 1e-6, 0.5 / (30.0 * 30.0 * 30.0)};
+
+TEST(SmoothDcc, LaneChangeIsFourEqualClothoidsAtTheBangBangSharpness) {
+  // σ ≈ 32 d / L³ (dcc-method.md), here slightly below σmax.
+  const double d = 3.5, length = 1.02 * std::cbrt(32 * d / kRoadBounds.sigma_max);
+  const Configuration start{0, 0, 0, 0}, goal{length, d, 0, 0};
+  const PlanResult r = planSmoothDcc(start, goal, kRoadBounds);
+  ASSERT_TRUE(r.ok()) << r.message;
+  EXPECT_EQ(pathDefects(r.path, start, goal, kRoadBounds), "");
+  const auto& seg = r.path.segments();
+  ASSERT_EQ(seg.size(), 4u);
+  for (const auto& s : seg) EXPECT_NEAR(std::abs(s.sigma), std::abs(seg[0].sigma), 1e-18);
+  EXPECT_NEAR(std::abs(seg[0].sigma), 32 * d / std::pow(r.path.length(), 3), 0.01 * seg[0].sigma);
+}
+
+TEST(SmoothDcc, ReplanningFromAnyPointOfThePlanGivesItsRest) {
+  // The controller's premise: replanned from where the plan put the ego, to the
+  // same end point, the plan is the rest of the old one (same σ, same length).
+  // Checked up to the second turn's last clothoid: there both turns vanish and
+  // the line-free problem degenerates (the SUMO controller then keeps the
+  // previous plan's remainder, which starts exactly at the ego).
+  const Configuration start{0, 0, 0.01, 2e-4}, goal{270, 3.5, 0.0, 1.0 / 1200};
+  const PlanResult whole = planSmoothDcc(start, goal, kRoadBounds);
+  ASSERT_TRUE(whole.ok()) << whole.message;
+  EXPECT_EQ(pathDefects(whole.path, start, goal, kRoadBounds), "");
+  const double sigma = std::abs(whole.path.segments()[1].sigma);
+  for (double fraction : {0.1, 0.3, 0.45, 0.5, 0.62}) {
+    const double s = fraction * whole.path.length();
+    const Configuration here = whole.path.at(s);
+    const PlanResult rest = planSmoothDcc(here, goal, kRoadBounds);
+    ASSERT_TRUE(rest.ok()) << fraction << ": " << rest.message;
+    EXPECT_NEAR(rest.path.length(), whole.path.length() - s, 1e-6) << fraction;
+    EXPECT_NEAR(std::abs(rest.path.segments().front().sigma), sigma, 1e-6 * sigma) << fraction;
+    EXPECT_NEAR(rest.path.sigmaAt(0.0), whole.path.sigmaAt(s), 1e-6 * sigma) << fraction;
+  }
+}
+
+TEST(SmoothDcc, TooShortForTheBoundsIsNoSolution) {
+  // At κmax = 1/900 no S-curve covers 3.5 m in 60 m (two arcs alone need ~112 m).
+  const PlanResult curvature_limited = planSmoothDcc({0, 0, 0, 0}, {60, 3.5, 0, 0}, kRoadBounds);
+  EXPECT_EQ(curvature_limited.status, PlanStatus::no_solution);
+  // With room for the curvature, the line-free path exists but is too sharp.
+  CurvatureBounds loose_curvature = kRoadBounds;
+  loose_curvature.kappa_max = 0.05;
+  const PlanResult sharpness_limited = planSmoothDcc({0, 0, 0, 0}, {60, 3.5, 0, 0}, loose_curvature);
+  EXPECT_EQ(sharpness_limited.status, PlanStatus::no_solution);
+  EXPECT_NE(sharpness_limited.message.find("sharpness"), std::string::npos) << sharpness_limited.message;
+}
+
+// ---- bad input -----------------------------------------------------------
+TEST(PlannerInput, EveryBadFieldIsNamed) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  const Configuration ok_start{0, 0, 0, 0}, ok_goal{10, 2, 0, 0};
+  struct Case {
+    Configuration start, goal;
+    CurvatureBounds bounds;
+    ClothoidAlphas alphas;
+    const char* expected;
+  };
+  const std::vector<Case> cases{
+      {{nan, 0, 0, 0}, ok_goal, kPaperBounds, {}, "start.x"},
+      {{0, inf, 0, 0}, ok_goal, kPaperBounds, {}, "start.y"},
+      {{0, 0, nan, 0}, ok_goal, kPaperBounds, {}, "start.theta"},
+      {{0, 0, 0, -inf}, ok_goal, kPaperBounds, {}, "start.kappa"},
+      {ok_start, {nan, 2, 0, 0}, kPaperBounds, {}, "goal.x"},
+      {ok_start, {10, nan, 0, 0}, kPaperBounds, {}, "goal.y"},
+      {ok_start, {10, 2, inf, 0}, kPaperBounds, {}, "goal.theta"},
+      {ok_start, {10, 2, 0, nan}, kPaperBounds, {}, "goal.kappa"},
+      {{0, 0, 0, 1.5}, ok_goal, kPaperBounds, {}, "start.kappa"},
+      {ok_start, {10, 2, 0, -1.01}, kPaperBounds, {}, "goal.kappa"},
+      {ok_start, ok_goal, {0.0, 0.1, 1.0}, {}, "kappa_max"},
+      {ok_start, ok_goal, {-1.0, 0.1, 1.0}, {}, "kappa_max"},
+      {ok_start, ok_goal, {nan, 0.1, 1.0}, {}, "kappa_max"},
+      {ok_start, ok_goal, {1.0, 0.0, 1.0}, {}, "sigma_min"},
+      {ok_start, ok_goal, {1.0, -0.1, 1.0}, {}, "sigma_min"},
+      {ok_start, ok_goal, {1.0, 0.5, 0.4}, {}, "sigma_max"},
+      {ok_start, ok_goal, {1.0, 0.1, inf}, {}, "sigma_max"},
+      {ok_start, ok_goal, kPaperBounds, {-0.1, 0.5, 0.5, 0.5}, "a1"},
+      {ok_start, ok_goal, kPaperBounds, {0.5, 1.1, 0.5, 0.5}, "a2"},
+      {ok_start, ok_goal, kPaperBounds, {0.5, 0.5, nan, 0.5}, "b1"},
+      {ok_start, ok_goal, kPaperBounds, {0.5, 0.5, 0.5, 2.0}, "b2"},
+  };
+  for (const Case& c : cases) {
+    const PlanResult r = planDcc(c.start, c.goal, c.bounds, c.alphas);
+    EXPECT_EQ(r.status, PlanStatus::error) << c.expected;
+    EXPECT_NE(r.message.find(c.expected), std::string::npos) << c.expected << " vs " << r.message;
+  }
+  EXPECT_EQ(planSmoothDcc({nan, 0, 0, 0}, ok_goal, kPaperBounds).status, PlanStatus::error);
+  EXPECT_EQ(planScc(ok_start, ok_goal, {1.0, 0.5, 0.4}).status, PlanStatus::error);
+}
+
+}  // namespace
+}  // namespace ccpilot::geometry
