@@ -165,6 +165,7 @@ struct Core {
   const End& goal;
   Sharpness sigma;
   double kappa_max;
+  double max_length;  // longer solutions are degenerate (near-parallel lines), not paths
 
   struct Eval {
     Turn a, b;
@@ -241,7 +242,7 @@ double totalLength(const Core& core, const Core::Eval& e, const LineLengths& l) 
 void keepIfShorter(CoreSolution& best, const Core& core, const Core::Eval& e,
                    const LineLengths& l, double theta_c) {
   const double length = totalLength(core, e, l);
-  if (length < best.length) best = {theta_c, l, e.a, e.b, length};
+  if (length < best.length && length <= core.max_length) best = {theta_c, l, e.a, e.b, length};
 }
 
 constexpr int kScanSamples = 32;       // coarse scan of θC over a full turn
@@ -453,6 +454,13 @@ PlanResult verified(Path path, const Configuration& goal) {
   return {PlanStatus::ok, "", std::move(path)};
 }
 
+// Ten times the distance plus four full circles and four longest clothoids:
+// anything longer is a near-singular line solution, reported as no solution.
+double maxLength(const Configuration& start, const Configuration& goal, const CurvatureBounds& b) {
+  const double distance = std::hypot(goal.x - start.x, goal.y - start.y);
+  return 10.0 * (distance + 4.0 * 2.0 * kPi / b.kappa_max + 4.0 * b.kappa_max / b.sigma_min);
+}
+
 }  // namespace
 
 double sharpnessFromAlpha(double alpha, const CurvatureBounds& bounds) {
@@ -507,7 +515,7 @@ PlanResult planDcc(const Configuration& start, const Configuration& goal,
     const End s = makeStartEnd(sk, start, sigma.a1, sigma.a2);
     for (EndKind gk : endKinds(goal.kappa)) {
       const End g = makeGoalEnd(gk, goal, sigma.b2, sigma.b1);
-      const CoreSolution sol = solveCore(Core{s, g, sigma, bounds.kappa_max});
+      const CoreSolution sol = solveCore(Core{s, g, sigma, bounds.kappa_max, maxLength(start, goal, bounds)});
       if (sol.length < best.length) {
         best = sol;
         best_start = s;
@@ -536,7 +544,7 @@ PlanResult planSmoothDcc(const Configuration& start, const Configuration& goal,
         c.sigma = sigma;
         c.s = makeStartEnd(sk, start, sigma, sigma);
         c.g = makeGoalEnd(gk, goal, sigma, sigma);
-        const Core core{c.s, c.g, {sigma, sigma, sigma, sigma}, bounds.kappa_max};
+        const Core core{c.s, c.g, {sigma, sigma, sigma, sigma}, bounds.kappa_max, kInf};
         const Core::Eval e = core.evaluate(theta_c);
         c.sol = {theta_c, {}, e.a, e.b, e.valid ? totalLength(core, e, {}) : kInf};
         return e.residual;

@@ -45,6 +45,8 @@ PlanResult planScc(const Configuration& start, const Configuration& goal,
 
 /// Shortest DCC path (paper §2.2, eq. 13–24) from start to goal, each with any
 /// admissible curvature: starts exactly at start.kappa, ends exactly at goal.kappa.
+/// Solutions longer than 10 × (distance + 4 circles at kappa_max + 4 clothoids
+/// 0 → kappa_max at sigma_min) are near-singular and reported as no_solution.
 PlanResult planDcc(const Configuration& start, const Configuration& goal,
                    const CurvatureBounds& bounds, const ClothoidAlphas& alphas = {});
 
