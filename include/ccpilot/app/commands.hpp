@@ -10,5 +10,6 @@ namespace ccpilot::app {
 using CommandAction = std::function<int()>;
 
 void addPlanCommand(CLI::App& parent, CommandAction& run);
+void addRunCommand(CLI::App& parent, CommandAction& run);
 
 }  // namespace ccpilot::app

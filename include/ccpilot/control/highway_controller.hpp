@@ -1,0 +1,141 @@
+#pragma once
+// Lane keeping, lane changes and overtaking on a multi-lane road: decides the
+// manoeuvre, plans DCC paths to the target lane's centreline and advances the
+// ego by the exact kinematics (eq. 1). No SUMO here: the SUMO adapter feeds it
+// the road and the traffic and places the ego where it says.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "ccpilot/control/smooth_curve.hpp"
+#include "ccpilot/control/speed_bounds.hpp"
+#include "ccpilot/geometry/path.hpp"
+
+namespace ccpilot::control {
+
+/// One drivable lane. Lanes of a road are ordered right to left.
+struct LaneModel {
+  std::string id;
+  int sumo_index = 0;        ///< SUMO's lane index (0 = rightmost, drivable or not)
+  double width = 3.5;        ///< [m]
+  double speed_limit = 0.0;  ///< [m/s]
+  SmoothCurve centre;
+  double offset = 0.0;       ///< lateral offset of the centre from the road reference [m]
+};
+
+/// The drivable lanes of the road the ego is on; the first lane's centre is
+/// the road reference (arc length s, lateral offset d, positive left).
+struct RoadModel {
+  std::vector<LaneModel> lanes;
+  const SmoothCurve& reference() const { return lanes.front().centre; }
+  /// Lane (position in `lanes`) holding lateral offset d, or nullopt off the drivable lanes.
+  std::optional<std::size_t> laneAt(double lateral) const;
+};
+
+/// Another vehicle, in road coordinates (front bumper).
+struct TrafficVehicle {
+  std::string id;
+  double s = 0.0, lateral = 0.0, speed = 0.0, length = 5.0, width = 1.8;
+};
+
+enum class LateralController { dcc, pure_pursuit };
+
+struct HighwayParams {
+  LateralController lateral = LateralController::dcc;
+  ComfortLimits comfort;
+  double ego_length = 5.0, ego_width = 1.8;  ///< [m]
+  double max_speed = 36.0;                   ///< the ego's own limit (vType maxSpeed) [m/s]
+  // Longitudinal: IDM (Treiber et al. 2000) with a jerk limit.
+  double max_acceleration = 1.5;       ///< [m/s²]
+  double comfortable_deceleration = 2.0;  ///< [m/s²]
+  double emergency_deceleration = 7.0;    ///< [m/s²]
+  double time_headway = 1.5;           ///< [s]
+  double standstill_gap = 2.0;         ///< [m]
+  double longitudinal_jerk_max = 2.5;  ///< [m/s³] (ISO 15622)
+  // Lane changes.
+  bool overtaking = true;
+  bool keep_right = true;
+  double lane_change_sharpness_fraction = 0.9;  ///< planned σ as a fraction of σmax(v)
+  double safe_time_gap = 1.0;                   ///< accepted gap, lead and lag [s]
+  double min_gap = 5.0;                         ///< [m]
+  double min_ttc = 4.0;                         ///< [s]
+  double keep_lane_target_time = 3.0;           ///< lane-keeping target distance [s of travel]
+  double pure_pursuit_lookahead_time = 2.0;     ///< pure pursuit look-ahead [s of travel]
+};
+
+/// A lane change asked for at a time (scenario tests): +1 left, −1 right.
+struct CommandedChange {
+  double time = 0.0;
+  int direction = 0;
+};
+
+/// What the controller did in one step.
+struct ControlStep {
+  geometry::Configuration q;      ///< pose after the step
+  double speed = 0.0;             ///< [m/s]
+  double acceleration = 0.0;      ///< [m/s²]
+  double sigma = 0.0;             ///< mean sharpness over the step, Δκ/Δs [1/m²]
+  std::string manoeuvre;          ///< keep | change_left | change_right | abort
+  std::string planner_status;     ///< ok | kept_plan | fallback | pure_pursuit
+  double plan_time_us = 0.0;
+  int lane = -1;                  ///< SUMO lane index holding the front bumper (−1 off lanes)
+  int target_lane = -1;           ///< SUMO lane index of the manoeuvre's target
+  double lateral_offset = 0.0;    ///< from the target lane's centre, + left [m]
+  double min_gap = 0.0;           ///< smallest gap to a vehicle in the ego's path [m]
+  double min_ttc = 0.0;           ///< smallest time-to-collision this step [s] (inf if none)
+  geometry::Path plan;            ///< the path the step was taken on (DCC), for replay
+};
+
+/// Counters a run summary reports.
+struct ManoeuvreCounts {
+  int lane_changes_started = 0, lane_changes_completed = 0, lane_changes_aborted = 0;
+  int overtakes_completed = 0;
+};
+
+class HighwayController {
+ public:
+  HighwayController(RoadModel road, HighwayParams params, std::vector<CommandedChange> commands);
+
+  /// Sets the ego's state before the first step.
+  void reset(const geometry::Configuration& q, double speed);
+  /// Advances the ego by dt seconds of simulated time t → t + dt.
+  ControlStep step(double t, double dt, const std::vector<TrafficVehicle>& traffic);
+
+  const ManoeuvreCounts& counts() const { return counts_; }
+  const RoadModel& road() const { return road_; }
+
+ private:
+  struct Manoeuvre {
+    enum class Kind { keep, change, abort } kind = Kind::keep;
+    std::size_t from = 0, to = 0;  // lanes (positions in road_.lanes)
+    double target_s = 0.0;         // fixed end point along the reference [m]
+    geometry::Configuration target;
+    double sigma_hint = 0.0;
+    geometry::Path plan;
+    bool overtake = false, return_after_overtake = false;
+    std::string overtaken;
+  };
+
+  double longitudinalAcceleration(double s, double lateral, double dt,
+                                  const std::vector<TrafficVehicle>& traffic) const;
+  bool laneChangeSafe(std::size_t lane, double s, double duration,
+                      const std::vector<TrafficVehicle>& traffic) const;
+  void decide(double t, double s, double lateral, const std::vector<TrafficVehicle>& traffic);
+  bool startChange(std::size_t to, bool overtake, bool return_after_overtake,
+                   const std::string& overtaken);
+  std::optional<geometry::Path> planTo(const geometry::Configuration& target, double sigma_hint,
+                                       std::string& status) const;
+  geometry::CurvatureBounds boundsFor(double kappa_a, double kappa_b) const;
+  double laneChangeLength(double lateral_distance) const;
+
+  RoadModel road_;
+  HighwayParams params_;
+  std::vector<CommandedChange> commands_;
+  geometry::Configuration q_;
+  double speed_ = 0.0, acceleration_ = 0.0;
+  Manoeuvre manoeuvre_;
+  std::string overtaken_;  // vehicle passed in the current overtake, awaiting the return
+  ManoeuvreCounts counts_;
+};
+
+}  // namespace ccpilot::control

@@ -1,0 +1,42 @@
+#pragma once
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "ccpilot/geometry/configuration.hpp"
+
+namespace ccpilot::control {
+
+/// Where a point lies relative to a curve.
+struct CurveProjection {
+  double s = 0.0;        ///< curve parameter (≈ arc length) of the closest point [m]
+  double lateral = 0.0;  ///< signed distance, positive = left of the curve [m]
+};
+
+/// A C²-smooth curve through a polyline (natural cubic spline in x(t), y(t),
+/// t = cumulative chord length): tangent and curvature are continuous, unlike
+/// the polyline itself, whose curvature is 0 on segments and undefined at
+/// vertices. Used for lane centrelines, so targets on curved lanes carry κ ≠ 0.
+class SmoothCurve {
+ public:
+  /// At least two distinct points; throws std::invalid_argument otherwise.
+  explicit SmoothCurve(std::vector<Eigen::Vector2d> points);
+
+  double length() const { return t_.back(); }
+  /// Pose and curvature at parameter s (clamped to [0, length]).
+  geometry::Configuration at(double s) const;
+  /// Closest point of the curve to p (s clamped to the curve's ends).
+  CurveProjection project(const Eigen::Vector2d& p) const;
+
+ private:
+  struct Derivatives {
+    Eigen::Vector2d r, d1, d2;
+  };
+  Derivatives evaluate(double s) const;
+
+  std::vector<Eigen::Vector2d> points_;
+  std::vector<double> t_;                 // knots: cumulative chord length
+  std::vector<Eigen::Vector2d> moments_;  // second derivatives at the knots
+};
+
+}  // namespace ccpilot::control

@@ -1,0 +1,57 @@
+#pragma once
+// `ccpilot run`: one SUMO scenario with the ego driven by ccpilot (DCC or pure
+// pursuit) or by SUMO itself, its outputs written to a directory.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "ccpilot/control/highway_controller.hpp"
+
+namespace ccpilot::sumo {
+
+/// Who drives the ego.
+enum class EgoDriver { dcc, pure_pursuit, sumo };
+/// SUMO's own lane-change model when EgoDriver::sumo: LC2013 (instantaneous),
+/// LC2013 with --lanechange.duration 3, or the SL2015 sublane model.
+enum class SumoLaneChange { instant, duration, sl2015 };
+
+struct Scenario {
+  std::filesystem::path directory;
+  std::filesystem::path sumocfg;
+  std::string name;
+  std::string ego_id = "ego";
+  double end_time = 60.0;  ///< [s]
+};
+
+/// SCENARIO is a directory holding one .sumocfg (or a ccpilot.json naming it)
+/// or a .sumocfg path; ccpilot.json beside it may set "ego" and "end".
+/// Throws std::runtime_error naming what is missing or malformed.
+Scenario loadScenario(const std::filesystem::path& scenario);
+
+struct RunOptions {
+  EgoDriver driver = EgoDriver::dcc;
+  SumoLaneChange sumo_lane_change = SumoLaneChange::instant;
+  std::string ego_id;                 ///< empty: the scenario's
+  double end_time = -1.0;             ///< < 0: the scenario's [s]
+  std::filesystem::path out_dir;      ///< empty: out/<scenario name>
+  int seed = 42;
+  bool progress = true;               ///< progress line on stderr
+  control::HighwayParams params;
+  std::vector<control::CommandedChange> commands;
+};
+
+struct RunResult {
+  bool ok = false;
+  std::string message;
+  std::filesystem::path out_dir;
+  nlohmann::json summary;
+};
+
+/// Runs the scenario headless (libsumo, in-process). Never throws for a
+/// failed run: the result says why, and whatever was recorded is flushed
+/// (ego.csv, summary.json with status "error", SUMO's outputs closed).
+RunResult runScenario(const Scenario& scenario, const RunOptions& options);
+
+}  // namespace ccpilot::sumo

@@ -1,0 +1,118 @@
+// `ccpilot run`: parse the options, run the scenario, say where the outputs went.
+#include <cstdlib>
+#include <iostream>
+
+#include "ccpilot/app/cli.hpp"
+#include "ccpilot/app/commands.hpp"
+#include "ccpilot/sumo/sumo_run.hpp"
+
+namespace ccpilot::app {
+namespace {
+
+struct RunArgs {
+  std::string scenario = "sumo_scenarios/highway_overtake";
+  std::string controller = "dcc";
+  std::string sumo_lc = "instant";
+  std::string ego;
+  std::string out;
+  double end = -1.0;
+  int seed = 42;
+  bool gui = false;
+  bool no_overtaking = false, no_keep_right = false, quiet = false;
+  std::vector<std::string> lane_changes;
+  double j_lat = 0.5, a_lat = 1.0;
+};
+
+control::CommandedChange parseLaneChange(const std::string& text) {
+  const auto colon = text.find(':');
+  const std::string when = text.substr(0, colon), where = colon == std::string::npos ? "" : text.substr(colon + 1);
+  std::size_t used = 0;
+  double t = -1;
+  try {
+    t = std::stod(when, &used);
+  } catch (const std::exception&) {
+  }
+  if (used != when.size() || !(t >= 0) || (where != "left" && where != "right"))
+    throw CLI::ValidationError("--lane-change", "expected TIME:left or TIME:right, got '" + text + "'");
+  return {t, where == "left" ? 1 : -1};
+}
+
+}  // namespace
+
+void addRunCommand(CLI::App& parent, CommandAction& run) {
+  auto a = std::make_shared<RunArgs>();
+  CLI::App* cmd = parent.add_subcommand("run", "Run a SUMO scenario headless with the ego driven by ccpilot or SUMO");
+  cmd->add_option("scenario", a->scenario, "scenario directory (one .sumocfg) or .sumocfg file")->capture_default_str();
+  cmd->add_option("--ego", a->ego, "ego vehicle id (default: the scenario's ccpilot.json, else 'ego')");
+  cmd->add_option("--controller", a->controller, "who drives the ego: dcc, pp (pure pursuit) or sumo")
+      ->check(CLI::IsMember({"dcc", "pp", "sumo"}))->capture_default_str();
+  cmd->add_option("--sumo-lc", a->sumo_lc,
+                  "with --controller sumo: instant (LC2013), duration (--lanechange.duration 3) or sl2015 "
+                  "(--lateral-resolution 0.8)")
+      ->check(CLI::IsMember({"instant", "duration", "sl2015"}))->capture_default_str();
+  cmd->add_option("--out", a->out, "output directory (default: out/<scenario>)");
+  cmd->add_option("--end", a->end, "simulation end time [s] (default: the scenario's)")->check(CLI::PositiveNumber);
+  cmd->add_option("--seed", a->seed, "SUMO random seed")->capture_default_str();
+  cmd->add_option("--lane-change", a->lane_changes, "commanded lane change TIME:left|right (repeatable)");
+  cmd->add_option("--j-lat-max", a->j_lat, "lateral jerk bound [m/s^3] (sigma_max = j/v^3)")
+      ->check(CLI::PositiveNumber)->capture_default_str();
+  cmd->add_option("--a-lat-max", a->a_lat, "lateral acceleration bound [m/s^2] (kappa_max = a/v^2)")
+      ->check(CLI::PositiveNumber)->capture_default_str();
+  cmd->add_flag("--no-overtaking", a->no_overtaking, "never overtake on the controller's own initiative");
+  cmd->add_flag("--no-keep-right", a->no_keep_right, "do not return to the right after overtaking");
+  cmd->add_flag("--quiet", a->quiet, "no progress line");
+  cmd->add_flag("--gui", a->gui, "run in sumo-gui (not available in this build: see README)");
+  cmd->callback([a, &run] {
+    std::vector<control::CommandedChange> commands;
+    for (const auto& text : a->lane_changes) commands.push_back(parseLaneChange(text));
+    run = [a, commands] {
+      if (a->gui) {
+        std::cerr << "ccpilot run: --gui is not implemented yet; run headless and inspect fcd.xml\n";
+        return kExitUsage;
+      }
+      sumo::Scenario scenario;
+      try {
+        scenario = sumo::loadScenario(a->scenario);
+      } catch (const std::exception& e) {
+        std::cerr << "ccpilot run: " << e.what() << "\n";
+        return kExitUsage;
+      }
+      sumo::RunOptions o;
+      o.driver = a->controller == "dcc" ? sumo::EgoDriver::dcc
+                 : a->controller == "pp" ? sumo::EgoDriver::pure_pursuit
+                                         : sumo::EgoDriver::sumo;
+      o.sumo_lane_change = a->sumo_lc == "instant" ? sumo::SumoLaneChange::instant
+                           : a->sumo_lc == "duration" ? sumo::SumoLaneChange::duration
+                                                      : sumo::SumoLaneChange::sl2015;
+      o.ego_id = a->ego;
+      o.end_time = a->end;
+      o.out_dir = a->out;
+      o.seed = a->seed;
+      o.progress = !a->quiet;
+      o.commands = commands;
+      o.params.overtaking = !a->no_overtaking;
+      o.params.keep_right = !a->no_keep_right;
+      o.params.comfort.lateral_jerk_max = a->j_lat;
+      o.params.comfort.lateral_acceleration_max = a->a_lat;
+      const sumo::RunResult r = sumo::runScenario(scenario, o);
+      if (!r.ok) {
+        std::cerr << "ccpilot run: error: " << r.message << "\n  partial outputs in " << r.out_dir.string() << "/\n";
+        return kExitFailure;
+      }
+      const auto& s = r.summary;
+      std::cout << "ccpilot run " << scenario.name << " (" << s["controller"].get<std::string>() << "): "
+                << r.message << "\n"
+                << "  lane changes " << s.value("lane_changes_completed", 0) << "/" << s.value("lane_changes_started", 0)
+                << " completed, overtakes " << s.value("overtakes_completed", 0) << ", collisions "
+                << s["collisions"] << ", footprint overlaps " << s["footprint_overlaps"] << "\n"
+                << "  from SUMO's fcd: peak |a_lat| " << s["road_frame"]["peak_abs_a_lat"] << " m/s^2, peak |j_lat| "
+                << s["road_frame"]["peak_abs_j_lat"] << " m/s^3, peak 0.5 s avg |j_lat| "
+                << s["road_frame"]["peak_avg_j_lat_0_5s"] << " m/s^3 (road frame)\n"
+                << "  wall time " << s["wall_time_s"] << " s, real-time factor " << s["real_time_factor"] << "\n"
+                << "outputs: " << r.out_dir.string() << "/ (fcd.xml, collisions.xml, ego.csv, summary.json, lanes.json)\n";
+      return kExitOk;
+    };
+  });
+}
+
+}  // namespace ccpilot::app

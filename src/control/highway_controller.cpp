@@ -1,0 +1,340 @@
+#include "ccpilot/control/highway_controller.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+#include "ccpilot/geometry/planner.hpp"
+
+namespace ccpilot::control {
+namespace {
+
+using geometry::Configuration;
+using geometry::Path;
+using geometry::PlanStatus;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+Eigen::Vector2d xy(const Configuration& q) { return {q.x, q.y}; }
+
+bool overlapsLaterally(double lateral_a, double width_a, double lateral_b, double width_b) {
+  return std::abs(lateral_a - lateral_b) < 0.5 * (width_a + width_b);
+}
+
+}  // namespace
+
+std::optional<std::size_t> RoadModel::laneAt(double lateral) const {
+  for (std::size_t i = 0; i < lanes.size(); ++i)
+    if (std::abs(lateral - lanes[i].offset) <= 0.5 * lanes[i].width) return i;
+  return std::nullopt;
+}
+
+HighwayController::HighwayController(RoadModel road, HighwayParams params,
+                                     std::vector<CommandedChange> commands)
+    : road_(std::move(road)), params_(params), commands_(std::move(commands)) {
+  if (road_.lanes.empty()) throw std::invalid_argument("the road has no drivable lane for the ego");
+  std::sort(commands_.begin(), commands_.end(),
+            [](const CommandedChange& a, const CommandedChange& b) { return a.time < b.time; });
+}
+
+void HighwayController::reset(const Configuration& q, double speed) {
+  q_ = q;
+  speed_ = speed;
+  acceleration_ = 0.0;
+  const CurveProjection p = road_.reference().project(xy(q));
+  manoeuvre_ = {};
+  manoeuvre_.from = manoeuvre_.to = road_.laneAt(p.lateral).value_or(0);
+}
+
+geometry::CurvatureBounds HighwayController::boundsFor(double kappa_a, double kappa_b) const {
+  geometry::CurvatureBounds b = speedAwareBounds(std::max(speed_, 1.0), params_.comfort);
+  // A lane curving more than a_max/v² allows is still followed (the speed law
+  // slows down for it); the excess shows in the measured lateral acceleration.
+  b.kappa_max = std::max({b.kappa_max, std::abs(kappa_a) * (1 + 1e-9), std::abs(kappa_b) * (1 + 1e-9)});
+  return b;
+}
+
+double HighwayController::laneChangeLength(double lateral_distance) const {
+  // Line-free four-clothoid profile: L ≈ (32 d / σ)^(1/3) (dcc-method.md), with
+  // σ a fraction of σmax(v) so the exact solution stays inside the bound.
+  const double sigma = params_.lane_change_sharpness_fraction *
+                       speedAwareBounds(std::max(speed_, 1.0), params_.comfort).sigma_max;
+  return 1.05 * std::cbrt(32.0 * std::abs(lateral_distance) / sigma);
+}
+
+std::optional<Path> HighwayController::planTo(const Configuration& target, double sigma_hint,
+                                              std::string& status) const {
+  const geometry::CurvatureBounds bounds = boundsFor(q_.kappa, target.kappa);
+  geometry::PlanResult r = geometry::planSmoothDcc(q_, target, bounds, sigma_hint);
+  if (!r.ok()) r = geometry::planDcc(q_, target, bounds, {1.0, 1.0, 1.0, 1.0});
+  status = std::string(geometry::toString(r.status));
+  if (!r.ok()) return std::nullopt;
+  return r.path;
+}
+
+bool HighwayController::laneChangeSafe(std::size_t lane, double s, double duration,
+                                       const std::vector<TrafficVehicle>& traffic) const {
+  const LaneModel& l = road_.lanes[lane];
+  for (const TrafficVehicle& v : traffic) {
+    if (!overlapsLaterally(v.lateral, v.width, l.offset, l.width)) continue;
+    if (v.s - v.length >= s) {  // lead vehicle in the target lane
+      const double gap = v.s - v.length - s;
+      if (gap < params_.min_gap + params_.safe_time_gap * speed_) return false;
+      if (gap + (v.speed - speed_) * duration < params_.min_gap) return false;
+      if (speed_ > v.speed && gap / (speed_ - v.speed) < params_.min_ttc) return false;
+    } else if (v.s <= s - params_.ego_length) {  // lag vehicle
+      const double gap = s - params_.ego_length - v.s;
+      if (gap < params_.min_gap + params_.safe_time_gap * v.speed) return false;
+      if (gap + (speed_ - v.speed) * duration < params_.min_gap) return false;
+      if (v.speed > speed_ && gap / (v.speed - speed_) < params_.min_ttc) return false;
+    } else {
+      return false;  // alongside
+    }
+  }
+  return true;
+}
+
+double HighwayController::longitudinalAcceleration(double s, double lateral, double dt,
+                                                   const std::vector<TrafficVehicle>& traffic) const {
+  // Desired speed: lane limit, own limit, and the curvature ahead (a_lat ≤ a_max).
+  double limit = params_.max_speed;
+  double kappa_ahead = 0.0;
+  const double horizon = std::max(100.0, speed_ * speed_ / params_.comfortable_deceleration + 8.0 * speed_);
+  for (const LaneModel& lane : road_.lanes) {
+    limit = std::min(limit, lane.speed_limit > 0 ? lane.speed_limit : limit);
+    for (double ds = 0.0; ds <= horizon; ds += 10.0)
+      kappa_ahead = std::max(kappa_ahead, std::abs(lane.centre.at(s + ds).kappa));
+  }
+  if (kappa_ahead > 0.0)
+    limit = std::min(limit, std::sqrt(0.95 * params_.comfort.lateral_acceleration_max / kappa_ahead));
+  // Leader: the nearest vehicle ahead overlapping the ego's lane(s) — its own
+  // and, during a manoeuvre, the target lane.
+  double gap = kInf, leader_speed = 0.0;
+  const LaneModel& target = road_.lanes[manoeuvre_.to];
+  for (const TrafficVehicle& v : traffic) {
+    const bool in_path = overlapsLaterally(v.lateral, v.width, lateral, params_.ego_width) ||
+                         (manoeuvre_.kind != Manoeuvre::Kind::keep &&
+                          overlapsLaterally(v.lateral, v.width, target.offset, target.width));
+    const double g = v.s - v.length - s;
+    if (in_path && g > -0.5 * v.length && g < gap) {
+      gap = g;
+      leader_speed = v.speed;
+    }
+  }
+  const double a = params_.max_acceleration, b = params_.comfortable_deceleration;
+  double idm = a * (1.0 - std::pow(speed_ / std::max(limit, 0.1), 4));
+  if (std::isfinite(gap)) {
+    const double desired_gap = params_.standstill_gap + speed_ * params_.time_headway +
+                               speed_ * (speed_ - leader_speed) / (2.0 * std::sqrt(a * b));
+    idm -= a * std::pow(std::max(desired_gap, 0.0) / std::max(gap, 0.1), 2);
+  }
+  idm = std::max(idm, -params_.emergency_deceleration);
+  // Jerk-limited, except when braking harder than comfortable is needed.
+  const double jerk_step = params_.longitudinal_jerk_max * dt;
+  if (idm < -b) return std::max(idm, acceleration_ - 4.0 * jerk_step);
+  return std::clamp(idm, acceleration_ - jerk_step, acceleration_ + jerk_step);
+}
+
+bool HighwayController::startChange(std::size_t to, bool overtake,
+                                    bool return_after_overtake, const std::string& overtaken) {
+  const LaneModel& lane = road_.lanes[to];
+  const double lateral_distance = lane.offset - road_.reference().project(xy(q_)).lateral;
+  for (double stretch : {1.0, 1.2, 1.5}) {
+    const double length = stretch * laneChangeLength(lateral_distance);
+    const double target_s = lane.centre.project(xy(q_)).s + length;
+    if (target_s > lane.centre.length() - 1.0) return false;
+    const Configuration target = lane.centre.at(target_s);
+    std::string status;
+    if (auto plan = planTo(target, 0.0, status)) {
+      Manoeuvre m;
+      m.kind = Manoeuvre::Kind::change;
+      m.from = manoeuvre_.to;
+      m.to = to;
+      m.target_s = target_s;
+      m.target = target;
+      m.plan = *plan;
+      m.sigma_hint = plan->segments().empty() ? 0.0 : std::abs(plan->segments().front().sigma);
+      m.overtake = overtake;
+      m.return_after_overtake = return_after_overtake;
+      m.overtaken = overtaken;
+      manoeuvre_ = m;
+      ++counts_.lane_changes_started;
+      return true;
+    }
+  }
+  return false;
+}
+
+void HighwayController::decide(double t, double s, double lateral,
+                               const std::vector<TrafficVehicle>& traffic) {
+  const double duration = laneChangeLength(3.5) / std::max(speed_, 1.0);
+  const std::size_t here = manoeuvre_.to;
+  if (manoeuvre_.kind == Manoeuvre::Kind::change) {
+    // Abort if the target lane stops being safe while most of the change is ahead.
+    const double remaining = manoeuvre_.plan.length();
+    const bool early = road_.laneAt(lateral).value_or(manoeuvre_.from) == manoeuvre_.from;
+    if (early && remaining > 0.3 * laneChangeLength(3.5) &&
+        !laneChangeSafe(manoeuvre_.to, s, remaining / std::max(speed_, 1.0), traffic)) {
+      const std::size_t back = manoeuvre_.from;
+      if (startChange(back, false, false, "")) {
+        manoeuvre_.kind = Manoeuvre::Kind::abort;
+        --counts_.lane_changes_started;  // an abort is not a new lane change
+        ++counts_.lane_changes_aborted;
+      }
+    }
+    return;
+  }
+  if (manoeuvre_.kind != Manoeuvre::Kind::keep) return;
+  // Commanded changes (scenario tests) wait for a safe gap.
+  if (!commands_.empty() && t >= commands_.front().time) {
+    const int direction = commands_.front().direction;
+    const auto to = std::ptrdiff_t(here) + direction;
+    if (to < 0 || to >= std::ptrdiff_t(road_.lanes.size())) {
+      commands_.erase(commands_.begin());  // no such lane: dropped, and the log says so
+    } else if (laneChangeSafe(std::size_t(to), s, duration, traffic) &&
+               startChange(std::size_t(to), false, false, "")) {
+      commands_.erase(commands_.begin());
+    }
+    return;
+  }
+  if (!params_.overtaking) return;
+  // Overtake a slower leader on the current lane through the lane to the left.
+  const TrafficVehicle* leader = nullptr;
+  for (const TrafficVehicle& v : traffic) {
+    const double gap = v.s - v.length - s;
+    if (gap > 0 && overlapsLaterally(v.lateral, v.width, road_.lanes[here].offset, road_.lanes[here].width) &&
+        (!leader || v.s < leader->s))
+      leader = &v;
+  }
+  const double desired = std::min(params_.max_speed, road_.lanes[here].speed_limit);
+  if (leader && leader->speed < desired - 1.0 && leader->s - leader->length - s < std::max(80.0, 5.0 * speed_) &&
+      here + 1 < road_.lanes.size() && laneChangeSafe(here + 1, s, duration, traffic)) {
+    startChange(here + 1, true, false, leader->id);
+    return;
+  }
+  // Keep right: return once the overtaken vehicle is safely behind and the
+  // right lane has no slower leader close ahead.
+  if (params_.keep_right && here > 0) {
+    const LaneModel& right = road_.lanes[here - 1];
+    for (const TrafficVehicle& v : traffic) {
+      if (!overlapsLaterally(v.lateral, v.width, right.offset, right.width)) continue;
+      const double gap = v.s - v.length - s;
+      if (gap > -params_.ego_length && gap < std::max(100.0, 6.0 * speed_) && v.speed < desired - 1.0) return;
+    }
+    if (laneChangeSafe(here - 1, s, duration, traffic)) {
+      const bool was_overtake = !overtaken_.empty();
+      if (startChange(here - 1, false, was_overtake, overtaken_)) overtaken_.clear();
+    }
+  }
+}
+
+ControlStep HighwayController::step(double t, double dt, const std::vector<TrafficVehicle>& traffic) {
+  const auto clock_start = std::chrono::steady_clock::now();
+  const CurveProjection here = road_.reference().project(xy(q_));
+  ControlStep out;
+  // Longitudinal.
+  acceleration_ = longitudinalAcceleration(here.s, here.lateral, dt, traffic);
+  const double new_speed = std::max(0.0, speed_ + acceleration_ * dt);
+  const double ds = 0.5 * (speed_ + new_speed) * dt;
+  // Lateral decision and plan.
+  const Manoeuvre::Kind before = manoeuvre_.kind;
+  decide(t, here.s, here.lateral, traffic);
+  if (manoeuvre_.kind == Manoeuvre::Kind::change && manoeuvre_.overtake && before == Manoeuvre::Kind::keep)
+    overtaken_ = manoeuvre_.overtaken;
+  const LaneModel& target_lane = road_.lanes[manoeuvre_.to];
+  std::string status;
+  Configuration next;
+  if (params_.lateral == LateralController::pure_pursuit) {
+    // Baseline: curvature toward the target lane's point at the look-ahead
+    // distance, applied as an arc for the whole step (it jumps; eq. of §2.3).
+    const double lookahead = std::max(15.0, params_.pure_pursuit_lookahead_time * speed_);
+    const Configuration aim = target_lane.centre.at(target_lane.centre.project(xy(q_)).s + lookahead);
+    const geometry::CurvatureBounds b = boundsFor(0.0, aim.kappa);
+    Configuration q = q_;
+    q.kappa = purePursuitCurvature(q_, aim.x, aim.y, b.kappa_max);
+    next = geometry::advance(q, 0.0, ds);
+    out.plan = Path(q, {{ds, q.kappa, 0.0}});
+    status = "pure_pursuit";
+    if (manoeuvre_.kind != Manoeuvre::Kind::keep && std::abs(target_lane.centre.project(xy(next)).lateral) < 0.1) {
+      ++counts_.lane_changes_completed;
+      if (manoeuvre_.return_after_overtake) ++counts_.overtakes_completed;
+      manoeuvre_.kind = Manoeuvre::Kind::keep;
+      manoeuvre_.from = manoeuvre_.to;
+    }
+  } else {
+    const double lane_s = target_lane.centre.project(xy(q_)).s;
+    if (manoeuvre_.kind != Manoeuvre::Kind::keep && manoeuvre_.target_s - lane_s < ds) {
+      // The fixed end point is reached: the manoeuvre is complete.
+      ++counts_.lane_changes_completed;
+      if (manoeuvre_.return_after_overtake) ++counts_.overtakes_completed;
+      manoeuvre_.kind = Manoeuvre::Kind::keep;
+      manoeuvre_.from = manoeuvre_.to;
+      manoeuvre_.sigma_hint = 0.0;
+    }
+    if (manoeuvre_.kind == Manoeuvre::Kind::keep && manoeuvre_.target_s - lane_s < ds) {
+      // Lane keeping: a fixed end point on the lane, renewed once reached.
+      manoeuvre_.target_s = lane_s + std::max(60.0, params_.keep_lane_target_time * speed_);
+      manoeuvre_.target = target_lane.centre.at(manoeuvre_.target_s);
+    }
+    if (auto plan = planTo(manoeuvre_.target, manoeuvre_.sigma_hint, status)) {
+      manoeuvre_.plan = *plan;
+    } else if (manoeuvre_.plan.length() > ds) {
+      // The previous plan's rest still starts exactly at the ego: keep it.
+      status = "kept_plan";
+    } else {
+      // Nothing to follow: unwind κ toward 0 at σmax, continuous by construction.
+      const double sigma_max = boundsFor(q_.kappa, 0.0).sigma_max;
+      const double sigma = q_.kappa > 0 ? -sigma_max : sigma_max;
+      const double unwind = std::min(ds, std::abs(q_.kappa) / sigma_max);
+      std::vector<geometry::Segment> segs;
+      if (unwind > 0) segs.push_back({unwind, q_.kappa, sigma});
+      if (ds > unwind) segs.push_back({ds - unwind, q_.kappa + sigma * unwind, 0.0});
+      manoeuvre_.plan = Path(q_, segs);
+      status = "fallback";
+    }
+    Path& plan = manoeuvre_.plan;
+    if (!plan.empty() && plan.segments().front().sigma != 0.0)
+      manoeuvre_.sigma_hint = std::abs(plan.segments().front().sigma);
+    out.plan = plan;
+    next = plan.length() >= ds ? plan.at(ds) : geometry::advance(plan.end(), 0.0, ds - plan.length());
+    plan = plan.tail(ds);
+  }
+  out.sigma = ds > 0 ? (next.kappa - q_.kappa) / ds : 0.0;
+  q_ = next;
+  speed_ = new_speed;
+  // Report.
+  out.q = q_;
+  out.speed = speed_;
+  out.acceleration = acceleration_;
+  out.planner_status = status;
+  switch (manoeuvre_.kind) {
+    case Manoeuvre::Kind::keep: out.manoeuvre = "keep"; break;
+    case Manoeuvre::Kind::abort: out.manoeuvre = "abort"; break;
+    case Manoeuvre::Kind::change: out.manoeuvre = manoeuvre_.to > manoeuvre_.from ? "change_left" : "change_right"; break;
+  }
+  const CurveProjection after = road_.reference().project(xy(q_));
+  const auto lane = road_.laneAt(after.lateral);
+  out.lane = lane ? road_.lanes[*lane].sumo_index : -1;
+  out.target_lane = road_.lanes[manoeuvre_.to].sumo_index;
+  out.lateral_offset = road_.lanes[manoeuvre_.to].centre.project(xy(q_)).lateral;
+  out.min_gap = kInf;
+  out.min_ttc = kInf;
+  for (const TrafficVehicle& v : traffic) {
+    if (!overlapsLaterally(v.lateral, v.width, after.lateral, params_.ego_width)) continue;
+    double gap, closing;
+    if (v.s > after.s) {
+      gap = v.s - v.length - after.s;
+      closing = speed_ - v.speed;
+    } else {
+      gap = after.s - params_.ego_length - v.s;
+      closing = v.speed - speed_;
+    }
+    out.min_gap = std::min(out.min_gap, gap);
+    if (closing > 0) out.min_ttc = std::min(out.min_ttc, std::max(gap, 0.0) / closing);
+  }
+  out.plan_time_us =
+      std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - clock_start).count();
+  return out;
+}
+
+}  // namespace ccpilot::control

@@ -1,0 +1,89 @@
+#include "ccpilot/control/smooth_curve.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace ccpilot::control {
+
+SmoothCurve::SmoothCurve(std::vector<Eigen::Vector2d> points) {
+  for (const auto& p : points) {
+    if (!p.allFinite()) throw std::invalid_argument("SmoothCurve: a point is not finite");
+    if (points_.empty() || (p - points_.back()).norm() > 1e-9) points_.push_back(p);
+  }
+  if (points_.size() < 2) throw std::invalid_argument("SmoothCurve: needs at least two distinct points");
+  const std::size_t n = points_.size();
+  t_.assign(n, 0.0);
+  for (std::size_t i = 1; i < n; ++i) t_[i] = t_[i - 1] + (points_[i] - points_[i - 1]).norm();
+  // Natural spline (zero second derivative at both ends): tridiagonal system
+  // h[i-1] M[i-1] + 2 (h[i-1] + h[i]) M[i] + h[i] M[i+1] = 6 (Δ[i] − Δ[i-1]), Thomas algorithm.
+  moments_.assign(n, Eigen::Vector2d::Zero());
+  if (n < 3) return;
+  std::vector<double> diag(n, 1.0), upper(n, 0.0);
+  std::vector<Eigen::Vector2d> rhs(n, Eigen::Vector2d::Zero());
+  for (std::size_t i = 1; i + 1 < n; ++i) {
+    const double h0 = t_[i] - t_[i - 1], h1 = t_[i + 1] - t_[i];
+    const Eigen::Vector2d slope0 = (points_[i] - points_[i - 1]) / h0;
+    const Eigen::Vector2d slope1 = (points_[i + 1] - points_[i]) / h1;
+    const double lower = h0;
+    const double m = lower / diag[i - 1];
+    diag[i] = 2.0 * (h0 + h1) - m * upper[i - 1];
+    upper[i] = h1;
+    rhs[i] = 6.0 * (slope1 - slope0) - m * rhs[i - 1];
+  }
+  for (std::size_t i = n - 2; i >= 1; --i) {
+    moments_[i] = (rhs[i] - upper[i] * moments_[i + 1]) / diag[i];
+  }
+}
+
+SmoothCurve::Derivatives SmoothCurve::evaluate(double s) const {
+  s = std::clamp(s, 0.0, length());
+  const auto it = std::upper_bound(t_.begin(), t_.end(), s);
+  const std::size_t i = std::min<std::size_t>(std::max<std::ptrdiff_t>(it - t_.begin() - 1, 0), t_.size() - 2);
+  const double h = t_[i + 1] - t_[i];
+  const double a = (t_[i + 1] - s) / h, b = (s - t_[i]) / h;
+  const Eigen::Vector2d &p0 = points_[i], &p1 = points_[i + 1];
+  const Eigen::Vector2d &m0 = moments_[i], &m1 = moments_[i + 1];
+  Derivatives d;
+  d.r = a * p0 + b * p1 + ((a * a * a - a) * m0 + (b * b * b - b) * m1) * (h * h / 6.0);
+  d.d1 = (p1 - p0) / h + ((1.0 - 3.0 * a * a) * m0 + (3.0 * b * b - 1.0) * m1) * (h / 6.0);
+  d.d2 = a * m0 + b * m1;
+  return d;
+}
+
+geometry::Configuration SmoothCurve::at(double s) const {
+  const Derivatives d = evaluate(s);
+  const double speed = d.d1.norm();
+  const double kappa = (d.d1.x() * d.d2.y() - d.d1.y() * d.d2.x()) / (speed * speed * speed);
+  return {d.r.x(), d.r.y(), std::atan2(d.d1.y(), d.d1.x()), kappa};
+}
+
+CurveProjection SmoothCurve::project(const Eigen::Vector2d& p) const {
+  // Closest polyline segment first, then Newton on (r(s) − p)·r'(s) = 0.
+  double best_distance = std::numeric_limits<double>::infinity(), s = 0.0;
+  for (std::size_t i = 0; i + 1 < points_.size(); ++i) {
+    const Eigen::Vector2d seg = points_[i + 1] - points_[i];
+    const double u = std::clamp((p - points_[i]).dot(seg) / seg.squaredNorm(), 0.0, 1.0);
+    const double distance = (points_[i] + u * seg - p).squaredNorm();
+    if (distance < best_distance) {
+      best_distance = distance;
+      s = t_[i] + u * (t_[i + 1] - t_[i]);
+    }
+  }
+  for (int iteration = 0; iteration < 8; ++iteration) {
+    const Derivatives d = evaluate(s);
+    const Eigen::Vector2d offset = d.r - p;
+    const double f = offset.dot(d.d1), df = d.d1.squaredNorm() + offset.dot(d.d2);
+    if (!(df > 0.0)) break;
+    const double next = std::clamp(s - f / df, 0.0, length());
+    const bool converged = std::abs(next - s) < 1e-10;
+    s = next;
+    if (converged) break;
+  }
+  const Derivatives d = evaluate(s);
+  const Eigen::Vector2d tangent = d.d1.normalized();
+  const Eigen::Vector2d offset = p - d.r;
+  return {s, tangent.x() * offset.y() - tangent.y() * offset.x()};
+}
+
+}  // namespace ccpilot::control

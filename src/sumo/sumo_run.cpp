@@ -1,0 +1,425 @@
+#include "ccpilot/sumo/sumo_run.hpp"
+
+#include <libsumo/libsumo.h>
+#include <pugixml.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <set>
+#include <sstream>
+
+#include "ccpilot/control/comfort_metrics.hpp"
+#include "ccpilot/sumo/fcd_reader.hpp"
+#include "ccpilot/sumo/sumo_frame.hpp"
+
+namespace ccpilot::sumo {
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+json readJson(const fs::path& file) {
+  std::ifstream in(file);
+  if (!in) throw std::runtime_error("cannot read " + file.string());
+  try {
+    return json::parse(in);
+  } catch (const json::exception& e) {
+    throw std::runtime_error(file.string() + ": malformed JSON: " + e.what());
+  }
+}
+
+bool drivableFor(const std::string& lane, const std::string& vclass) {
+  const auto disallowed = libsumo::Lane::getDisallowed(lane);
+  if (std::find(disallowed.begin(), disallowed.end(), vclass) != disallowed.end()) return false;
+  const auto allowed = libsumo::Lane::getAllowed(lane);
+  return allowed.empty() || std::find(allowed.begin(), allowed.end(), vclass) != allowed.end();
+}
+
+// The drivable lanes of `edge` for the ego's class, right to left, with smooth centrelines.
+control::RoadModel buildRoad(const std::string& edge, const std::string& vclass) {
+  control::RoadModel road;
+  const int count = libsumo::Edge::getLaneNumber(edge);
+  for (int i = 0; i < count; ++i) {
+    const std::string id = edge + "_" + std::to_string(i);
+    if (!drivableFor(id, vclass)) continue;
+    std::vector<Eigen::Vector2d> points;
+    for (const auto& p : libsumo::Lane::getShape(id).value) points.emplace_back(p.x, p.y);
+    road.lanes.push_back({id, i, libsumo::Lane::getWidth(id), libsumo::Lane::getMaxSpeed(id),
+                          control::SmoothCurve(points), 0.0});
+  }
+  if (road.lanes.empty()) throw std::runtime_error("edge '" + edge + "' has no lane the ego's class '" + vclass + "' may use");
+  for (auto& lane : road.lanes) {
+    const auto mid = lane.centre.at(0.5 * lane.centre.length());
+    lane.offset = road.reference().project({mid.x, mid.y}).lateral;
+  }
+  return road;
+}
+
+struct EgoRow {
+  double t, x, y, theta, kappa, sigma, v, a_long, a_lat, j_lat;
+  int lane;
+  double lateral_offset;
+  std::string manoeuvre, planner_status;
+  double plan_time_us, min_gap, min_ttc;
+};
+
+void writeEgoHeader(std::ostream& out) {
+  out << "t,x,y,theta,kappa,sigma,v,a_long,a_lat,j_lat,lane,lateral_offset,manoeuvre,planner_status,"
+         "plan_time_us,min_gap,min_ttc\n";
+}
+
+void writeEgoRow(std::ostream& out, const EgoRow& r) {
+  out << std::setprecision(10) << r.t << ',' << r.x << ',' << r.y << ',' << r.theta << ',' << r.kappa
+      << ',' << r.sigma << ',' << r.v << ',' << r.a_long << ',' << r.a_lat << ',' << r.j_lat << ','
+      << r.lane << ',' << r.lateral_offset << ',' << r.manoeuvre << ',' << r.planner_status << ','
+      << r.plan_time_us << ',' << r.min_gap << ',' << r.min_ttc << '\n';
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(v.size() / 2), v.end());
+  return v[v.size() / 2];
+}
+
+json lateralJson(const control::LateralComfort& c) {
+  return {{"peak_abs_a_lat", c.peak_abs_acceleration}, {"rms_a_lat", c.rms_acceleration},
+          {"peak_abs_j_lat", c.peak_abs_jerk},        {"peak_avg_j_lat_0_5s", c.peak_average_abs_jerk},
+          {"rms_j_lat", c.rms_jerk}};
+}
+
+// Lane changes seen in the executed road-frame lateral offset: intervals where
+// the ego is away from every lane centre, each with its duration, lateral move,
+// peak road-frame |jerk| and the bang-bang floor 32 d / T³ for that d and T.
+json laneChangesFromOffset(const std::vector<double>& t, const std::vector<double>& offset,
+                           const std::vector<double>& jerk, const control::RoadModel& road) {
+  json changes = json::array();
+  auto away = [&](double d) {
+    double nearest = kInf;
+    for (const auto& lane : road.lanes) nearest = std::min(nearest, std::abs(d - lane.offset));
+    return nearest > 0.05;
+  };
+  std::size_t i = 0;
+  while (i < offset.size()) {
+    if (!away(offset[i])) { ++i; continue; }
+    const std::size_t begin = i > 0 ? i - 1 : i;
+    while (i < offset.size() && away(offset[i])) ++i;
+    const std::size_t end = std::min(i, offset.size() - 1);
+    const double duration = t[end] - t[begin], lateral = offset[end] - offset[begin];
+    if (std::abs(lateral) < 1.0) continue;  // a wobble, not a lane change
+    double peak = 0.0;
+    for (std::size_t k = begin; k <= end; ++k) peak = std::max(peak, std::abs(jerk[k]));
+    const double floor = duration > 0 ? 32.0 * std::abs(lateral) / std::pow(duration, 3) : kInf;
+    changes.push_back({{"start_t", t[begin]}, {"end_t", t[end]}, {"duration_s", duration},
+                       {"lateral_m", lateral}, {"peak_abs_j_lat", peak}, {"jerk_floor", floor},
+                       {"peak_over_floor", std::isfinite(floor) && floor > 0 ? peak / floor : kInf}});
+  }
+  return changes;
+}
+
+int countCollisions(const fs::path& file) {
+  pugi::xml_document doc;
+  if (!doc.load_file(file.c_str())) return 0;  // SUMO writes nothing when there were none
+  int n = 0;
+  for ([[maybe_unused]] auto c : doc.child("collisions").children("collision")) ++n;
+  return n;
+}
+
+// Ego-vs-other footprint overlaps in the fcd: collisions SUMO may not see
+// (other vehicles see the ego only on its front bumper's lane).
+int countFootprintOverlaps(const FcdData& fcd, const std::string& ego, double ego_length, double ego_width,
+                           const std::map<std::string, std::pair<double, double>>& sizes) {
+  const auto& ego_samples = fcd.vehicle(ego);
+  std::map<long, const FcdSample*> ego_at;
+  for (const auto& s : ego_samples) ego_at[std::lround(s.t * 1000)] = &s;
+  int overlaps = 0;
+  for (const auto& [id, samples] : fcd.vehicles) {
+    if (id == ego) continue;
+    const auto size = sizes.count(id) ? sizes.at(id) : std::make_pair(5.0, 1.8);
+    for (const auto& s : samples) {
+      const auto it = ego_at.find(std::lround(s.t * 1000));
+      if (it == ego_at.end()) continue;
+      const FcdSample& e = *it->second;
+      if (std::hypot(e.x - s.x, e.y - s.y) > ego_length + size.first + 5.0) continue;
+      const auto a = vehicleFootprint({e.x, e.y}, fromSumoAngleDeg(e.angle_deg), ego_length, ego_width);
+      const auto b = vehicleFootprint({s.x, s.y}, fromSumoAngleDeg(s.angle_deg), size.first, size.second);
+      if (footprintsOverlap(a, b)) ++overlaps;
+    }
+  }
+  return overlaps;
+}
+
+std::string driverName(EgoDriver d, SumoLaneChange lc) {
+  switch (d) {
+    case EgoDriver::dcc: return "dcc";
+    case EgoDriver::pure_pursuit: return "pp";
+    case EgoDriver::sumo:
+      return lc == SumoLaneChange::instant ? "sumo-instant" : lc == SumoLaneChange::duration ? "sumo-duration" : "sumo-sl2015";
+  }
+  return "?";
+}
+
+std::string fixed(double v, int digits) {
+  std::ostringstream s;
+  s << std::fixed << std::setprecision(digits) << v;
+  return s.str();
+}
+
+}  // namespace
+
+Scenario loadScenario(const fs::path& path) {
+  Scenario s;
+  if (!fs::exists(path)) throw std::runtime_error("scenario '" + path.string() + "' does not exist");
+  json config;
+  if (fs::is_directory(path)) {
+    s.directory = path;
+    if (fs::exists(path / "ccpilot.json")) config = readJson(path / "ccpilot.json");
+    if (config.contains("sumocfg")) {
+      s.sumocfg = path / config["sumocfg"].get<std::string>();
+    } else {
+      std::vector<fs::path> found;
+      for (const auto& entry : fs::directory_iterator(path))
+        if (entry.path().extension() == ".sumocfg") found.push_back(entry.path());
+      if (found.size() != 1)
+        throw std::runtime_error("scenario directory '" + path.string() + "' must hold exactly one .sumocfg (found " +
+                                 std::to_string(found.size()) + ")");
+      s.sumocfg = found.front();
+    }
+  } else {
+    if (path.extension() != ".sumocfg") throw std::runtime_error("'" + path.string() + "' is not a .sumocfg file or a scenario directory");
+    s.sumocfg = path;
+    s.directory = path.parent_path().empty() ? fs::path(".") : path.parent_path();
+    if (fs::exists(s.directory / "ccpilot.json")) config = readJson(s.directory / "ccpilot.json");
+  }
+  if (!fs::exists(s.sumocfg)) throw std::runtime_error("SUMO configuration '" + s.sumocfg.string() + "' does not exist");
+  s.name = fs::weakly_canonical(s.directory).filename().string();
+  try {
+    if (config.contains("ego")) s.ego_id = config["ego"].get<std::string>();
+    if (config.contains("end")) s.end_time = config["end"].get<double>();
+  } catch (const json::exception& e) {
+    throw std::runtime_error("ccpilot.json of '" + s.name + "': " + e.what());
+  }
+  return s;
+}
+
+RunResult runScenario(const Scenario& scenario, const RunOptions& options) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  RunResult result;
+  result.out_dir = options.out_dir.empty() ? fs::path("out") / scenario.name : options.out_dir;
+  const std::string ego = options.ego_id.empty() ? scenario.ego_id : options.ego_id;
+  const double end_time = options.end_time >= 0 ? options.end_time : scenario.end_time;
+  const fs::path fcd_file = result.out_dir / "fcd.xml", collision_file = result.out_dir / "collisions.xml";
+  json summary{{"scenario", scenario.name}, {"sumocfg", fs::absolute(scenario.sumocfg).string()},
+               {"controller", driverName(options.driver, options.sumo_lane_change)}, {"ego", ego},
+               {"end_time", end_time}, {"seed", options.seed}};
+  std::vector<double> controller_us;
+  std::optional<control::HighwayController> controller;
+  double sim_time = 0.0, min_gap = kInf, min_ttc = kInf;
+  bool sumo_running = false;
+  std::size_t steps = 0;
+  try {
+    fs::create_directories(result.out_dir);
+    std::ofstream ego_csv(result.out_dir / "ego.csv");
+    if (!ego_csv) throw std::runtime_error("cannot write " + (result.out_dir / "ego.csv").string());
+    writeEgoHeader(ego_csv);
+    if (!std::getenv("SUMO_HOME")) setenv("SUMO_HOME", "/usr/share/sumo", 0);
+    std::vector<std::string> args{"sumo", "-c", scenario.sumocfg.string(),
+                                  "--fcd-output", fcd_file.string(),
+                                  "--fcd-output.attributes", "x,y,angle,speed,pos,lane,posLat,acceleration",
+                                  "--precision", "6",
+                                  "--collision-output", collision_file.string(),
+                                  "--collision.action", "warn",
+                                  "--seed", std::to_string(options.seed),
+                                  "--end", fixed(end_time, 3),
+                                  "--no-step-log", "true", "--no-warnings", "true"};
+    if (options.driver == EgoDriver::sumo && options.sumo_lane_change == SumoLaneChange::duration)
+      args.insert(args.end(), {"--lanechange.duration", "3"});
+    if (options.driver == EgoDriver::sumo && options.sumo_lane_change == SumoLaneChange::sl2015)
+      args.insert(args.end(), {"--lateral-resolution", "0.8"});
+    try {
+      libsumo::Simulation::start(args);
+    } catch (const std::exception& e) {
+      throw std::runtime_error(std::string("SUMO failed to start on ") + scenario.sumocfg.string() + ": " + e.what());
+    }
+    sumo_running = true;
+    const double dt = libsumo::Simulation::getDeltaT();
+    // Wait for the ego to depart.
+    const auto loaded = libsumo::Simulation::getLoadedIDList();
+    if (std::find(loaded.begin(), loaded.end(), ego) == loaded.end()) {
+      std::string known;
+      for (const auto& id : loaded) known += (known.empty() ? "" : ", ") + id;
+      throw std::runtime_error("unknown ego id '" + ego + "' (vehicles loaded at start: " + known + ")");
+    }
+    auto ego_present = [&] {
+      const auto ids = libsumo::Vehicle::getIDList();
+      return std::find(ids.begin(), ids.end(), ego) != ids.end();
+    };
+    while (!ego_present()) {
+      if (libsumo::Simulation::getTime() >= end_time)
+        throw std::runtime_error("ego '" + ego + "' never departed before t = " + fixed(end_time, 1) + " s");
+      libsumo::Simulation::step();
+    }
+    const std::string vclass = libsumo::Vehicle::getVehicleClass(ego);
+    control::HighwayParams params = options.params;
+    params.ego_length = libsumo::Vehicle::getLength(ego);
+    params.ego_width = libsumo::Vehicle::getWidth(ego);
+    params.max_speed = libsumo::Vehicle::getMaxSpeed(ego);
+    const control::RoadModel road = buildRoad(libsumo::Vehicle::getRoadID(ego), vclass);
+    if (options.driver != EgoDriver::sumo && road.lanes.size() < 2)
+      throw std::runtime_error("edge '" + libsumo::Vehicle::getRoadID(ego) + "' has no drivable neighbour lane for the ego");
+    summary["ego_length_m"] = params.ego_length;
+    summary["ego_width_m"] = params.ego_width;
+    std::map<std::string, std::pair<double, double>> sizes;  // id → length, width
+    const bool ccpilot_drives = options.driver != EgoDriver::sumo;
+    if (ccpilot_drives) {
+      params.lateral = options.driver == EgoDriver::dcc ? control::LateralController::dcc
+                                                         : control::LateralController::pure_pursuit;
+      controller.emplace(road, params, options.commands);
+      const auto p = libsumo::Vehicle::getPosition(ego);
+      controller->reset({p.x, p.y, fromSumoAngleDeg(libsumo::Vehicle::getAngle(ego)), 0.0},
+                        libsumo::Vehicle::getSpeed(ego));
+      libsumo::Vehicle::setLaneChangeMode(ego, 0);
+      libsumo::Vehicle::setSpeedMode(ego, 0);
+    }
+    std::vector<control::CommandedChange> sumo_commands = options.commands;
+    double last_progress = 0.0;
+    while (libsumo::Simulation::getTime() < end_time - 0.5 * dt) {
+      sim_time = libsumo::Simulation::getTime();
+      std::vector<control::TrafficVehicle> traffic;
+      for (const auto& id : libsumo::Vehicle::getIDList()) {
+        if (id == ego) continue;
+        if (!sizes.count(id)) sizes[id] = {libsumo::Vehicle::getLength(id), libsumo::Vehicle::getWidth(id)};
+        const auto p = libsumo::Vehicle::getPosition(id);
+        const auto proj = road.reference().project({p.x, p.y});
+        traffic.push_back({id, proj.s, proj.lateral, libsumo::Vehicle::getSpeed(id), sizes[id].first, sizes[id].second});
+      }
+      EgoRow row{};
+      if (ccpilot_drives) {
+        const control::ControlStep step = controller->step(sim_time, dt, traffic);
+        controller_us.push_back(step.plan_time_us);
+        libsumo::Vehicle::moveToXY(ego, "", -1, step.q.x, step.q.y, toSumoAngleDeg(step.q.theta), kMoveToXYKeepExactPose);
+        const double v = step.speed;
+        row = {sim_time + dt, step.q.x, step.q.y, step.q.theta, step.q.kappa, step.sigma, v, step.acceleration,
+               v * v * step.q.kappa, v * v * v * step.sigma + 2.0 * v * step.acceleration * step.q.kappa,
+               step.lane, step.lateral_offset, step.manoeuvre, step.planner_status, step.plan_time_us,
+               step.min_gap, step.min_ttc};
+        min_gap = std::min(min_gap, step.min_gap);
+        min_ttc = std::min(min_ttc, step.min_ttc);
+      } else if (!sumo_commands.empty() && sim_time >= sumo_commands.front().time) {
+        const int lane = libsumo::Vehicle::getLaneIndex(ego) + sumo_commands.front().direction;
+        libsumo::Vehicle::changeLane(ego, lane, 5.0);
+        sumo_commands.erase(sumo_commands.begin());
+      }
+      libsumo::Simulation::step();
+      ++steps;
+      if (!ego_present()) {
+        const auto proj = road.reference().project({row.x, row.y});
+        if (proj.s < road.reference().length() - 50.0)
+          throw std::runtime_error("ego '" + ego + "' left the simulation early at t = " + fixed(sim_time, 1) + " s");
+        summary["note"] = "ego reached the end of its road at t = " + fixed(sim_time, 1) + " s";
+        break;
+      }
+      if (!ccpilot_drives) {
+        const auto p = libsumo::Vehicle::getPosition(ego);
+        row = {libsumo::Simulation::getTime(), p.x, p.y, fromSumoAngleDeg(libsumo::Vehicle::getAngle(ego)), 0, 0,
+               libsumo::Vehicle::getSpeed(ego), libsumo::Vehicle::getAcceleration(ego), 0, 0,
+               libsumo::Vehicle::getLaneIndex(ego), libsumo::Vehicle::getLateralLanePosition(ego), "sumo", "sumo", 0, 0, 0};
+      }
+      writeEgoRow(ego_csv, row);
+      if (options.progress) {
+        const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+        if (wall - last_progress > 1.0) {
+          last_progress = wall;
+          std::cerr << "\r  t = " << fixed(libsumo::Simulation::getTime(), 1) << " / " << fixed(end_time, 1)
+                    << " s, real-time factor " << fixed(libsumo::Simulation::getTime() / wall, 1) << std::flush;
+        }
+      }
+    }
+    if (options.progress && last_progress > 0) std::cerr << "\n";
+    libsumo::Simulation::close();
+    sumo_running = false;
+    ego_csv.close();
+    // Comfort from what SUMO executed (its fcd), not from the controller's log.
+    const FcdData fcd = readFcd(fcd_file);
+    const auto& ego_samples = fcd.vehicle(ego);
+    const auto poses = toTimedPoses(ego_samples);
+    std::vector<double> offset, times;
+    for (const auto& p : poses) {
+      offset.push_back(road.reference().project({p.x, p.y}).lateral);
+      times.push_back(p.t);
+    }
+    const control::ComfortAnalysis comfort = control::analyzeComfort(poses, {}, offset);
+    summary["vehicle_frame"] = lateralJson(comfort.summary.lateral);
+    summary["road_frame"] = lateralJson(*comfort.summary.road_lateral);
+    summary["peak_a_long"] = comfort.summary.peak_acceleration;
+    summary["peak_decel"] = comfort.summary.peak_deceleration;
+    summary["peak_abs_j_long"] = comfort.summary.peak_abs_longitudinal_jerk;
+    summary["peak_abs_kappa"] = comfort.summary.peak_abs_curvature;
+    summary["max_kappa_step"] = comfort.summary.max_curvature_step;
+    summary["lane_changes"] = laneChangesFromOffset(times, offset, comfort.series.road_lateral_jerk, road);
+    summary["collisions"] = countCollisions(collision_file);
+    summary["footprint_overlaps"] = countFootprintOverlaps(fcd, ego, params.ego_length, params.ego_width, sizes);
+    std::set<std::string> lanes_used;
+    for (const auto& s : ego_samples) lanes_used.insert(s.lane);
+    summary["lanes_used"] = lanes_used;
+    bool forbidden = false;  // SUMO maps the ego onto lanes its class may use only, if at all
+    for (const auto& lane : lanes_used)
+      forbidden |= !lane.empty() && std::none_of(road.lanes.begin(), road.lanes.end(),
+                                                 [&](const control::LaneModel& l) { return l.id == lane; });
+    summary["entered_forbidden_lane"] = forbidden;
+    // The road's drivable lanes, for plots and replay.
+    json lanes = json::array();
+    for (const auto& lane : road.lanes) {
+      json points = json::array();
+      for (double s = 0; s < lane.centre.length(); s += 10.0) {
+        const auto q = lane.centre.at(s);
+        points.push_back({q.x, q.y});
+      }
+      const auto q = lane.centre.at(lane.centre.length());
+      points.push_back({q.x, q.y});
+      lanes.push_back({{"id", lane.id}, {"index", lane.sumo_index}, {"width", lane.width}, {"offset", lane.offset}, {"centre", points}});
+    }
+    std::ofstream(result.out_dir / "lanes.json") << lanes.dump() << "\n";
+    result.ok = true;
+    result.message = summary.value("note", std::string("completed"));
+  } catch (const std::exception& e) {
+    result.ok = false;
+    result.message = e.what();
+    if (sumo_running) {
+      try {
+        libsumo::Simulation::close();
+      } catch (...) {
+      }
+    }
+  }
+  if (controller) {
+    const auto& c = controller->counts();
+    summary["lane_changes_started"] = c.lane_changes_started;
+    summary["lane_changes_completed"] = c.lane_changes_completed;
+    summary["lane_changes_aborted"] = c.lane_changes_aborted;
+    summary["overtakes_completed"] = c.overtakes_completed;
+  }
+  summary["min_gap_m"] = std::isfinite(min_gap) ? json(min_gap) : json(nullptr);
+  summary["min_ttc_s"] = std::isfinite(min_ttc) ? json(min_ttc) : json(nullptr);
+  summary["steps"] = steps;
+  summary["controller_us_per_step_median"] = median(controller_us);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  summary["wall_time_s"] = wall;
+  summary["real_time_factor"] = wall > 0 ? sim_time / wall : 0.0;
+  summary["status"] = result.ok ? "ok" : "error";
+  summary["message"] = result.message;
+  result.summary = summary;
+  try {
+    std::ofstream(result.out_dir / "summary.json") << summary.dump(2) << "\n";
+  } catch (...) {
+  }
+  return result;
+}
+
+}  // namespace ccpilot::sumo
