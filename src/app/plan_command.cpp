@@ -80,7 +80,10 @@ int runBatch(const PlanOptions& o, std::istream& in) {
       }
       if (used != token.size()) {
         numeric = false;
-        std::cout << malformedLineJson(number, "'" + token + "' is not a number").dump() << "\n";
+        // Input bytes need not be UTF-8; replace invalid ones rather than abort the batch.
+        std::cout << malformedLineJson(number, "'" + token + "' is not a number")
+                         .dump(-1, ' ', false, json::error_handler_t::replace)
+                  << "\n";
         break;
       }
       if (count < v.size()) v[count] = value;
@@ -99,8 +102,11 @@ int runBatch(const PlanOptions& o, std::istream& in) {
       continue;
     }
     const Configuration start{v[0], v[1], v[2], v[3]}, goal{v[4], v[5], v[6], v[7]};
-    const auto r = geometry::planDcc(start, goal, o.bounds, alphasFrom(o.alpha));
-    if (r.status == geometry::PlanStatus::error) any_malformed = true;
+    auto r = geometry::planDcc(start, goal, o.bounds, alphasFrom(o.alpha));
+    if (r.status == geometry::PlanStatus::error) {
+      any_malformed = true;
+      r.message = "line " + std::to_string(number) + ": " + r.message;
+    }
     std::cout << resultJson(r, start, goal, o.sample_step).dump() << "\n";
   }
   return any_malformed ? kExitUsage : kExitOk;
