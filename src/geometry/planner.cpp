@@ -245,26 +245,49 @@ void keepIfShorter(CoreSolution& best, const Core& core, const Core::Eval& e,
   if (length < best.length && length <= core.max_length) best = {theta_c, l, e.a, e.b, length};
 }
 
-constexpr int kScanSamples = 32;       // coarse scan of θC over a full turn
+constexpr int kUniformSamples = 24;    // θC over a full turn ...
+constexpr int kChordSamples = 24;      // ... and clustered about the chord, for small turns
+constexpr int kScanSamples = kUniformSamples + kChordSamples;
 constexpr int kRefineIterations = 28;  // golden-section steps per bracket
 
-// θC for the scan sample i: deflection of turn A in (−π, π), away from ±π and 0.
-double scanAngle(const Core& core, int i) {
-  return core.start.core.theta - kPi + (i + 0.5) * (2.0 * kPi / kScanSamples);
+// The scan of θC: uniform in the deflection of turn A (away from ±π and 0),
+// plus samples clustered (cubically) about the chord direction qA → qB, where
+// the small turns of road-scale queries live; sorted by deflection of turn A.
+struct Scan {
+  std::array<double, kScanSamples> theta;
+  std::array<Core::Eval, kScanSamples> eval;
+};
+
+Scan scanCore(const Core& core) {
+  const double theta_a = core.start.core.theta;
+  const Vec chord = position(core.goal.core) - position(core.start.core);
+  const double theta_chord = chord.squaredNorm() > 0 ? std::atan2(chord.y(), chord.x()) : theta_a;
+  std::array<double, kScanSamples> deflection;
+  for (int i = 0; i < kUniformSamples; ++i)
+    deflection[i] = -kPi + (i + 0.5) * (2.0 * kPi / kUniformSamples);
+  for (int j = 0; j < kChordSamples; ++j) {
+    const double u = (j + 0.5) / (0.5 * kChordSamples) - 1.0;
+    deflection[kUniformSamples + j] = wrapAngle(theta_chord + kPi * u * u * u - theta_a);
+  }
+  std::sort(deflection.begin(), deflection.end());
+  Scan scan;
+  for (int i = 0; i < kScanSamples; ++i) {
+    scan.theta[i] = theta_a + deflection[i];
+    scan.eval[i] = core.evaluate(scan.theta[i]);
+  }
+  return scan;
 }
 
 // Minimises the length over θC for one choice of zero line (eq. 18): bracket
 // on the scan, then golden-section refinement around the best samples.
-void minimiseLength(const Core& core, const std::array<Core::Eval, kScanSamples>& scan,
-                    ZeroLine zero, CoreSolution& best) {
+void minimiseLength(const Core& core, const Scan& scan, ZeroLine zero, CoreSolution& best) {
   std::array<double, kScanSamples> length;
   for (int i = 0; i < kScanSamples; ++i) {
-    const double theta_c = scanAngle(core, i);
-    const auto l = lineLengths(core, scan[i], zero, theta_c);
-    length[i] = l ? totalLength(core, scan[i], *l) : kInf;
-    if (l) keepIfShorter(best, core, scan[i], *l, theta_c);
+    const double theta_c = scan.theta[i];
+    const auto l = lineLengths(core, scan.eval[i], zero, theta_c);
+    length[i] = l ? totalLength(core, scan.eval[i], *l) : kInf;
+    if (l) keepIfShorter(best, core, scan.eval[i], *l, theta_c);
   }
-  const double step = 2.0 * kPi / kScanSamples;
   auto objective = [&](double theta_c, CoreSolution& sink) {
     const Core::Eval e = core.evaluate(theta_c);
     const auto l = lineLengths(core, e, zero, theta_c);
@@ -278,7 +301,8 @@ void minimiseLength(const Core& core, const std::array<Core::Eval, kScanSamples>
     const double right = i + 1 < kScanSamples ? length[i + 1] : kInf;
     if (length[i] > left || length[i] > right) continue;  // not a local minimum of the scan
     const double golden = 0.5 * (std::sqrt(5.0) - 1.0);
-    double lo = scanAngle(core, i) - step, hi = scanAngle(core, i) + step;
+    double lo = i > 0 ? scan.theta[i - 1] : scan.theta[i] - 1e-3;
+    double hi = i + 1 < kScanSamples ? scan.theta[i + 1] : scan.theta[i] + 1e-3;
     double x1 = hi - golden * (hi - lo), x2 = lo + golden * (hi - lo);
     double f1 = objective(x1, best), f2 = objective(x2, best);
     for (int k = 0; k < kRefineIterations; ++k) {
@@ -305,8 +329,7 @@ bool slotAllowed(const Core& core, LineSlot slot) {
   return true;
 }
 
-void solveSingleLine(const Core& core, const std::array<Core::Eval, kScanSamples>& scan,
-                     LineSlot slot, CoreSolution& best) {
+void solveSingleLine(const Core& core, const Scan& scan, LineSlot slot, CoreSolution& best) {
   auto direction = [&](double theta_c) {
     if (slot == LineSlot::a) return unit(core.start.core.theta);
     if (slot == LineSlot::b) return unit(core.goal.core.theta);
@@ -316,9 +339,10 @@ void solveSingleLine(const Core& core, const std::array<Core::Eval, kScanSamples
     return cross(direction(theta_c), e.residual);
   };
   for (int i = 0; i + 1 < kScanSamples; ++i) {
-    if (!scan[i].valid || !scan[i + 1].valid) continue;
-    double lo = scanAngle(core, i), hi = scanAngle(core, i + 1);
-    double g_lo = misalignment(scan[i], lo), g_hi = misalignment(scan[i + 1], hi);
+    if (!scan.eval[i].valid || !scan.eval[i + 1].valid) continue;
+    double lo = scan.theta[i], hi = scan.theta[i + 1];
+    if (!(hi > lo)) continue;
+    double g_lo = misalignment(scan.eval[i], lo), g_hi = misalignment(scan.eval[i + 1], hi);
     if (g_lo * g_hi > 0.0) continue;
     Core::Eval e;
     double theta_c = lo, g = g_lo;
@@ -349,8 +373,7 @@ void solveSingleLine(const Core& core, const std::array<Core::Eval, kScanSamples
 }
 
 CoreSolution solveCore(const Core& core) {
-  std::array<Core::Eval, kScanSamples> scan;
-  for (int i = 0; i < kScanSamples; ++i) scan[i] = core.evaluate(scanAngle(core, i));
+  const Scan scan = scanCore(core);
   CoreSolution best;
   for (LineSlot slot : {LineSlot::a, LineSlot::c, LineSlot::b})
     if (slotAllowed(core, slot)) solveSingleLine(core, scan, slot, best);

@@ -49,8 +49,17 @@ control::RoadModel buildRoad(const std::string& edge, const std::string& vclass)
   for (int i = 0; i < count; ++i) {
     const std::string id = edge + "_" + std::to_string(i);
     if (!drivableFor(id, vclass)) continue;
+    // Knots every ≤ 5 m, so the spline follows long straight segments closely.
     std::vector<Eigen::Vector2d> points;
-    for (const auto& p : libsumo::Lane::getShape(id).value) points.emplace_back(p.x, p.y);
+    for (const auto& p : libsumo::Lane::getShape(id).value) {
+      const Eigen::Vector2d next(p.x, p.y);
+      if (!points.empty()) {
+        const Eigen::Vector2d last = points.back();
+        const int pieces = int(std::ceil((next - last).norm() / 5.0));
+        for (int k = 1; k < pieces; ++k) points.push_back(last + (next - last) * (double(k) / pieces));
+      }
+      points.push_back(next);
+    }
     road.lanes.push_back({id, i, libsumo::Lane::getWidth(id), libsumo::Lane::getMaxSpeed(id),
                           control::SmoothCurve(points), 0.0});
   }
