@@ -65,7 +65,10 @@ double HighwayController::laneChangeLength(double lateral_distance) const {
 std::optional<Path> HighwayController::planTo(const Configuration& target, double sigma_hint,
                                               std::string& status) const {
   const geometry::CurvatureBounds bounds = boundsFor(q_.kappa, target.kappa);
-  geometry::PlanResult r = geometry::planSmoothDcc(q_, target, bounds, sigma_hint);
+  // Lane changes want the line-free profile (bang-bang lateral jerk); lane
+  // keeping, the shortest path to a point straight ahead on the lane.
+  geometry::PlanResult r;
+  if (manoeuvre_.kind != Manoeuvre::Kind::keep) r = geometry::planSmoothDcc(q_, target, bounds, sigma_hint);
   if (!r.ok()) r = geometry::planDcc(q_, target, bounds, {1.0, 1.0, 1.0, 1.0});
   status = std::string(geometry::toString(r.status));
   if (!r.ok()) return std::nullopt;
