@@ -3,8 +3,6 @@
 # highway overtaking scenario, headless, with the DCC controller.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bash scripts/install-deps.sh
+bash scripts/build.sh
 export SUMO_HOME=${SUMO_HOME:-/usr/share/sumo}
-cmake -S . -B build
-cmake --build build -j"$(nproc)"
 build/ccpilot run sumo_scenarios/highway_overtake "$@"
