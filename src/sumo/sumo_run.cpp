@@ -237,6 +237,10 @@ RunResult runScenario(const Scenario& scenario, const RunOptions& options) {
     std::ofstream ego_csv(result.out_dir / "ego.csv");
     if (!ego_csv) throw std::runtime_error("cannot write " + (result.out_dir / "ego.csv").string());
     writeEgoHeader(ego_csv);
+    // plans.jsonl: one JSON object a control step, the path the step was taken
+    // on in the one path representation: {"t", "start": {x, y, theta, kappa},
+    // "segments": [[length, kappa, sigma], ...], "manoeuvre"}; replay samples it.
+    std::ofstream plans_log(result.out_dir / "plans.jsonl");
     if (!std::getenv("SUMO_HOME")) setenv("SUMO_HOME", "/usr/share/sumo", 0);
     std::vector<std::string> args{"sumo", "-c", scenario.sumocfg.string(),
                                   "--fcd-output", fcd_file.string(),
@@ -318,6 +322,11 @@ RunResult runScenario(const Scenario& scenario, const RunOptions& options) {
                v * v * step.q.kappa, v * v * v * step.sigma + 2.0 * v * step.acceleration * step.q.kappa,
                step.lane, step.lateral_offset, step.manoeuvre, step.planner_status, step.plan_time_us,
                step.min_gap, step.min_ttc};
+        json segments = json::array();
+        for (const auto& seg : step.plan.segments()) segments.push_back({seg.length, seg.kappa, seg.sigma});
+        const auto& p0 = step.plan.start();
+        plans_log << json{{"t", sim_time}, {"start", {{"x", p0.x}, {"y", p0.y}, {"theta", p0.theta}, {"kappa", p0.kappa}}},
+                          {"segments", segments}, {"manoeuvre", step.manoeuvre}}.dump() << "\n";
         min_gap = std::min(min_gap, step.min_gap);
         min_ttc = std::min(min_ttc, step.min_ttc);
       } else if (!sumo_commands.empty() && sim_time >= sumo_commands.front().time) {
