@@ -15,6 +15,7 @@
 
 #include "ccpilot/control/comfort_metrics.hpp"
 #include "ccpilot/sumo/fcd_reader.hpp"
+#include "ccpilot/sumo/run_analysis.hpp"
 #include "ccpilot/sumo/sumo_frame.hpp"
 
 namespace ccpilot::sumo {
@@ -101,35 +102,6 @@ json lateralJson(const control::LateralComfort& c) {
   return {{"peak_abs_a_lat", c.peak_abs_acceleration}, {"rms_a_lat", c.rms_acceleration},
           {"peak_abs_j_lat", c.peak_abs_jerk},        {"peak_avg_j_lat_0_5s", c.peak_average_abs_jerk},
           {"rms_j_lat", c.rms_jerk}};
-}
-
-// Lane changes seen in the executed road-frame lateral offset: intervals where
-// the ego is away from every lane centre, each with its duration, lateral move,
-// peak road-frame |jerk| and the bang-bang floor 32 d / T³ for that d and T.
-json laneChangesFromOffset(const std::vector<double>& t, const std::vector<double>& offset,
-                           const std::vector<double>& jerk, const control::RoadModel& road) {
-  json changes = json::array();
-  auto away = [&](double d) {
-    double nearest = kInf;
-    for (const auto& lane : road.lanes) nearest = std::min(nearest, std::abs(d - lane.offset));
-    return nearest > 0.05;
-  };
-  std::size_t i = 0;
-  while (i < offset.size()) {
-    if (!away(offset[i])) { ++i; continue; }
-    const std::size_t begin = i > 0 ? i - 1 : i;
-    while (i < offset.size() && away(offset[i])) ++i;
-    const std::size_t end = std::min(i, offset.size() - 1);
-    const double duration = t[end] - t[begin], lateral = offset[end] - offset[begin];
-    if (std::abs(lateral) < 1.0) continue;  // a wobble, not a lane change
-    double peak = 0.0;
-    for (std::size_t k = begin; k <= end; ++k) peak = std::max(peak, std::abs(jerk[k]));
-    const double floor = duration > 0 ? 32.0 * std::abs(lateral) / std::pow(duration, 3) : kInf;
-    changes.push_back({{"start_t", t[begin]}, {"end_t", t[end]}, {"duration_s", duration},
-                       {"lateral_m", lateral}, {"peak_abs_j_lat", peak}, {"jerk_floor", floor},
-                       {"peak_over_floor", std::isfinite(floor) && floor > 0 ? peak / floor : kInf}});
-  }
-  return changes;
 }
 
 int countCollisions(const fs::path& file) {
@@ -367,11 +339,8 @@ RunResult runScenario(const Scenario& scenario, const RunOptions& options) {
     const FcdData fcd = readFcd(fcd_file);
     const auto& ego_samples = fcd.vehicle(ego);
     const auto poses = toTimedPoses(ego_samples);
-    std::vector<double> offset, times;
-    for (const auto& p : poses) {
-      offset.push_back(road.reference().project({p.x, p.y}).lateral);
-      times.push_back(p.t);
-    }
+    std::vector<double> offset;
+    for (const auto& p : poses) offset.push_back(road.reference().project({p.x, p.y}).lateral);
     const control::ComfortAnalysis comfort = control::analyzeComfort(poses, {}, offset);
     summary["vehicle_frame"] = lateralJson(comfort.summary.lateral);
     summary["road_frame"] = lateralJson(*comfort.summary.road_lateral);
@@ -380,7 +349,9 @@ RunResult runScenario(const Scenario& scenario, const RunOptions& options) {
     summary["peak_abs_j_long"] = comfort.summary.peak_abs_longitudinal_jerk;
     summary["peak_abs_kappa"] = comfort.summary.peak_abs_curvature;
     summary["max_kappa_step"] = comfort.summary.max_curvature_step;
-    summary["lane_changes"] = laneChangesFromOffset(times, offset, comfort.series.road_lateral_jerk, road);
+    summary.update(executedManoeuvres(fcd, ego, road, comfort.series.road_lateral_jerk, sizes, params.ego_length,
+                                      params.ego_width));
+    writeComfortSeries(result.out_dir / "series.csv", poses, offset, comfort.series);
     summary["collisions"] = countCollisions(collision_file);
     summary["footprint_overlaps"] = countFootprintOverlaps(fcd, ego, params.ego_length, params.ego_width, sizes);
     std::set<std::string> lanes_used;
