@@ -63,8 +63,9 @@ double HighwayController::laneChangeLength(double lateral_distance) const {
 }
 
 std::optional<Path> HighwayController::planTo(const Configuration& target, double sigma_hint,
-                                              std::string& status) const {
-  const geometry::CurvatureBounds bounds = boundsFor(q_.kappa, target.kappa);
+                                              std::string& status, double sharpness_factor) const {
+  geometry::CurvatureBounds bounds = boundsFor(q_.kappa, target.kappa);
+  bounds.sigma_max *= sharpness_factor;
   // Lane changes want the line-free profile (bang-bang lateral jerk); lane
   // keeping, the shortest path to a point straight ahead on the lane.
   geometry::PlanResult r;
@@ -72,6 +73,13 @@ std::optional<Path> HighwayController::planTo(const Configuration& target, doubl
   if (!r.ok()) r = geometry::planDcc(q_, target, bounds, {1.0, 1.0, 1.0, 1.0});
   status = std::string(geometry::toString(r.status));
   if (!r.ok()) return std::nullopt;
+  // A path that loops around to reach the target is a planner answer, not a way to drive.
+  double turning = 0.0;
+  for (const auto& seg : r.path.segments()) turning += std::abs(seg.kappa + 0.5 * seg.sigma * seg.length) * seg.length;
+  if (turning > std::abs(geometry::wrapAngle(target.theta - q_.theta)) + 1.0) {
+    status = "looping";
+    return std::nullopt;
+  }
   return r.path;
 }
 
@@ -274,13 +282,31 @@ ControlStep HighwayController::step(double t, double dt, const std::vector<Traff
       manoeuvre_.from = manoeuvre_.to;
       manoeuvre_.sigma_hint = 0.0;
     }
-    if (manoeuvre_.kind == Manoeuvre::Kind::keep && manoeuvre_.target_s - lane_s < ds) {
-      // Lane keeping: a fixed end point on the lane, renewed once reached.
-      manoeuvre_.target_s = lane_s + std::max(60.0, params_.keep_lane_target_time * speed_);
-      manoeuvre_.target = target_lane.centre.at(manoeuvre_.target_s);
+    std::optional<Path> planned;
+    if (manoeuvre_.kind != Manoeuvre::Kind::keep || manoeuvre_.target_s - lane_s >= ds)
+      planned = planTo(manoeuvre_.target, manoeuvre_.sigma_hint, status, manoeuvre_.sharpness_factor);
+    if (!planned && manoeuvre_.kind == Manoeuvre::Kind::keep) {
+      // Lane keeping: a fixed end point on the lane, renewed once reached or
+      // when the bounds cannot reach it. A lane whose curvature steps (an arc
+      // joined to a straight, as nets often are) cannot be followed within
+      // σmax(v): then the sharpness bound is relaxed, and the measured jerk
+      // shows what the road demanded.
+      const double base = std::max(60.0, params_.keep_lane_target_time * speed_);
+      for (double sharpness_factor : {1.0, 2.0, 4.0, 8.0}) {
+        for (double stretch : {1.0, 1.5, 2.0}) {
+          const double target_s = lane_s + stretch * base;
+          if ((planned = planTo(target_lane.centre.at(target_s), 0.0, status, sharpness_factor))) {
+            manoeuvre_.target_s = target_s;
+            manoeuvre_.target = target_lane.centre.at(target_s);
+            manoeuvre_.sharpness_factor = sharpness_factor;
+            break;
+          }
+        }
+        if (planned) break;
+      }
     }
-    if (auto plan = planTo(manoeuvre_.target, manoeuvre_.sigma_hint, status)) {
-      manoeuvre_.plan = *plan;
+    if (planned) {
+      manoeuvre_.plan = *planned;
     } else if (manoeuvre_.plan.length() > ds) {
       // The previous plan's rest still starts exactly at the ego: keep it.
       status = "kept_plan";

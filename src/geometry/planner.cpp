@@ -245,14 +245,15 @@ void keepIfShorter(CoreSolution& best, const Core& core, const Core::Eval& e,
   if (length < best.length && length <= core.max_length) best = {theta_c, l, e.a, e.b, length};
 }
 
-constexpr int kUniformSamples = 24;    // θC over a full turn ...
-constexpr int kChordSamples = 24;      // ... and clustered about the chord, for small turns
+constexpr int kUniformSamples = 16;    // θC over a full turn ...
+constexpr int kChordSamples = 32;      // ... and at ±π/2^k about the chord, for small turns
 constexpr int kScanSamples = kUniformSamples + kChordSamples;
-constexpr int kRefineIterations = 28;  // golden-section steps per bracket
+constexpr int kRefineIterations = 24;  // golden-section steps per bracket
 
 // The scan of θC: uniform in the deflection of turn A (away from ±π and 0),
-// plus samples clustered (cubically) about the chord direction qA → qB, where
-// the small turns of road-scale queries live; sorted by deflection of turn A.
+// plus samples at ±π/2, ±π/4, … ±π/2¹⁶ about the chord direction qA → qB, so
+// the small turns of road-scale queries (1e-4 rad and less) are bracketed at
+// every scale; sorted by deflection of turn A.
 struct Scan {
   std::array<double, kScanSamples> theta;
   std::array<Core::Eval, kScanSamples> eval;
@@ -265,9 +266,10 @@ Scan scanCore(const Core& core) {
   std::array<double, kScanSamples> deflection;
   for (int i = 0; i < kUniformSamples; ++i)
     deflection[i] = -kPi + (i + 0.5) * (2.0 * kPi / kUniformSamples);
-  for (int j = 0; j < kChordSamples; ++j) {
-    const double u = (j + 0.5) / (0.5 * kChordSamples) - 1.0;
-    deflection[kUniformSamples + j] = wrapAngle(theta_chord + kPi * u * u * u - theta_a);
+  for (int k = 0; k < kChordSamples / 2; ++k) {
+    const double offset = std::ldexp(kPi, -(k + 1));
+    deflection[kUniformSamples + 2 * k] = wrapAngle(theta_chord + offset - theta_a);
+    deflection[kUniformSamples + 2 * k + 1] = wrapAngle(theta_chord - offset - theta_a);
   }
   std::sort(deflection.begin(), deflection.end());
   Scan scan;
@@ -278,9 +280,17 @@ Scan scanCore(const Core& core) {
   return scan;
 }
 
-// Minimises the length over θC for one choice of zero line (eq. 18): bracket
-// on the scan, then golden-section refinement around the best samples.
-void minimiseLength(const Core& core, const Scan& scan, ZeroLine zero, CoreSolution& best) {
+// A bracket [θ(i−1), θ(i+1)] around a local minimum of the scanned length
+// for one choice of zero line.
+struct Bracket {
+  ZeroLine zero;
+  double lo, hi, length;
+};
+
+// Scans the length over θC for one choice of zero line (eq. 18), keeping the
+// best sample and the bracket around its best local minimum.
+void scanLength(const Core& core, const Scan& scan, ZeroLine zero, CoreSolution& best,
+                std::vector<Bracket>& brackets) {
   std::array<double, kScanSamples> length;
   for (int i = 0; i < kScanSamples; ++i) {
     const double theta_c = scan.theta[i];
@@ -288,31 +298,37 @@ void minimiseLength(const Core& core, const Scan& scan, ZeroLine zero, CoreSolut
     length[i] = l ? totalLength(core, scan.eval[i], *l) : kInf;
     if (l) keepIfShorter(best, core, scan.eval[i], *l, theta_c);
   }
-  auto objective = [&](double theta_c, CoreSolution& sink) {
-    const Core::Eval e = core.evaluate(theta_c);
-    const auto l = lineLengths(core, e, zero, theta_c);
-    if (!l) return kInf;
-    keepIfShorter(sink, core, e, *l, theta_c);
-    return totalLength(core, e, *l);
-  };
   for (int i = 0; i < kScanSamples; ++i) {
     if (!std::isfinite(length[i])) continue;
     const double left = i > 0 ? length[i - 1] : kInf;
     const double right = i + 1 < kScanSamples ? length[i + 1] : kInf;
     if (length[i] > left || length[i] > right) continue;  // not a local minimum of the scan
-    const double golden = 0.5 * (std::sqrt(5.0) - 1.0);
-    double lo = i > 0 ? scan.theta[i - 1] : scan.theta[i] - 1e-3;
-    double hi = i + 1 < kScanSamples ? scan.theta[i + 1] : scan.theta[i] + 1e-3;
-    double x1 = hi - golden * (hi - lo), x2 = lo + golden * (hi - lo);
-    double f1 = objective(x1, best), f2 = objective(x2, best);
-    for (int k = 0; k < kRefineIterations; ++k) {
-      if (f1 <= f2) {
-        hi = x2; x2 = x1; f2 = f1;
-        x1 = hi - golden * (hi - lo); f1 = objective(x1, best);
-      } else {
-        lo = x1; x1 = x2; f1 = f2;
-        x2 = lo + golden * (hi - lo); f2 = objective(x2, best);
-      }
+    brackets.push_back({zero, i > 0 ? scan.theta[i - 1] : scan.theta[i] - 1e-3,
+                        i + 1 < kScanSamples ? scan.theta[i + 1] : scan.theta[i] + 1e-3, length[i]});
+  }
+}
+
+// Golden-section refinement of one bracket (the length is unimodal there for
+// all but pathological queries; the scan already holds a feasible sample).
+void refine(const Core& core, const Bracket& bracket, CoreSolution& best) {
+  auto objective = [&](double theta_c) {
+    const Core::Eval e = core.evaluate(theta_c);
+    const auto l = lineLengths(core, e, bracket.zero, theta_c);
+    if (!l) return kInf;
+    keepIfShorter(best, core, e, *l, theta_c);
+    return totalLength(core, e, *l);
+  };
+  const double golden = 0.5 * (std::sqrt(5.0) - 1.0);
+  double lo = bracket.lo, hi = bracket.hi;
+  double x1 = hi - golden * (hi - lo), x2 = lo + golden * (hi - lo);
+  double f1 = objective(x1), f2 = objective(x2);
+  for (int k = 0; k < kRefineIterations; ++k) {
+    if (f1 <= f2) {
+      hi = x2; x2 = x1; f2 = f1;
+      x1 = hi - golden * (hi - lo); f1 = objective(x1);
+    } else {
+      lo = x1; x1 = x2; f1 = f2;
+      x2 = lo + golden * (hi - lo); f2 = objective(x2);
     }
   }
 }
@@ -377,7 +393,13 @@ CoreSolution solveCore(const Core& core) {
   CoreSolution best;
   for (LineSlot slot : {LineSlot::a, LineSlot::c, LineSlot::b})
     if (slotAllowed(core, slot)) solveSingleLine(core, scan, slot, best);
-  for (ZeroLine zero : {ZeroLine::b, ZeroLine::a, ZeroLine::c}) minimiseLength(core, scan, zero, best);
+  std::vector<Bracket> brackets;
+  for (ZeroLine zero : {ZeroLine::b, ZeroLine::a, ZeroLine::c}) scanLength(core, scan, zero, best, brackets);
+  // Refine the two most promising brackets only: refinement shortens a
+  // bracket's best sample by a few per cent, far-off brackets cannot win.
+  std::sort(brackets.begin(), brackets.end(),
+            [](const Bracket& x, const Bracket& y) { return x.length < y.length; });
+  for (std::size_t k = 0; k < std::min<std::size_t>(2, brackets.size()); ++k) refine(core, brackets[k], best);
   return best;
 }
 

@@ -111,6 +111,7 @@ class HighwayController {
     double target_s = 0.0;         // fixed end point along the reference [m]
     geometry::Configuration target;
     double sigma_hint = 0.0;
+    double sharpness_factor = 1.0;  // > 1 where lane keeping had to relax σmax(v)
     geometry::Path plan;
     bool overtake = false, return_after_overtake = false;
     std::string overtaken;
@@ -124,7 +125,7 @@ class HighwayController {
   bool startChange(std::size_t to, bool overtake, bool return_after_overtake,
                    const std::string& overtaken);
   std::optional<geometry::Path> planTo(const geometry::Configuration& target, double sigma_hint,
-                                       std::string& status) const;
+                                       std::string& status, double sharpness_factor = 1.0) const;
   geometry::CurvatureBounds boundsFor(double kappa_a, double kappa_b) const;
   double laneChangeLength(double lateral_distance) const;
 
