@@ -86,17 +86,34 @@ std::optional<Path> HighwayController::planTo(const Configuration& target, doubl
 bool HighwayController::laneChangeSafe(std::size_t lane, double s, double duration,
                                        const std::vector<TrafficVehicle>& traffic) const {
   const LaneModel& l = road_.lanes[lane];
+  // The ego is assumed to gain speed toward the target lane's traffic at its
+  // maximum acceleration, up to its desired speed: the gap to a vehicle
+  // changes by Δv·t ± a t²/2 over the manoeuvre, and its minimum must stay
+  // above min_gap (SUMO's vehicles only react once the ego's bumper crosses).
+  const double a = params_.max_acceleration;
+  const double desired = std::min(params_.max_speed, l.speed_limit > 0 ? l.speed_limit : params_.max_speed);
+  auto minimumGap = [&](double gap, double closing_speed, double ego_gains) {
+    // gap(t) = gap − closing_speed·t + ego_gains·(a t²/2), t ∈ [0, duration], ego speed capped.
+    const double t_cap = std::clamp((desired - speed_) / a, 0.0, duration);
+    double worst = gap;
+    for (double t : {0.25 * duration, 0.5 * duration, 0.75 * duration, duration, t_cap}) {
+      const double accelerating = std::min(t, t_cap);
+      const double gained = a * accelerating * (t - 0.5 * accelerating);
+      worst = std::min(worst, gap - closing_speed * t + ego_gains * gained);
+    }
+    return worst;
+  };
   for (const TrafficVehicle& v : traffic) {
     if (!overlapsLaterally(v.lateral, v.width, l.offset, l.width)) continue;
     if (v.s - v.length >= s) {  // lead vehicle in the target lane
       const double gap = v.s - v.length - s;
       if (gap < params_.min_gap + params_.safe_time_gap * speed_) return false;
-      if (gap + (v.speed - speed_) * duration < params_.min_gap) return false;
+      if (minimumGap(gap, speed_ - v.speed, -1.0) < params_.min_gap) return false;
       if (speed_ > v.speed && gap / (speed_ - v.speed) < params_.min_ttc) return false;
     } else if (v.s <= s - params_.ego_length) {  // lag vehicle
       const double gap = s - params_.ego_length - v.s;
       if (gap < params_.min_gap + params_.safe_time_gap * v.speed) return false;
-      if (gap + (speed_ - v.speed) * duration < params_.min_gap) return false;
+      if (minimumGap(gap, v.speed - speed_, 1.0) < params_.min_gap) return false;
       if (v.speed > speed_ && gap / (v.speed - speed_) < params_.min_ttc) return false;
     } else {
       return false;  // alongside
@@ -283,11 +300,13 @@ ControlStep HighwayController::step(double t, double dt, const std::vector<Traff
       manoeuvre_.sigma_hint = 0.0;
     }
     std::optional<Path> planned;
-    if (manoeuvre_.kind != Manoeuvre::Kind::keep || manoeuvre_.target_s - lane_s >= ds)
+    // Lane changes keep their end point fixed (the replan is the rest of the
+    // plan); lane keeping is the paper's controller (§2.3): a look-ahead target
+    // on the lane, renewed every step.
+    if (manoeuvre_.kind != Manoeuvre::Kind::keep)
       planned = planTo(manoeuvre_.target, manoeuvre_.sigma_hint, status, manoeuvre_.sharpness_factor);
     if (!planned && manoeuvre_.kind == Manoeuvre::Kind::keep) {
-      // Lane keeping: a fixed end point on the lane, renewed once reached or
-      // when the bounds cannot reach it. A lane whose curvature steps (an arc
+      // The nearest look-ahead target the bounds reach. A lane whose curvature steps (an arc
       // joined to a straight, as nets often are) cannot be followed within
       // σmax(v): then the sharpness bound is relaxed, and the measured jerk
       // shows what the road demanded.
