@@ -18,6 +18,8 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 Vec unit(double theta) { return {std::cos(theta), std::sin(theta)}; }
 double cross(const Vec& a, const Vec& b) { return a.x() * b.y() - a.y() * b.x(); }
+// Rotation by the angle whose unit vector is u = (cos, sin).
+Vec rotate(const Vec& v, const Vec& u) { return {u.x() * v.x() - u.y() * v.y(), u.y() * v.x() + u.x() * v.y()}; }
 Vec rotate(const Vec& v, double theta) {
   const double c = std::cos(theta), s = std::sin(theta);
   return {c * v.x() - s * v.y(), s * v.x() + c * v.y()};
@@ -161,14 +163,22 @@ struct Sharpness {
 
 // A DCC between two κ = 0 configurations qA, qB (paper eq. 13–17).
 struct Core {
+  Core(const End& s, const End& g, Sharpness sharpness, double kappa_limit, double length_limit)
+      : start(s), goal(g), sigma(sharpness), kappa_max(kappa_limit), max_length(length_limit),
+        u_a(unit(s.core.theta)), u_b(unit(g.core.theta)),
+        chord(position(g.core) - position(s.core)) {}
+
   const End& start;
   const End& goal;
   Sharpness sigma;
   double kappa_max;
   double max_length;  // longer solutions are degenerate (near-parallel lines), not paths
+  Vec u_a, u_b;       // directions of lA and lB (the θA, θB of eq. 15–16)
+  Vec chord;          // qB − qA
 
   struct Eval {
     Turn a, b;
+    Vec u_c;       // direction of lC
     Vec residual;  // R(θC) of eq. 17: what the lines lA, lC, lB must cover
     bool valid = false;
   };
@@ -179,8 +189,8 @@ struct Core {
     e.a = makeTurn(wrapAngle(theta_c - theta_a), sigma.a1, sigma.a2, kappa_max);
     e.b = makeTurn(wrapAngle(theta_b - theta_c), sigma.b1, sigma.b2, kappa_max);
     e.valid = turnMeets(e.a, start) && turnMeets(e.b, goal);
-    e.residual = position(goal.core) - position(start.core) - rotate(e.a.displacement, theta_a) -
-                 rotate(e.b.displacement, theta_c);
+    e.u_c = unit(theta_c);
+    e.residual = chord - rotate(e.a.displacement, u_a) - rotate(e.b.displacement, e.u_c);
     return e;
   }
 };
@@ -193,8 +203,7 @@ struct LineLengths {
 };
 
 // Solves R = l1 u(θ1) + l2 u(θ2); nullopt when singular or a length is negative.
-std::optional<std::array<double, 2>> solveTwoLines(const Vec& r, double theta1, double theta2) {
-  const Vec u1 = unit(theta1), u2 = unit(theta2);
+std::optional<std::array<double, 2>> solveTwoLines(const Vec& r, const Vec& u1, const Vec& u2) {
   const double det = cross(u1, u2);
   if (std::abs(det) < 1e-12) return std::nullopt;
   std::array<double, 2> l{cross(r, u2) / det, cross(u1, r) / det};
@@ -206,22 +215,20 @@ std::optional<std::array<double, 2>> solveTwoLines(const Vec& r, double theta1, 
   return l;
 }
 
-std::optional<LineLengths> lineLengths(const Core& core, const Core::Eval& e, ZeroLine zero,
-                                       double theta_c) {
-  const double theta_a = core.start.core.theta, theta_b = core.goal.core.theta;
+std::optional<LineLengths> lineLengths(const Core& core, const Core::Eval& e, ZeroLine zero) {
   if (!e.valid) return std::nullopt;
   switch (zero) {
     case ZeroLine::b:
       if (!core.start.line_allowed) return std::nullopt;
-      if (auto l = solveTwoLines(e.residual, theta_a, theta_c)) return LineLengths{(*l)[0], (*l)[1], 0.0};
+      if (auto l = solveTwoLines(e.residual, core.u_a, e.u_c)) return LineLengths{(*l)[0], (*l)[1], 0.0};
       return std::nullopt;
     case ZeroLine::a:
       if (!core.goal.line_allowed) return std::nullopt;
-      if (auto l = solveTwoLines(e.residual, theta_c, theta_b)) return LineLengths{0.0, (*l)[0], (*l)[1]};
+      if (auto l = solveTwoLines(e.residual, e.u_c, core.u_b)) return LineLengths{0.0, (*l)[0], (*l)[1]};
       return std::nullopt;
     case ZeroLine::c:
       if (!core.start.line_allowed || !core.goal.line_allowed) return std::nullopt;
-      if (auto l = solveTwoLines(e.residual, theta_a, theta_b)) return LineLengths{(*l)[0], 0.0, (*l)[1]};
+      if (auto l = solveTwoLines(e.residual, core.u_a, core.u_b)) return LineLengths{(*l)[0], 0.0, (*l)[1]};
       return std::nullopt;
   }
   return std::nullopt;
@@ -294,7 +301,7 @@ void scanLength(const Core& core, const Scan& scan, ZeroLine zero, CoreSolution&
   std::array<double, kScanSamples> length;
   for (int i = 0; i < kScanSamples; ++i) {
     const double theta_c = scan.theta[i];
-    const auto l = lineLengths(core, scan.eval[i], zero, theta_c);
+    const auto l = lineLengths(core, scan.eval[i], zero);
     length[i] = l ? totalLength(core, scan.eval[i], *l) : kInf;
     if (l) keepIfShorter(best, core, scan.eval[i], *l, theta_c);
   }
@@ -313,7 +320,7 @@ void scanLength(const Core& core, const Scan& scan, ZeroLine zero, CoreSolution&
 void refine(const Core& core, const Bracket& bracket, CoreSolution& best) {
   auto objective = [&](double theta_c) {
     const Core::Eval e = core.evaluate(theta_c);
-    const auto l = lineLengths(core, e, bracket.zero, theta_c);
+    const auto l = lineLengths(core, e, bracket.zero);
     if (!l) return kInf;
     keepIfShorter(best, core, e, *l, theta_c);
     return totalLength(core, e, *l);
@@ -347,8 +354,8 @@ bool slotAllowed(const Core& core, LineSlot slot) {
 
 void solveSingleLine(const Core& core, const Scan& scan, LineSlot slot, CoreSolution& best) {
   auto direction = [&](double theta_c) {
-    if (slot == LineSlot::a) return unit(core.start.core.theta);
-    if (slot == LineSlot::b) return unit(core.goal.core.theta);
+    if (slot == LineSlot::a) return core.u_a;
+    if (slot == LineSlot::b) return core.u_b;
     return unit(theta_c);
   };
   auto misalignment = [&](const Core::Eval& e, double theta_c) {
@@ -537,7 +544,7 @@ PlanResult planScc(const Configuration& start, const Configuration& goal,
       return noSolution("goal has the start heading but is not straight ahead");
     appendSegment(segments, u.dot(r), 0.0, 0.0);
   } else {
-    const auto lines = solveTwoLines(r, start.theta, goal.theta);
+    const auto lines = solveTwoLines(r, unit(start.theta), unit(goal.theta));
     if (!lines) return noSolution("the turn cannot be joined to both configurations by lines of length >= 0");
     appendSegment(segments, (*lines)[0], 0.0, 0.0);
     appendTurn(segments, turn);
