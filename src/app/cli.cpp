@@ -13,6 +13,7 @@ int runCli(int argc, char** argv) {
   app.require_subcommand(1);
   CommandAction run;
   addPlanCommand(app, run);
+  addPaperCommand(app, run);
   addRunCommand(app, run);
   try {
     app.parse(argc, argv);

@@ -11,5 +11,6 @@ using CommandAction = std::function<int()>;
 
 void addPlanCommand(CLI::App& parent, CommandAction& run);
 void addRunCommand(CLI::App& parent, CommandAction& run);
+void addPaperCommand(CLI::App& parent, CommandAction& run);
 
 }  // namespace ccpilot::app

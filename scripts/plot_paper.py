@@ -1,0 +1,185 @@
+#!/usr/bin/python3
+"""Draw the figures of `ccpilot paper` from the files its runs wrote.
+
+Called by the tool with one argument, a JSON manifest {"figures": [...]}; each
+figure is one of
+  {"kind": "run", "dir": D}: D/path.png, D/kappa.png, D/sigma.png of one run
+      (D holds trajectory.csv, reference.csv and summary.json);
+  {"kind": "overview", "output": F, "title": T, "runs": [{"dir", "label"}]}:
+      paths, κ(s) and σ(s) of several runs in one figure;
+  {"kind": "paths", "output": F, "title": T, "groups": [{"title", "runs"}]}:
+      one column per group (DCC, pure pursuit): paths over the reference, κ(s);
+  {"kind": "sweep", "output": F, "title": T, "series": [{"label", "x",
+      "overshoot", "settling"}]}: overshoot and settling distance against LA.
+Arc length s is the distance driven, v·t.
+"""
+import csv
+import json
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")  # files only, no display needed
+import matplotlib.pyplot as plt  # noqa: E402
+
+DPI = 90
+
+
+def read_csv(path):
+    with open(path, newline="", encoding="utf-8") as f:
+        rows = list(csv.DictReader(f))
+    return {key: [float(row[key]) for row in rows] for key in rows[0]} if rows else {}
+
+
+def load_run(directory):
+    trajectory = read_csv(f"{directory}/trajectory.csv")
+    reference = read_csv(f"{directory}/reference.csv")
+    with open(f"{directory}/summary.json", encoding="utf-8") as f:
+        summary = json.load(f)
+    trajectory["s"] = [v * t for v, t in zip(trajectory["v"], trajectory["t"])]
+    return trajectory, reference, summary
+
+
+def finite_difference_sharpness(trajectory):
+    """Δκ/Δs between period starts: equals σ where κ is continuous, spikes at jumps."""
+    s, kappa = trajectory["s"], trajectory["kappa"]
+    mids = [(a + b) / 2 for a, b in zip(s, s[1:])]
+    slopes = [(k1 - k0) / (s1 - s0) for k0, k1, s0, s1 in zip(kappa, kappa[1:], s, s[1:])]
+    return mids, slopes
+
+
+def draw_reference(ax, reference):
+    ax.plot(reference["x"], reference["y"], "-", color="0.6", lw=3, alpha=0.5, label="reference")
+
+
+def draw_path(ax, trajectory, label, **style):
+    ax.plot(trajectory["x"], trajectory["y"], "-", lw=1.3, label=label, **style)
+
+
+def finish_path_axes(ax, title):
+    # True shape where it fits; a long, flat run (the line case) is stretched instead.
+    limits = ax.dataLim
+    if limits.width <= 4 * max(limits.height, 1e-9):
+        ax.set_aspect("equal", adjustable="datalim")
+    ax.set_xlabel("x [m]")
+    ax.set_ylabel("y [m]")
+    ax.set_title(title, fontsize=10)
+    ax.grid(True, alpha=0.3)
+    ax.legend(fontsize=7, loc="best")
+
+
+def draw_kappa(ax, trajectory, label, **style):
+    # κ is commanded at each period start and changes linearly or not at all inside it.
+    ax.step(trajectory["s"], trajectory["kappa"], where="post", lw=1.1, label=label, **style)
+
+
+def save(fig, path):
+    fig.tight_layout()
+    fig.savefig(path, dpi=DPI)
+    plt.close(fig)
+
+
+def run_figures(directory):
+    trajectory, reference, summary = load_run(directory)
+    title = summary["label"]
+
+    fig, ax = plt.subplots(figsize=(6, 5))
+    draw_reference(ax, reference)
+    draw_path(ax, trajectory, "vehicle", color="tab:blue")
+    ax.plot(trajectory["x"][:1], trajectory["y"][:1], "o", color="tab:blue")
+    finish_path_axes(ax, f"{title}: overshoot {summary['overshoot_m']:.3f} m")
+    save(fig, f"{directory}/path.png")
+
+    fig, ax = plt.subplots(figsize=(7, 3.2))
+    draw_kappa(ax, trajectory, "κ", color="tab:blue")
+    ax.set_xlabel("s [m]")
+    ax.set_ylabel("κ [1/m]")
+    ax.set_title(f"{title}: max κ jump {summary['max_kappa_jump']:.3g} 1/m", fontsize=10)
+    ax.grid(True, alpha=0.3)
+    save(fig, f"{directory}/kappa.png")
+
+    fig, ax = plt.subplots(figsize=(7, 3.2))
+    ax.step(trajectory["s"], trajectory["sigma"], where="post", lw=1.1, color="tab:blue",
+            label="σ commanded at each period start")
+    mids, slopes = finite_difference_sharpness(trajectory)
+    ax.plot(mids, slopes, ".", ms=2, color="tab:red", label="Δκ/Δs between period starts")
+    ax.set_xlabel("s [m]")
+    ax.set_ylabel("σ [1/m²]")
+    ax.set_title(f"{title}: max |σ| {summary['max_abs_sigma']:.3g} 1/m²", fontsize=10)
+    ax.grid(True, alpha=0.3)
+    ax.legend(fontsize=7, loc="best")
+    save(fig, f"{directory}/sigma.png")
+
+
+def overview_figure(spec):
+    runs = [(entry["label"],) + load_run(entry["dir"]) for entry in spec["runs"]]
+    fig, (ax_path, ax_kappa, ax_sigma) = plt.subplots(3, 1, figsize=(7, 10),
+                                                      gridspec_kw={"height_ratios": [2.2, 1, 1]})
+    draw_reference(ax_path, runs[0][2])
+    for label, trajectory, _, _ in runs:
+        draw_path(ax_path, trajectory, label)
+        draw_kappa(ax_kappa, trajectory, label)
+        ax_sigma.step(trajectory["s"], trajectory["sigma"], where="post", lw=1.1, label=label)
+    finish_path_axes(ax_path, spec["title"])
+    for ax, name in ((ax_kappa, "κ [1/m]"), (ax_sigma, "σ [1/m²] (commanded)")):
+        ax.set_xlabel("s [m]")
+        ax.set_ylabel(name)
+        ax.grid(True, alpha=0.3)
+        ax.legend(fontsize=7, loc="best")
+    save(fig, spec["output"])
+
+
+def paths_figure(spec):
+    groups = spec["groups"]
+    fig, axes = plt.subplots(2, len(groups), figsize=(6 * len(groups), 9), squeeze=False,
+                             gridspec_kw={"height_ratios": [2, 1]})
+    for column, group in enumerate(groups):
+        ax_path, ax_kappa = axes[0][column], axes[1][column]
+        runs = [(entry["label"],) + load_run(entry["dir"]) for entry in group["runs"]]
+        if runs:
+            draw_reference(ax_path, runs[0][2])
+        for label, trajectory, _, summary in runs:
+            draw_path(ax_path, trajectory, f"{label} ({summary['overshoot_m']:.2f} m)")
+            draw_kappa(ax_kappa, trajectory, label)
+        finish_path_axes(ax_path, f"{spec['title']}: {group['title']} (overshoot)")
+        ax_kappa.set_xlabel("s [m]")
+        ax_kappa.set_ylabel("κ [1/m]")
+        ax_kappa.grid(True, alpha=0.3)
+    save(fig, spec["output"])
+
+
+def sweep_figure(spec):
+    fig, (ax_over, ax_settle) = plt.subplots(1, 2, figsize=(11, 4))
+    for series in spec["series"]:
+        ax_over.plot(series["x"], series["overshoot"], "o-", label=series["label"])
+        settled = [(x, d) for x, d in zip(series["x"], series["settling"]) if d is not None]
+        ax_settle.plot([x for x, _ in settled], [d for _, d in settled], "o-", label=series["label"])
+        unsettled = [x for x, d in zip(series["x"], series["settling"]) if d is None]
+        if unsettled:
+            ax_settle.plot(unsettled, [0.0] * len(unsettled), "x", ms=9,
+                           label=f"{series['label']}: not settled")
+    ax_over.set_ylabel("overshoot [m]")
+    ax_settle.set_ylabel("settling distance, worst window [m]")
+    for ax in (ax_over, ax_settle):
+        ax.set_xlabel("LA [m]")
+        ax.grid(True, alpha=0.3)
+        ax.legend(fontsize=8)
+    fig.suptitle(spec["title"], fontsize=11)
+    save(fig, spec["output"])
+
+
+DRAW = {"run": lambda spec: run_figures(spec["dir"]), "overview": overview_figure,
+        "paths": paths_figure, "sweep": sweep_figure}
+
+
+def main():
+    if len(sys.argv) != 2:
+        sys.exit("usage: plot_paper.py MANIFEST.json")
+    with open(sys.argv[1], encoding="utf-8") as f:
+        manifest = json.load(f)
+    for spec in manifest["figures"]:
+        DRAW[spec["kind"]](spec)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,845 @@
+#include "ccpilot/control/paper_experiments.hpp"
+
+#include <spawn.h>
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <functional>
+#include <limits>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <stdexcept>
+
+#include "ccpilot/geometry/planner.hpp"
+
+extern char** environ;
+
+namespace ccpilot::control {
+namespace {
+
+using geometry::Configuration;
+using geometry::kPi;
+using nlohmann::json;
+namespace fs = std::filesystem;
+
+// ------------------------------------------------------------ the cases
+// The paper's bounds (§3, line following); the square's are not stated there, so
+// every case uses these. α = 1 makes every clothoid's sharpness σmax (eq. 2–5):
+// the paper's fig. 6 compares "paths with different sharpness" σmax = 0.25, 0.5, 1.
+const geometry::CurvatureBounds kPaperBounds{1.0, 0.1, 1.0};
+const geometry::ClothoidAlphas kSharpest{1.0, 1.0, 1.0, 1.0};
+constexpr double kPeriod = 0.1;  // [s], the paper's control period
+
+const std::vector<double> kSquareSpeeds{0.5, 1.0, 2.0};           // [m/s]
+const std::vector<double> kSquareLookaheads{1.0, 1.5, 2.0, 3.0};  // [m]
+const std::vector<double> kSweepLookaheads{1.0, 1.5, 2.0, 2.5, 3.0, 3.5, 4.0, 4.5, 5.0};  // [m]
+constexpr double kSweepSpeed = 1.0;        // [m/s]
+constexpr double kFigureLookahead = 1.5;   // the paper's fig. 7 look-ahead [m]
+const std::vector<double> kLineSigmaMax{0.25, 0.5, 1.0};  // [1/m²]
+constexpr double kCaseSpeed = 1.0;  // [m/s]: line and way-points, and a single square run's default
+
+// The look-ahead of the line (the paper's), the way-points and a single square run (fig. 7's).
+double caseLookahead(PaperCase which) {
+  switch (which) {
+    case PaperCase::line: return 10.0;
+    case PaperCase::waypoints: return 3.0;
+    default: return kFigureLookahead;
+  }
+}
+
+// Runs stop at the reference's end; a run still going after ten times the
+// time to drive the reference once is recorded as not having reached it.
+constexpr double kTimeLimitFactor = 10.0;
+
+std::string number(double value) {
+  std::ostringstream out;
+  out << value;
+  return out.str();
+}
+
+std::vector<Point2> squareTwoLaps() {
+  const std::vector<Point2> corners{{0, 0}, {6, 0}, {6, 6}, {0, 6}};
+  std::vector<Point2> points;
+  for (int lap = 0; lap < 2; ++lap) points.insert(points.end(), corners.begin(), corners.end());
+  points.push_back(corners.front());
+  return points;
+}
+
+// Five way-points with left and right turns of 53° to 117°, in the spirit of fig. 5a.
+const std::vector<Point2> kWaypoints{{0, 0}, {10, 0}, {16, 8}, {26, 8}, {30, 0}};
+
+double polylineLength(const std::vector<Point2>& points) {
+  double length = 0.0;
+  for (std::size_t i = 0; i + 1 < points.size(); ++i)
+    length += std::hypot(points[i + 1].x - points[i].x, points[i + 1].y - points[i].y);
+  return length;
+}
+
+ControllerSettings settingsFor(ControllerKind kind, double speed_mps, double lookahead_m) {
+  ControllerSettings s;
+  s.kind = kind;
+  s.speed_mps = speed_mps;
+  s.lookahead_m = lookahead_m;
+  s.period_s = kPeriod;
+  s.bounds = kPaperBounds;
+  s.alphas = kSharpest;
+  return s;
+}
+
+std::string controllerLabel(ControllerKind kind) { return kind == ControllerKind::dcc ? "DCC" : "PP"; }
+
+PaperRun makeRun(PaperCase which, const ControllerSettings& settings) {
+  PaperRun run;
+  run.which = which;
+  run.settings = settings;
+  const std::string kind(toString(settings.kind));
+  switch (which) {
+    case PaperCase::line:
+      // The x-axis toward +x, from behind the start so the cross-track is y throughout.
+      run.reference_points = {{-20, 0}, {100, 0}};
+      run.start = {0, 5, -135.0 * kPi / 180.0, 0};
+      run.name = kind;
+      run.label = controllerLabel(settings.kind);
+      if (settings.kind == ControllerKind::dcc) {
+        run.name += "_sigma_max_" + number(settings.bounds.sigma_max);
+        run.label += " σmax = " + number(settings.bounds.sigma_max);
+      }
+      break;
+    case PaperCase::waypoints:
+      run.reference_points = kWaypoints;
+      run.start = {0, 0, 0, 0};
+      run.name = kind;
+      run.label = controllerLabel(settings.kind);
+      break;
+    case PaperCase::square:
+    case PaperCase::lookahead:
+      run.reference_points = squareTwoLaps();
+      run.start = {0, 0, 0, 0};
+      run.name = kind + "_v" + number(settings.speed_mps) + "_la" + number(settings.lookahead_m);
+      run.label = controllerLabel(settings.kind) + " v = " + number(settings.speed_mps) + " m/s, LA = " +
+                  number(settings.lookahead_m) + " m";
+      break;
+  }
+  run.max_duration_s = kTimeLimitFactor * polylineLength(run.reference_points) / settings.speed_mps;
+  return run;
+}
+
+const std::map<PaperCase, std::string_view> kCaseNames{{PaperCase::line, "line"},
+                                                        {PaperCase::waypoints, "waypoints"},
+                                                        {PaperCase::square, "square"},
+                                                        {PaperCase::lookahead, "lookahead"}};
+
+// ------------------------------------------------------------ metrics
+// The run as samples at every period start plus its end: time, progress, cross-track.
+struct Samples {
+  std::vector<double> t, progress, cross_track, heading_error;
+};
+
+Samples samplesOf(const ClosedLoopRun& run) {
+  Samples out;
+  for (const ExecutedStep& step : run.steps) {
+    out.t.push_back(step.t_s);
+    out.progress.push_back(step.progress_s);
+    out.cross_track.push_back(step.nearest.cross_track);
+    out.heading_error.push_back(geometry::wrapAngle(step.state.theta - step.nearest.heading));
+  }
+  out.t.push_back(run.final_t_s);
+  out.progress.push_back(run.final_progress_s);
+  out.cross_track.push_back(run.final_nearest.cross_track);
+  out.heading_error.push_back(geometry::wrapAngle(run.final_state.theta - run.final_nearest.heading));
+  return out;
+}
+
+// Settling windows (see RunMetrics) as sample index ranges [begin, end).
+struct Window {
+  std::size_t begin, end;
+};
+
+std::vector<Window> settlingWindows(const Samples& samples, const ReferencePath& reference, double lookahead) {
+  std::vector<double> starts{samples.progress.front()};
+  for (double corner : reference.corners())
+    if (corner > starts.front()) starts.push_back(corner);
+  const auto first_at = [&](double s) {
+    return std::size_t(std::find_if(samples.progress.begin(), samples.progress.end(),
+                                    [s](double progress) { return progress >= s; }) -
+                       samples.progress.begin());
+  };
+  std::vector<Window> windows;
+  for (std::size_t k = 0; k < starts.size(); ++k) {
+    const std::size_t begin = first_at(starts[k]);
+    const std::size_t end = k + 1 < starts.size() ? first_at(starts[k + 1] - lookahead) : samples.t.size();
+    if (begin < end) windows.push_back({begin, end});
+  }
+  return windows;
+}
+
+}  // namespace
+
+std::string_view toString(PaperCase which) { return kCaseNames.at(which); }
+
+std::optional<PaperCase> paperCaseFromString(std::string_view name) {
+  for (const auto& [which, text] : kCaseNames)
+    if (text == name) return which;
+  return std::nullopt;
+}
+
+std::vector<PaperRun> paperRuns(PaperCase which) {
+  std::vector<PaperRun> runs;
+  switch (which) {
+    case PaperCase::line:
+      for (double sigma_max : kLineSigmaMax) {
+        ControllerSettings s = settingsFor(ControllerKind::dcc, kCaseSpeed, caseLookahead(which));
+        s.bounds.sigma_max = sigma_max;
+        runs.push_back(makeRun(which, s));
+      }
+      runs.push_back(makeRun(which, settingsFor(ControllerKind::pure_pursuit, kCaseSpeed, caseLookahead(which))));
+      break;
+    case PaperCase::waypoints:
+      for (ControllerKind kind : {ControllerKind::dcc, ControllerKind::pure_pursuit})
+        runs.push_back(makeRun(which, settingsFor(kind, kCaseSpeed, caseLookahead(which))));
+      break;
+    case PaperCase::square:
+      for (ControllerKind kind : {ControllerKind::dcc, ControllerKind::pure_pursuit})
+        for (double v : kSquareSpeeds)
+          for (double la : kSquareLookaheads) runs.push_back(makeRun(which, settingsFor(kind, v, la)));
+      break;
+    case PaperCase::lookahead:
+      for (ControllerKind kind : {ControllerKind::dcc, ControllerKind::pure_pursuit})
+        for (double la : kSweepLookaheads) runs.push_back(makeRun(which, settingsFor(kind, kSweepSpeed, la)));
+      break;
+  }
+  return runs;
+}
+
+PaperRun paperRun(PaperCase which, ControllerKind kind, std::optional<double> speed_mps,
+                  std::optional<double> lookahead_m) {
+  if (which == PaperCase::lookahead)
+    throw std::invalid_argument("the lookahead case is a sweep; a single run takes line, waypoints or square");
+  const ControllerSettings settings = settingsFor(kind, speed_mps.value_or(kCaseSpeed), lookahead_m.value_or(caseLookahead(which)));
+  validate(settings);
+  return makeRun(which, settings);
+}
+
+RunMetrics measureRun(const ClosedLoopRun& run, const ReferencePath& reference, const ControllerSettings& settings) {
+  RunMetrics m;
+  const double v = settings.speed_mps;
+  for (const ExecutedStep& step : run.steps) {
+    m.overshoot_m = std::max(m.overshoot_m, -step.nearest.cross_track);
+    m.max_kappa_jump = std::max(m.max_kappa_jump, step.kappa_jump());
+    for (const geometry::Segment& seg : step.driven.segments()) {
+      m.max_abs_kappa = std::max({m.max_abs_kappa, std::abs(seg.kappa), std::abs(seg.kappa + seg.sigma * seg.length)});
+      if (seg.length > 0.0) m.max_abs_sigma = std::max(m.max_abs_sigma, std::abs(seg.sigma));
+    }
+    switch (step.source) {
+      case CommandSource::planned: ++m.planned_steps; break;
+      case CommandSource::previous_plan: ++m.previous_plan_steps; break;
+      case CommandSource::farther_target: ++m.farther_target_steps; break;
+      case CommandSource::unwind: ++m.unwind_steps; break;
+      case CommandSource::pure_pursuit: ++m.pure_pursuit_steps; break;
+    }
+  }
+  m.overshoot_m = std::max(m.overshoot_m, -run.final_nearest.cross_track);
+  m.path_length_m = v * run.final_t_s;
+  m.final_cross_track_m = run.final_nearest.cross_track;
+  m.reached_end = run.reached_end;
+  const Samples samples = samplesOf(run);
+  bool all_settled = true;
+  double worst = 0.0;
+  for (const Window& w : settlingWindows(samples, reference, settings.lookahead_m)) {
+    std::size_t settled_from = w.begin;  // first sample after the last one outside the tolerance
+    for (std::size_t i = w.begin; i < w.end; ++i)
+      if (std::abs(samples.cross_track[i]) >= kSettlingTolerance) settled_from = i + 1;
+    if (settled_from == w.end) {
+      m.settling_by_window_m.push_back(std::nullopt);
+      all_settled = false;
+    } else {
+      const double distance = v * (samples.t[settled_from] - samples.t[w.begin]);
+      m.settling_by_window_m.push_back(distance);
+      worst = std::max(worst, distance);
+    }
+  }
+  if (all_settled && !m.settling_by_window_m.empty()) m.settling_distance_m = worst;
+  const double initial_error = std::abs(samples.heading_error.front());
+  constexpr double kAligned = 1e-9;  // [rad]
+  for (std::size_t i = 0; i < samples.t.size() && initial_error > kAligned; ++i) {
+    if (std::abs(samples.heading_error[i]) <= 0.5 * initial_error) {
+      m.half_turn_distance_m = v * samples.t[i];
+      break;
+    }
+  }
+  return m;
+}
+
+namespace {
+
+// ------------------------------------------------------------ files
+void writeText(const fs::path& file, const std::string& text) {
+  std::ofstream out(file, std::ios::binary);
+  out << text;
+  if (!out) throw std::runtime_error("cannot write " + file.string());
+}
+
+json optionalJson(const std::optional<double>& value) { return value ? json(*value) : json(nullptr); }
+
+json paramsJson(const PaperRun& run) {
+  const ControllerSettings& s = run.settings;
+  json points = json::array();
+  for (const Point2& p : run.reference_points) points.push_back({p.x, p.y});
+  return {{"case", toString(run.which)},
+          {"controller", toString(s.kind)},
+          {"speed_mps", s.speed_mps},
+          {"lookahead_m", s.lookahead_m},
+          {"period_s", s.period_s},
+          {"kappa_max", s.bounds.kappa_max},
+          {"sigma_min", s.bounds.sigma_min},
+          {"sigma_max", s.bounds.sigma_max},
+          {"alphas", {s.alphas.a1, s.alphas.a2, s.alphas.b1, s.alphas.b2}},
+          {"start", {{"x", run.start.x}, {"y", run.start.y}, {"theta", run.start.theta}, {"kappa", run.start.kappa}}},
+          {"reference_polyline", points},
+          {"max_duration_s", run.max_duration_s}};
+}
+
+// At most this many fallback periods are listed one by one in summary.json (all are counted).
+constexpr std::size_t kListedFallbacks = 100;
+
+json summaryJson(const PaperRun& run, const ClosedLoopRun& closed, const RunMetrics& m) {
+  json settling = json::array();
+  for (const auto& d : m.settling_by_window_m) settling.push_back(optionalJson(d));
+  json fallbacks = json::array();
+  for (const ExecutedStep& step : closed.steps) {
+    if (step.source == CommandSource::planned || step.source == CommandSource::pure_pursuit) continue;
+    if (fallbacks.size() == kListedFallbacks) break;
+    fallbacks.push_back({{"t", step.t_s}, {"command", toString(step.source)}, {"why", step.note}});
+  }
+  return {{"name", run.name},
+          {"label", run.label},
+          {"overshoot_m", m.overshoot_m},
+          {"settling_distance_m", optionalJson(m.settling_distance_m)},
+          {"settling_by_window_m", settling},
+          {"settling_tolerance_m", kSettlingTolerance},
+          {"half_turn_distance_m", optionalJson(m.half_turn_distance_m)},
+          {"max_abs_kappa", m.max_abs_kappa},
+          {"max_abs_sigma", m.max_abs_sigma},
+          {"max_kappa_jump", m.max_kappa_jump},
+          {"path_length_m", m.path_length_m},
+          {"final_cross_track_m", m.final_cross_track_m},
+          {"reached_end", m.reached_end},
+          {"duration_s", closed.final_t_s},
+          {"commands",
+           {{"planned", m.planned_steps},
+            {"previous_plan", m.previous_plan_steps},
+            {"farther_target", m.farther_target_steps},
+            {"unwind", m.unwind_steps},
+            {"pure_pursuit", m.pure_pursuit_steps}}},
+          {"fallbacks", fallbacks},
+          {"params", paramsJson(run)}};
+}
+
+std::string trajectoryCsv(const ClosedLoopRun& closed, double speed_mps) {
+  std::ostringstream out;
+  out.precision(12);
+  out << "t,x,y,theta,kappa,sigma,v,cross_track\n";
+  for (const ExecutedStep& step : closed.steps) {
+    const Configuration& q = step.state;
+    out << step.t_s << ',' << q.x << ',' << q.y << ',' << q.theta << ',' << step.driven.start().kappa << ','
+        << step.driven.sigmaAt(0.0) << ',' << speed_mps << ',' << step.nearest.cross_track << '\n';
+  }
+  return out.str();
+}
+
+std::string referenceCsv(const std::vector<Point2>& points) {
+  std::ostringstream out;
+  out.precision(12);
+  out << "x,y\n";
+  for (const Point2& p : points) out << p.x << ',' << p.y << '\n';
+  return out.str();
+}
+
+struct Outcome {
+  PaperRun run;
+  RunMetrics metrics;
+  fs::path dir;
+};
+
+void drawFigures(const json& figures, const fs::path& dir, const PlotTool& plot, std::ostream& log) {
+  const fs::path manifest = dir / "figures.json";
+  writeText(manifest, json{{"figures", figures}}.dump(2) + "\n");
+  const std::string python = plot.python.string(), script = plot.script.string(), spec = manifest.string();
+  std::vector<char*> argv{const_cast<char*>(python.c_str()), const_cast<char*>(script.c_str()),
+                          const_cast<char*>(spec.c_str()), nullptr};
+  log << "plotting: " << python << " " << script << " " << spec << "\n" << std::flush;
+  pid_t pid = 0;
+  if (const int error = posix_spawn(&pid, python.c_str(), nullptr, nullptr, argv.data(), environ); error != 0)
+    throw std::runtime_error("cannot start the plotting tool " + python + ": " + std::strerror(error));
+  int status = 0;
+  if (waitpid(pid, &status, 0) != pid || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
+    throw std::runtime_error("the plotting tool failed: " + python + " " + script + " " + spec);
+  fs::remove(manifest);
+}
+
+json runFigure(const fs::path& dir) { return {{"kind", "run"}, {"dir", dir.string()}}; }
+
+json runEntries(const std::vector<const Outcome*>& outcomes) {
+  json entries = json::array();
+  for (const Outcome* o : outcomes) entries.push_back({{"dir", o->dir.string()}, {"label", o->run.label}});
+  return entries;
+}
+
+std::vector<const Outcome*> select(const std::vector<Outcome>& outcomes,
+                                   const std::function<bool(const PaperRun&)>& keep) {
+  std::vector<const Outcome*> chosen;
+  for (const Outcome& o : outcomes)
+    if (keep(o.run)) chosen.push_back(&o);
+  return chosen;
+}
+
+bool isDcc(const PaperRun& r) { return r.settings.kind == ControllerKind::dcc; }
+
+// The overview figures of a case (file name → manifest entry), drawn next to its runs.
+json caseFigures(PaperCase which, const std::vector<Outcome>& outcomes, const fs::path& dir) {
+  json figures = json::array();
+  const auto paths_figure = [&](const std::string& file, const std::string& title,
+                                const std::function<bool(const PaperRun&)>& keep) {
+    json groups = json::array();
+    for (bool dcc : {true, false}) {
+      groups.push_back({{"title", dcc ? "DCC" : "pure pursuit"},
+                        {"runs", runEntries(select(outcomes, [&](const PaperRun& r) {
+                           return isDcc(r) == dcc && keep(r);
+                         }))}});
+    }
+    figures.push_back({{"kind", "paths"}, {"output", (dir / file).string()}, {"title", title}, {"groups", groups}});
+  };
+  switch (which) {
+    case PaperCase::line:
+    case PaperCase::waypoints:
+      figures.push_back({{"kind", "overview"},
+                         {"output", (dir / "overview.png").string()},
+                         {"title", which == PaperCase::line ? "Line following, start (0, 5, -135°), LA = 10 m, v = 1 m/s"
+                                                            : "Way-points, LA = 3 m, v = 1 m/s"},
+                         {"runs", runEntries(select(outcomes, [](const PaperRun&) { return true; }))}});
+      break;
+    case PaperCase::square:
+      for (double la : kSquareLookaheads)
+        paths_figure("paths_la" + number(la) + ".png", "Square, two laps, LA = " + number(la) + " m",
+                     [la](const PaperRun& r) { return r.settings.lookahead_m == la; });
+      break;
+    case PaperCase::lookahead: {
+      paths_figure("paths.png", "Square, v = " + number(kSweepSpeed) + " m/s, look-ahead sweep",
+                   [](const PaperRun&) { return true; });
+      json series = json::array();
+      for (bool dcc : {true, false}) {
+        json x = json::array(), overshoot = json::array(), settling = json::array();
+        for (const Outcome* o : select(outcomes, [dcc](const PaperRun& r) { return isDcc(r) == dcc; })) {
+          x.push_back(o->run.settings.lookahead_m);
+          overshoot.push_back(o->metrics.overshoot_m);
+          settling.push_back(optionalJson(o->metrics.settling_distance_m));
+        }
+        series.push_back({{"label", dcc ? "DCC" : "pure pursuit"}, {"x", x}, {"overshoot", overshoot},
+                          {"settling", settling}});
+      }
+      figures.push_back({{"kind", "sweep"},
+                         {"output", (dir / "sweep.png").string()},
+                         {"title", "Square, v = " + number(kSweepSpeed) + " m/s: overshoot and settling vs LA"},
+                         {"series", series}});
+      break;
+    }
+  }
+  return figures;
+}
+
+std::string runsCsv(const std::vector<Outcome>& outcomes) {
+  std::ostringstream out;
+  out.precision(8);
+  out << "name,controller,speed_mps,lookahead_m,sigma_max,overshoot_m,settling_distance_m,max_kappa_jump,"
+         "max_abs_kappa,max_abs_sigma,path_length_m,final_cross_track_m,reached_end,previous_plan_steps,"
+         "farther_target_steps,unwind_steps\n";
+  for (const Outcome& o : outcomes) {
+    const RunMetrics& m = o.metrics;
+    const ControllerSettings& s = o.run.settings;
+    out << o.run.name << ',' << toString(s.kind) << ',' << s.speed_mps << ',' << s.lookahead_m << ','
+        << s.bounds.sigma_max << ',' << m.overshoot_m << ',';
+    if (m.settling_distance_m) out << *m.settling_distance_m;
+    out << ',' << m.max_kappa_jump << ',' << m.max_abs_kappa << ',' << m.max_abs_sigma << ',' << m.path_length_m
+        << ',' << m.final_cross_track_m << ',' << (m.reached_end ? "true" : "false") << ','
+        << m.previous_plan_steps << ',' << m.farther_target_steps << ',' << m.unwind_steps << '\n';
+  }
+  return out.str();
+}
+
+std::vector<Outcome> simulateCase(PaperCase which, const fs::path& dir, std::ostream& log) {
+  std::vector<Outcome> outcomes;
+  for (const PaperRun& run : paperRuns(which)) {
+    const fs::path run_dir = dir / run.name;
+    const RunMetrics m = writeRun(run, run_dir);
+    log << toString(which) << "/" << run.name << ": overshoot " << m.overshoot_m << " m, settling "
+        << (m.settling_distance_m ? number(*m.settling_distance_m) + " m" : std::string("not settled"))
+        << ", max kappa jump " << m.max_kappa_jump << " 1/m"
+        << (m.fallback_steps() > 0
+                ? ", fallbacks " + std::to_string(m.fallback_steps())
+                : std::string())
+        << "\n";
+    outcomes.push_back({run, m, run_dir});
+  }
+  writeText(dir / "runs.csv", runsCsv(outcomes));
+  return outcomes;
+}
+
+json caseFiguresWithRuns(PaperCase which, const std::vector<Outcome>& outcomes, const fs::path& dir) {
+  json figures = json::array();
+  for (const Outcome& o : outcomes) figures.push_back(runFigure(o.dir));
+  for (const json& f : caseFigures(which, outcomes, dir)) figures.push_back(f);
+  return figures;
+}
+
+// ------------------------------------------------------------ the report
+constexpr double kMonotoneTolerance = 1e-3;    // [m]: overshoot changes below 1 mm are ties
+constexpr double kContinuityTolerance = 1e-9;  // [1/m]
+
+std::string metres(double value, int digits = 3) {
+  std::ostringstream out;
+  out.setf(std::ios::fixed);
+  out.precision(digits);
+  out << value;
+  return out.str();
+}
+
+std::string settlingText(const RunMetrics& m) {
+  return m.settling_distance_m ? metres(*m.settling_distance_m, 2) : std::string("not settled");
+}
+
+double settlingOrInfinity(const RunMetrics& m) {
+  return m.settling_distance_m.value_or(std::numeric_limits<double>::infinity());
+}
+
+const Outcome& find(const std::vector<Outcome>& outcomes, ControllerKind kind, double v, double la) {
+  for (const Outcome& o : outcomes)
+    if (o.run.settings.kind == kind && o.run.settings.speed_mps == v && o.run.settings.lookahead_m == la) return o;
+  throw std::logic_error("missing run " + std::string(toString(kind)) + " v " + number(v) + " la " + number(la));
+}
+
+struct Claim {
+  std::string statement;
+  bool holds = false;
+  std::string evidence;
+};
+
+std::string verdict(bool holds) { return holds ? "**holds**" : "**fails**"; }
+
+// Monotone overshoot in LA for one controller at speed v: the steps that break it.
+std::vector<std::string> monotoneBreaks(const std::vector<Outcome>& outcomes, ControllerKind kind, double v,
+                                        const std::vector<double>& lookaheads, bool decreasing) {
+  std::vector<std::string> breaks;
+  for (std::size_t i = 0; i + 1 < lookaheads.size(); ++i) {
+    const double a = find(outcomes, kind, v, lookaheads[i]).metrics.overshoot_m;
+    const double b = find(outcomes, kind, v, lookaheads[i + 1]).metrics.overshoot_m;
+    if (decreasing ? b > a + kMonotoneTolerance : b < a - kMonotoneTolerance)
+      breaks.push_back("v " + number(v) + ": LA " + number(lookaheads[i]) + " → " + number(lookaheads[i + 1]) +
+                       " m gives " + metres(a) + " → " + metres(b) + " m");
+  }
+  return breaks;
+}
+
+std::string joined(const std::vector<std::string>& items, std::size_t limit = 6) {
+  std::string out;
+  for (std::size_t i = 0; i < items.size() && i < limit; ++i) out += (i ? "; " : "") + items[i];
+  if (items.size() > limit) out += "; … (" + std::to_string(items.size()) + " in all)";
+  return out;
+}
+
+std::vector<Claim> squareClaims(const std::vector<Outcome>& square, const std::vector<Outcome>& sweep) {
+  std::vector<Claim> claims;
+  std::vector<std::string> overshooting, dcc_worse, dcc_slower;
+  std::size_t cells = 0;
+  double worst_dcc = 0.0;
+  for (double v : kSquareSpeeds) {
+    for (double la : kSquareLookaheads) {
+      ++cells;
+      const RunMetrics& d = find(square, ControllerKind::dcc, v, la).metrics;
+      const RunMetrics& p = find(square, ControllerKind::pure_pursuit, v, la).metrics;
+      const std::string cell = "v " + number(v) + ", LA " + number(la);
+      worst_dcc = std::max(worst_dcc, d.overshoot_m);
+      if (d.overshoot_m >= kSettlingTolerance) overshooting.push_back(cell + ": " + metres(d.overshoot_m) + " m");
+      if (d.overshoot_m > p.overshoot_m)
+        dcc_worse.push_back(cell + ": DCC " + metres(d.overshoot_m) + " m > PP " + metres(p.overshoot_m) + " m");
+      if (!(settlingOrInfinity(d) < settlingOrInfinity(p)))
+        dcc_slower.push_back(cell + ": DCC " + settlingText(d) + " vs PP " + settlingText(p));
+    }
+  }
+  claims.push_back({"DCC is over-damped on the square: it never leaves the square by " +
+                        metres(kSettlingTolerance, 2) + " m or more",
+                    overshooting.empty(),
+                    overshooting.empty() ? "largest DCC overshoot " + metres(worst_dcc) + " m"
+                                         : std::to_string(overshooting.size()) + " of " + std::to_string(cells) +
+                                               " runs overshoot: " + joined(overshooting)});
+  claims.push_back({"DCC's overshoot is at most pure pursuit's at every v and LA", dcc_worse.empty(),
+                    dcc_worse.empty() ? "all " + std::to_string(cells) + " cells"
+                                      : std::to_string(dcc_worse.size()) + " of " + std::to_string(cells) +
+                                            " cells fail: " + joined(dcc_worse)});
+  claims.push_back({"DCC settles in a shorter distance than pure pursuit at every v and LA (worst window)",
+                    dcc_slower.empty(),
+                    dcc_slower.empty() ? "all " + std::to_string(cells) + " cells"
+                                       : std::to_string(dcc_slower.size()) + " of " + std::to_string(cells) +
+                                             " cells fail: " + joined(dcc_slower)});
+  std::vector<std::string> dcc_breaks, pp_breaks;
+  for (double v : kSquareSpeeds) {
+    for (const auto& b : monotoneBreaks(square, ControllerKind::dcc, v, kSquareLookaheads, true)) dcc_breaks.push_back(b);
+    for (const auto& b : monotoneBreaks(square, ControllerKind::pure_pursuit, v, kSquareLookaheads, false))
+      pp_breaks.push_back(b);
+  }
+  const auto sweep_dcc = monotoneBreaks(sweep, ControllerKind::dcc, kSweepSpeed, kSweepLookaheads, true);
+  const auto sweep_pp = monotoneBreaks(sweep, ControllerKind::pure_pursuit, kSweepSpeed, kSweepLookaheads, false);
+  claims.push_back({"DCC's overshoot shrinks as LA grows, at every v (square grid, 1 mm ties allowed)",
+                    dcc_breaks.empty(), dcc_breaks.empty() ? "non-increasing at every v" : joined(dcc_breaks)});
+  claims.push_back({"Pure pursuit's overshoot grows as LA grows, at every v (square grid)", pp_breaks.empty(),
+                    pp_breaks.empty() ? "non-decreasing at every v" : joined(pp_breaks)});
+  claims.push_back({"The same two trends over the look-ahead sweep (v = " + number(kSweepSpeed) + " m/s, LA " +
+                        number(kSweepLookaheads.front()) + "–" + number(kSweepLookaheads.back()) + " m)",
+                    sweep_dcc.empty() && sweep_pp.empty(),
+                    (sweep_dcc.empty() ? std::string("DCC non-increasing") : "DCC: " + joined(sweep_dcc)) + "; " +
+                        (sweep_pp.empty() ? std::string("PP non-decreasing") : "PP: " + joined(sweep_pp))});
+  return claims;
+}
+
+Claim continuityClaim(const std::vector<const std::vector<Outcome>*>& cases) {
+  double dcc_jump = 0.0, pp_min_jump = std::numeric_limits<double>::infinity();
+  double max_sigma = 0.0, sigma_limit = 0.0;
+  bool bounds_kept = true;
+  for (const auto* outcomes : cases) {
+    for (const Outcome& o : *outcomes) {
+      if (isDcc(o.run)) {
+        dcc_jump = std::max(dcc_jump, o.metrics.max_kappa_jump);
+        max_sigma = std::max(max_sigma, o.metrics.max_abs_sigma);
+        sigma_limit = std::max(sigma_limit, o.run.settings.bounds.sigma_max);
+        bounds_kept = bounds_kept && o.metrics.max_abs_sigma <= o.run.settings.bounds.sigma_max * (1 + 1e-12) &&
+                      o.metrics.max_abs_kappa <= o.run.settings.bounds.kappa_max * (1 + 1e-12);
+      } else {
+        pp_min_jump = std::min(pp_min_jump, o.metrics.max_kappa_jump);
+      }
+    }
+  }
+  return {"DCC's curvature is continuous and within its bounds in every run; pure pursuit's jumps",
+          dcc_jump <= kContinuityTolerance && bounds_kept && pp_min_jump > kContinuityTolerance,
+          "largest DCC κ jump " + number(dcc_jump) + " 1/m, |σ| ≤ " + number(max_sigma) + " 1/m² (bound " +
+              number(sigma_limit) + "); smallest PP max κ jump per run " + metres(pp_min_jump) + " 1/m"};
+}
+
+Claim sharpnessClaim(const std::vector<Outcome>& line) {
+  std::vector<const Outcome*> dcc = select(line, isDcc);
+  bool faster = true;
+  std::string turn, settle;
+  const auto half_turn = [](const RunMetrics& m) {
+    return m.half_turn_distance_m.value_or(std::numeric_limits<double>::infinity());
+  };
+  for (std::size_t i = 0; i < dcc.size(); ++i) {
+    const RunMetrics& m = dcc[i]->metrics;
+    const std::string sigma = "σmax " + number(dcc[i]->run.settings.bounds.sigma_max) + ": ";
+    turn += (i ? ", " : "") + sigma +
+            (m.half_turn_distance_m ? metres(*m.half_turn_distance_m, 2) + " m" : std::string("never"));
+    settle += (i ? ", " : "") + sigma + settlingText(m) + (m.settling_distance_m ? " m" : "");
+    if (i > 0 && !(half_turn(m) < half_turn(dcc[i - 1]->metrics))) faster = false;
+  }
+  return {"Line following: the higher the sharpness, the faster DCC turns toward the line", faster,
+          "half-turn distance " + turn + " (settling on the line, not claimed by the paper: " + settle + ")"};
+}
+
+// Extent of a 90° DCC turn at the paper's bounds: how far ahead of and beside a
+// corner the turn needs (planScc between far-apart lines, minus the lines).
+double quarterTurnExtent() {
+  constexpr double kFar = 100.0;  // [m]
+  const geometry::PlanResult turn =
+      geometry::planScc({0, 0, 0, 0}, {kFar, kFar, kPi / 2, 0}, kPaperBounds, kSharpest.a1, kSharpest.a2);
+  if (!turn.ok()) throw std::logic_error("quarter turn: " + turn.message);
+  return kFar - turn.path.segments().front().length;
+}
+
+// The paper's square trends restricted to the sweep's look-aheads ≥ min_lookahead.
+Claim longLookaheadClaim(const std::vector<Outcome>& sweep, double min_lookahead) {
+  std::vector<double> lookaheads;
+  for (double la : kSweepLookaheads)
+    if (la >= min_lookahead) lookaheads.push_back(la);
+  Claim claim{"Sweep at LA ≥ 2D = " + metres(min_lookahead, 2) +
+                  " m only: DCC's overshoot ≤ PP's, shrinking with LA; PP's growing",
+              false, "no look-ahead of the sweep is that long"};
+  if (lookaheads.empty()) return claim;
+  std::vector<std::string> problems = monotoneBreaks(sweep, ControllerKind::dcc, kSweepSpeed, lookaheads, true);
+  for (const auto& b : monotoneBreaks(sweep, ControllerKind::pure_pursuit, kSweepSpeed, lookaheads, false))
+    problems.push_back("PP " + b);
+  std::string values;
+  for (double la : lookaheads) {
+    const double d = find(sweep, ControllerKind::dcc, kSweepSpeed, la).metrics.overshoot_m;
+    const double p = find(sweep, ControllerKind::pure_pursuit, kSweepSpeed, la).metrics.overshoot_m;
+    if (d > p) problems.push_back("LA " + number(la) + ": DCC " + metres(d) + " m > PP " + metres(p) + " m");
+    values += (values.empty() ? "" : ", ") + std::string("LA ") + number(la) + ": " + metres(d) + " / " + metres(p);
+  }
+  claim.holds = problems.empty();
+  claim.evidence = "overshoot DCC / PP [m]: " + values + (problems.empty() ? "" : "; fails: " + joined(problems));
+  return claim;
+}
+
+std::string imageLink(const fs::path& root, const fs::path& file, const std::string& caption) {
+  return "![" + caption + "](" + fs::relative(file, root).generic_string() + ")\n";
+}
+
+std::string reportMarkdown(const fs::path& root, const std::vector<Outcome>& line,
+                           const std::vector<Outcome>& waypoints, const std::vector<Outcome>& square,
+                           const std::vector<Outcome>& sweep) {
+  std::ostringstream md;
+  const double extent = quarterTurnExtent();
+  md << "# The paper's experiments, reproduced\n\n"
+     << "Girbés, Armesto, Tornero, *Continuous-Curvature Control of Mobile Robots with Constrained "
+        "Kinematics*, IFAC 2011, §3. Generated by `ccpilot paper all --out "
+     << root.generic_string()
+     << "` (deterministic: the same build writes the same numbers); do not edit by hand.\n\n"
+     << "## Set-up\n\n"
+     << "- Exact kinematic simulation of eq. 1 at constant speed: every control period (T = " << number(kPeriod)
+     << " s) the vehicle drives the commanded curvature/sharpness profile in closed form (clothoids, arcs, "
+        "lines), no integration error.\n"
+     << "- Bounds (the paper's, from its line-following case; it states none for the square): κmax = "
+     << number(kPaperBounds.kappa_max) << " 1/m, σmin = " << number(kPaperBounds.sigma_min)
+     << " 1/m², σmax = " << number(kPaperBounds.sigma_max)
+     << " 1/m² (line case: 0.25, 0.5, 1). α = 1 for every clothoid, so each clothoid uses σmax (the paper's "
+        "\"paths with different sharpness\").\n"
+     << "- Target (both controllers): the reference configuration at arc length s + LA, s the vehicle's "
+        "progress along the reference (its projection, searched only ahead of the previous one, within LA + 1 m).\n"
+     << "- DCC: every period the shortest DCC path (planDcc) from the vehicle's (x, y, θ, κ) to the target "
+        "(with the reference heading and curvature there); the first v·T metres are driven. When the planner "
+        "has no solution: the rest of the last plan, else the target at 2·LA, else κ unwound toward 0 at σmax "
+        "for one period (all logged in summary.json, counted as fallback periods below).\n"
+     << "- Pure pursuit: κ = 2 sin α / d toward the same target (d its distance), clipped to κmax, held for the "
+        "period.\n"
+     << "- Overshoot: the largest distance right of the reference (outside the counter-clockwise square). "
+        "Settling: after the start and after each corner, the distance driven until |cross-track| stays below "
+     << metres(kSettlingTolerance, 2)
+     << " m up to where the target reaches the next corner (next corner − LA); the table gives the worst over "
+        "the run, \"not settled\" when some window never settles. Max κ jump: the largest curvature "
+        "discontinuity at a period boundary. Half-turn distance (line case): the distance driven until the "
+        "heading error to the reference is first half its initial value.\n\n";
+
+  std::vector<Claim> claims = squareClaims(square, sweep);
+  claims.push_back(longLookaheadClaim(sweep, 2.0 * extent));
+  claims.push_back(continuityClaim({&line, &waypoints, &square, &sweep}));
+  claims.push_back(sharpnessClaim(line));
+  md << "## Claims\n\n| claim | verdict | evidence |\n|---|---|---|\n";
+  for (const Claim& c : claims) md << "| " << c.statement << " | " << verdict(c.holds) << " | " << c.evidence << " |\n";
+
+  double pp_worst = 0.0;
+  for (const Outcome& o : square)
+    if (!isDcc(o.run)) pp_worst = std::max(pp_worst, o.metrics.overshoot_m);
+  md << "\n## Why (where a claim fails)\n\n"
+     << "A 90° DCC turn at these bounds (σ = σmax = " << number(kPaperBounds.sigma_max) << " 1/m², κmax = "
+     << number(kPaperBounds.kappa_max) << " 1/m) needs D = " << metres(extent)
+     << " m both before and beside the corner (clothoid, arc, clothoid between two lines). The target is on "
+        "the next edge only once the vehicle is within LA of the corner, and the DCC to it can turn left "
+        "without looping only while the vehicle is still at least D before the corner and the target at least "
+        "D past it, which needs LA ≥ 2D = "
+     << metres(2 * extent)
+     << " m. Below that, the shortest DCC path to the target is a loop the other way, outside the square, "
+        "which the controller follows faithfully: κ stays continuous and within bounds, but the motion is not "
+        "over-damped. Pure pursuit has no such constraint: it saturates at κmax and cuts back to the edge "
+        "(largest square overshoot "
+     << metres(pp_worst)
+     << " m). The paper does not give its bounds for the square; a turn extent small compared with LA is "
+        "what its claims need. The last claim checks the paper's trends on the sweep's look-aheads at or above "
+        "2D only.\n\n";
+
+  md << "## Square (fig. 7): controller × v × LA\n\n"
+     << "| v [m/s] | LA [m] | DCC overshoot [m] | PP overshoot [m] | DCC settling [m] | PP settling [m] | "
+        "DCC max κ jump [1/m] | PP max κ jump [1/m] | DCC fallback periods |\n"
+     << "|---|---|---|---|---|---|---|---|---|\n";
+  for (double v : kSquareSpeeds) {
+    for (double la : kSquareLookaheads) {
+      const RunMetrics& d = find(square, ControllerKind::dcc, v, la).metrics;
+      const RunMetrics& p = find(square, ControllerKind::pure_pursuit, v, la).metrics;
+      md << "| " << number(v) << " | " << number(la) << " | " << metres(d.overshoot_m) << " | "
+         << metres(p.overshoot_m) << " | " << settlingText(d) << " | " << settlingText(p) << " | "
+         << number(d.max_kappa_jump) << " | " << metres(p.max_kappa_jump) << " | "
+         << d.fallback_steps() << (d.reached_end ? "" : " (did not finish)") << " |\n";
+    }
+  }
+  md << "\n";
+  for (double la : kSquareLookaheads)
+    md << imageLink(root, root / "square" / ("paths_la" + number(la) + ".png"), "square, LA = " + number(la) + " m");
+
+  md << "\n## Look-ahead sweep (fig. 8): square, v = " << number(kSweepSpeed) << " m/s\n\n"
+     << "| LA [m] | DCC overshoot [m] | PP overshoot [m] | DCC settling [m] | PP settling [m] | DCC fallback "
+        "periods |\n|---|---|---|---|---|---|\n";
+  for (double la : kSweepLookaheads) {
+    const RunMetrics& d = find(sweep, ControllerKind::dcc, kSweepSpeed, la).metrics;
+    const RunMetrics& p = find(sweep, ControllerKind::pure_pursuit, kSweepSpeed, la).metrics;
+    md << "| " << number(la) << " | " << metres(d.overshoot_m) << " | " << metres(p.overshoot_m) << " | "
+       << settlingText(d) << " | " << settlingText(p) << " | " << d.fallback_steps()
+       << (d.reached_end ? "" : " (did not finish)") << " |\n";
+  }
+  md << "\n"
+     << imageLink(root, root / "lookahead" / "sweep.png", "overshoot and settling vs LA")
+     << imageLink(root, root / "lookahead" / "paths.png", "paths over the look-ahead sweep");
+
+  const auto small_table = [&](const std::vector<Outcome>& outcomes) {
+    md << "| run | half-turn distance [m] | overshoot [m] | settling [m] | final cross-track [m] | "
+          "max |κ| [1/m] | max |σ| [1/m²] | max κ jump [1/m] |\n|---|---|---|---|---|---|---|---|\n";
+    for (const Outcome& o : outcomes) {
+      const RunMetrics& m = o.metrics;
+      md << "| " << o.run.label << " | "
+         << (m.half_turn_distance_m ? metres(*m.half_turn_distance_m, 2) : std::string("—")) << " | "
+         << metres(m.overshoot_m) << " | " << settlingText(m) << " | "
+         << metres(m.final_cross_track_m) << " | " << metres(m.max_abs_kappa) << " | " << metres(m.max_abs_sigma)
+         << " | " << number(m.max_kappa_jump) << " |\n";
+    }
+  };
+  md << "\n## Line following (fig. 6): start (0, 5, −135°, 0), LA = 10 m, v = 1 m/s\n\n";
+  small_table(line);
+  md << "\n" << imageLink(root, root / "line" / "overview.png", "line following");
+  md << "\n## Way-points (fig. 5a): " << kWaypoints.size() << " way-points, LA = 3 m, v = 1 m/s\n\n";
+  small_table(waypoints);
+  md << "\n" << imageLink(root, root / "waypoints" / "overview.png", "way-points");
+  md << "\nEvery run's own files (trajectory.csv, summary.json, path.png, kappa.png, sigma.png) are in "
+        "<case>/<run>/; each case's figures in runs.csv.\n";
+  return md.str();
+}
+
+}  // namespace
+
+RunMetrics writeRun(const PaperRun& run, const fs::path& dir) {
+  const ReferencePath reference = ReferencePath::polyline(run.reference_points);
+  const ClosedLoopRun closed = runClosedLoop(reference, run.start, run.settings, run.max_duration_s);
+  const RunMetrics metrics = measureRun(closed, reference, run.settings);
+  fs::create_directories(dir);
+  writeText(dir / "trajectory.csv", trajectoryCsv(closed, run.settings.speed_mps));
+  writeText(dir / "reference.csv", referenceCsv(run.reference_points));
+  writeText(dir / "summary.json", summaryJson(run, closed, metrics).dump(2) + "\n");
+  return metrics;
+}
+
+void runSinglePaperRun(const PaperRun& run, const fs::path& dir, const PlotTool& plot, std::ostream& log) {
+  const RunMetrics m = writeRun(run, dir);
+  log << run.name << ": overshoot " << m.overshoot_m << " m, settling "
+      << (m.settling_distance_m ? number(*m.settling_distance_m) + " m" : std::string("not settled"))
+      << ", max kappa jump " << m.max_kappa_jump << " 1/m\n";
+  drawFigures(json::array({runFigure(dir)}), dir, plot, log);
+}
+
+void runPaperCase(PaperCase which, const fs::path& dir, const PlotTool& plot, std::ostream& log) {
+  fs::create_directories(dir);
+  const std::vector<Outcome> outcomes = simulateCase(which, dir, log);
+  drawFigures(caseFiguresWithRuns(which, outcomes, dir), dir, plot, log);
+}
+
+void runAllPaperCases(const fs::path& dir, const PlotTool& plot, std::ostream& log) {
+  fs::create_directories(dir);
+  std::map<PaperCase, std::vector<Outcome>> outcomes;
+  json figures = json::array();
+  for (const auto& [which, name] : kCaseNames) {
+    outcomes[which] = simulateCase(which, dir / std::string(name), log);
+    for (const json& f : caseFiguresWithRuns(which, outcomes[which], dir / std::string(name))) figures.push_back(f);
+  }
+  writeText(dir / "REPORT.md", reportMarkdown(dir, outcomes[PaperCase::line], outcomes[PaperCase::waypoints],
+                                              outcomes[PaperCase::square], outcomes[PaperCase::lookahead]));
+  drawFigures(figures, dir, plot, log);
+  log << "wrote " << (dir / "REPORT.md").string() << "\n";
+}
+
+}  // namespace ccpilot::control
