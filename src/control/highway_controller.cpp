@@ -14,6 +14,11 @@ using geometry::Configuration;
 using geometry::Path;
 using geometry::PlanStatus;
 constexpr double kInf = std::numeric_limits<double>::infinity();
+// Within these the ego counts as on the lane centre and follows it exactly;
+// the snap is then far below what lateral jerk figures resolve.
+constexpr double kOnLaneTolerance = 1e-4;         // [m]
+constexpr double kOnLaneHeadingTolerance = 1e-5;  // [rad]
+constexpr double kOnLaneCurvatureTolerance = 1e-6;  // [1/m]
 
 Eigen::Vector2d xy(const Configuration& q) { return {q.x, q.y}; }
 
@@ -66,10 +71,10 @@ std::optional<Path> HighwayController::planTo(const Configuration& target, doubl
                                               std::string& status, double sharpness_factor) const {
   geometry::CurvatureBounds bounds = boundsFor(q_.kappa, target.kappa);
   bounds.sigma_max *= sharpness_factor;
-  // Lane changes want the line-free profile (bang-bang lateral jerk); lane
-  // keeping, the shortest path to a point straight ahead on the lane.
-  geometry::PlanResult r;
-  if (manoeuvre_.kind != Manoeuvre::Kind::keep) r = geometry::planSmoothDcc(q_, target, bounds, sigma_hint);
+  // The line-free profile (bang-bang lateral jerk, the smallest sharpness
+  // that reaches the end point) first; the shortest DCC at σmax cuts corners
+  // at κmax and is only the fallback.
+  geometry::PlanResult r = geometry::planSmoothDcc(q_, target, bounds, sigma_hint);
   if (!r.ok()) r = geometry::planDcc(q_, target, bounds, {1.0, 1.0, 1.0, 1.0});
   status = std::string(geometry::toString(r.status));
   if (!r.ok()) return std::nullopt;
@@ -135,6 +140,10 @@ double HighwayController::longitudinalAcceleration(double s, double lateral, dou
   }
   if (kappa_ahead > 0.0)
     limit = std::min(limit, std::sqrt(0.95 * params_.comfort.lateral_acceleration_max / kappa_ahead));
+  // A plan made at a lower speed keeps its sharpness: j = v³σ stays ≤ j_max
+  // only if the ego does not speed up past (j_max/σ)^(1/3) while following it.
+  if (manoeuvre_.kind != Manoeuvre::Kind::keep && manoeuvre_.sigma_hint > 0.0)
+    limit = std::min(limit, std::cbrt(params_.comfort.lateral_jerk_max / manoeuvre_.sigma_hint));
   // Leader: the nearest vehicle ahead overlapping the ego's lane(s) — its own
   // and, during a manoeuvre, the target lane.
   double gap = kInf, leader_speed = 0.0;
@@ -291,25 +300,31 @@ ControlStep HighwayController::step(double t, double dt, const std::vector<Traff
     }
   } else {
     const double lane_s = target_lane.centre.project(xy(q_)).s;
-    if (manoeuvre_.kind != Manoeuvre::Kind::keep && manoeuvre_.target_s - lane_s < ds) {
-      // The fixed end point is reached: the manoeuvre is complete.
-      ++counts_.lane_changes_completed;
-      if (manoeuvre_.return_after_overtake) ++counts_.overtakes_completed;
-      manoeuvre_.kind = Manoeuvre::Kind::keep;
-      manoeuvre_.from = manoeuvre_.to;
-      manoeuvre_.sigma_hint = 0.0;
-    }
+    // Lane keeping on the centreline itself while the ego is on it: a DCC
+    // cannot hold an arc (its turns start and end at κ = 0, eq. 13–14). The
+    // centreline is C², so κ stays continuous; where the lane's own sharpness
+    // exceeds σmax(v) (an arc joined straight to a line, as nets often are)
+    // the measured jerk is the road's, and the summary shows it.
+    const Configuration lane_now = target_lane.centre.at(lane_s);
+    const Configuration lane_next = target_lane.centre.at(lane_s + ds);
+    const bool on_lane = manoeuvre_.kind == Manoeuvre::Kind::keep &&
+                         std::hypot(q_.x - lane_now.x, q_.y - lane_now.y) < kOnLaneTolerance &&
+                         std::abs(geometry::wrapAngle(q_.theta - lane_now.theta)) < kOnLaneHeadingTolerance &&
+                         std::abs(lane_now.kappa - q_.kappa) < kOnLaneCurvatureTolerance;
     std::optional<Path> planned;
-    // Lane changes keep their end point fixed (the replan is the rest of the
-    // plan); lane keeping is the paper's controller (§2.3): a look-ahead target
-    // on the lane, renewed every step.
-    if (manoeuvre_.kind != Manoeuvre::Kind::keep)
+    if (on_lane) {
+      planned = Path(q_, {{ds, q_.kappa, (lane_next.kappa - q_.kappa) / ds}});
+      manoeuvre_.target_s = lane_s;  // off the lane again, plan anew
+      status = "lane";
+    } else if (manoeuvre_.kind != Manoeuvre::Kind::keep || manoeuvre_.target_s - lane_s >= ds) {
+      // A fixed end point: if nothing disturbed the ego, the replan is the rest of the plan.
       planned = planTo(manoeuvre_.target, manoeuvre_.sigma_hint, status, manoeuvre_.sharpness_factor);
+    }
     if (!planned && manoeuvre_.kind == Manoeuvre::Kind::keep) {
-      // The nearest look-ahead target the bounds reach. A lane whose curvature steps (an arc
-      // joined to a straight, as nets often are) cannot be followed within
-      // σmax(v): then the sharpness bound is relaxed, and the measured jerk
-      // shows what the road demanded.
+      // Back onto the lane: the nearest end point on it the bounds reach. A lane
+      // whose curvature steps (an arc joined to a straight, as nets often are)
+      // cannot be followed within σmax(v): then the sharpness bound is relaxed,
+      // and the measured jerk shows what the road demanded.
       const double base = std::max(60.0, params_.keep_lane_target_time * speed_);
       for (double sharpness_factor : {1.0, 2.0, 4.0, 8.0}) {
         for (double stretch : {1.0, 1.5, 2.0}) {
@@ -326,7 +341,7 @@ ControlStep HighwayController::step(double t, double dt, const std::vector<Traff
     }
     if (planned) {
       manoeuvre_.plan = *planned;
-    } else if (manoeuvre_.plan.length() > ds) {
+    } else if (!manoeuvre_.plan.empty()) {
       // The previous plan's rest still starts exactly at the ego: keep it.
       status = "kept_plan";
     } else {
@@ -344,7 +359,25 @@ ControlStep HighwayController::step(double t, double dt, const std::vector<Traff
     if (!plan.empty() && plan.segments().front().sigma != 0.0)
       manoeuvre_.sigma_hint = std::abs(plan.segments().front().sigma);
     out.plan = plan;
-    next = plan.length() >= ds ? plan.at(ds) : geometry::advance(plan.end(), 0.0, ds - plan.length());
+    if (on_lane) {
+      next = lane_next;  // within kOnLaneTolerance of the step's clothoid
+    } else if (plan.length() >= ds) {
+      next = plan.at(ds);
+    } else if (status != "fallback") {
+      // The plan ends this step at its end point, which lies on the lane
+      // centre: carry on along the lane for the rest of the step.
+      next = target_lane.centre.at(manoeuvre_.target_s + (ds - plan.length()));
+      if (manoeuvre_.kind != Manoeuvre::Kind::keep) {
+        ++counts_.lane_changes_completed;
+        if (manoeuvre_.return_after_overtake) ++counts_.overtakes_completed;
+        manoeuvre_.kind = Manoeuvre::Kind::keep;
+        manoeuvre_.from = manoeuvre_.to;
+        manoeuvre_.sigma_hint = 0.0;
+        manoeuvre_.sharpness_factor = 1.0;
+      }
+    } else {
+      next = geometry::advance(plan.end(), 0.0, ds - plan.length());
+    }
     plan = plan.tail(ds);
   }
   out.sigma = ds > 0 ? (next.kappa - q_.kappa) / ds : 0.0;

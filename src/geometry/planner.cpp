@@ -608,7 +608,7 @@ PlanResult planSmoothDcc(const Configuration& start, const Configuration& goal,
         Vec f = residual(x[0], x[1], c);
         const double tolerance =
             1e-11 * (1.0 + (position(c.g.core) - position(c.s.core)).norm());
-        for (int iteration = 0; iteration < 40 && f.norm() > tolerance; ++iteration) {
+        for (int iteration = 0; iteration < 25 && f.norm() > tolerance; ++iteration) {
           Eigen::Matrix2d jacobian;
           const double h = 1e-7;
           Candidate probe;
@@ -646,7 +646,7 @@ PlanResult planSmoothDcc(const Configuration& start, const Configuration& goal,
         if (chord.x() > 0.0 && chord.y() != 0.0)
           sigma_guesses.push_back(32.0 * std::abs(chord.y()) / std::pow(chord.x(), 3));
       }
-      for (double f : {1.0, 0.3, 0.1}) sigma_guesses.push_back(bounds.sigma_max * f);
+      sigma_guesses.push_back(bounds.sigma_max);
       std::optional<Candidate> found;
       for (double sigma0 : sigma_guesses) {
         Candidate c;
@@ -656,7 +656,7 @@ PlanResult planSmoothDcc(const Configuration& start, const Configuration& goal,
         const double theta_chord = std::atan2(chord.y(), chord.x());
         const double theta_mid = theta_a + 2.0 * wrapAngle(theta_chord - theta_a) -
                                  0.5 * wrapAngle(theta_b - theta_a);
-        for (double theta_c0 : {theta_mid, theta_b, theta_a}) {
+        for (double theta_c0 : {theta_mid, theta_b}) {
           found = newton(sigma0, theta_c0);
           if (found) break;
         }
