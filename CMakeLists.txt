@@ -17,6 +17,7 @@ find_package(pugixml REQUIRED)
 find_package(SUMO CONFIG REQUIRED PATHS /usr/share/sumo/cmake)
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
+find_package(PNG REQUIRED)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 
@@ -56,7 +57,11 @@ foreach(layer geometry control sumo app)
       CCPILOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" CCPILOT_BINARY="$<TARGET_FILE:ccpilot>")
     add_dependencies(test_${layer} ccpilot)
     # One process per test: libsumo holds one simulation per process.
-    gtest_discover_tests(test_${layer} TEST_PREFIX "${layer}." DISCOVERY_TIMEOUT 60
+    # Gui.* need an X display: they run under xvfb-run below.
+    gtest_discover_tests(test_${layer} TEST_PREFIX "${layer}." DISCOVERY_TIMEOUT 60 TEST_FILTER "-Gui.*"
       PROPERTIES LABELS ${layer} ENVIRONMENT "SUMO_HOME=/usr/share/sumo")
   endif()
 endforeach()
+target_link_libraries(test_sumo PRIVATE PNG::PNG)  # reads replay screenshots
+add_test(NAME sumo.Gui COMMAND xvfb-run -a -s "-screen 0 1280x800x24" $<TARGET_FILE:test_sumo> --gtest_filter=Gui.*)
+set_tests_properties(sumo.Gui PROPERTIES LABELS sumo ENVIRONMENT "SUMO_HOME=/usr/share/sumo")

@@ -15,6 +15,7 @@ int runCli(int argc, char** argv) {
   addPlanCommand(app, run);
   addPaperCommand(app, run);
   addRunCommand(app, run);
+  addReplayCommand(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -4,6 +4,7 @@
 
 #include "ccpilot/app/cli.hpp"
 #include "ccpilot/app/commands.hpp"
+#include "ccpilot/sumo/replay.hpp"
 #include "ccpilot/sumo/sumo_run.hpp"
 
 namespace ccpilot::app {
@@ -61,13 +62,14 @@ void addRunCommand(CLI::App& parent, CommandAction& run) {
   cmd->add_flag("--no-overtaking", a->no_overtaking, "never overtake on the controller's own initiative");
   cmd->add_flag("--no-keep-right", a->no_keep_right, "do not return to the right after overtaking");
   cmd->add_flag("--quiet", a->quiet, "no progress line");
-  cmd->add_flag("--gui", a->gui, "run in sumo-gui (not available in this build: see README)");
+  cmd->add_flag("--gui", a->gui, "run in a sumo-gui window in real time (quits at the end; see `ccpilot replay`)");
   cmd->callback([a, &run] {
     std::vector<control::CommandedChange> commands;
     for (const auto& text : a->lane_changes) commands.push_back(parseLaneChange(text));
     run = [a, commands] {
-      if (a->gui) {
-        std::cerr << "ccpilot run: --gui is not implemented yet; run headless and inspect fcd.xml\n";
+      if (a->gui && !sumo::displayAvailable()) {
+        std::cerr << "ccpilot run: --gui needs an X display (DISPLAY is not set); run headless and replay with\n"
+                     "  xvfb-run -a -s \"-screen 0 1280x800x24\" ccpilot replay OUTDIR --screenshots DIR\n";
         return kExitUsage;
       }
       sumo::Scenario scenario;
@@ -89,6 +91,7 @@ void addRunCommand(CLI::App& parent, CommandAction& run) {
       o.out_dir = a->out;
       o.seed = a->seed;
       o.progress = !a->quiet;
+      o.gui = a->gui;
       o.commands = commands;
       o.params.overtaking = !a->no_overtaking;
       o.params.keep_right = !a->no_keep_right;

@@ -17,6 +17,7 @@
 #include "ccpilot/sumo/fcd_reader.hpp"
 #include "ccpilot/sumo/run_analysis.hpp"
 #include "ccpilot/sumo/sumo_frame.hpp"
+#include "gui_api.hpp"
 
 namespace ccpilot::sumo {
 namespace fs = std::filesystem;
@@ -25,6 +26,15 @@ using nlohmann::json;
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// The run loop is a template over the SUMO API: libsumo in-process, or Gui
+// (gui_api.hpp), the same calls through libtraci to a sumo-gui window.
+struct InProcess {
+  using Simulation = libsumo::Simulation;
+  using Vehicle = libsumo::Vehicle;
+  using Lane = libsumo::Lane;
+  using Edge = libsumo::Edge;
+};
 
 json readJson(const fs::path& file) {
   std::ifstream in(file);
@@ -36,23 +46,25 @@ json readJson(const fs::path& file) {
   }
 }
 
+template <class Api>
 bool drivableFor(const std::string& lane, const std::string& vclass) {
-  const auto disallowed = libsumo::Lane::getDisallowed(lane);
+  const auto disallowed = Api::Lane::getDisallowed(lane);
   if (std::find(disallowed.begin(), disallowed.end(), vclass) != disallowed.end()) return false;
-  const auto allowed = libsumo::Lane::getAllowed(lane);
+  const auto allowed = Api::Lane::getAllowed(lane);
   return allowed.empty() || std::find(allowed.begin(), allowed.end(), vclass) != allowed.end();
 }
 
 // The drivable lanes of `edge` for the ego's class, right to left, with smooth centrelines.
+template <class Api>
 control::RoadModel buildRoad(const std::string& edge, const std::string& vclass) {
   control::RoadModel road;
-  const int count = libsumo::Edge::getLaneNumber(edge);
+  const int count = Api::Edge::getLaneNumber(edge);
   for (int i = 0; i < count; ++i) {
     const std::string id = edge + "_" + std::to_string(i);
-    if (!drivableFor(id, vclass)) continue;
+    if (!drivableFor<Api>(id, vclass)) continue;
     // Knots every ≤ 5 m, so the spline follows long straight segments closely.
     std::vector<Eigen::Vector2d> points;
-    for (const auto& p : libsumo::Lane::getShape(id).value) {
+    for (const auto& p : Api::Lane::getShape(id).value) {
       const Eigen::Vector2d next(p.x, p.y);
       if (!points.empty()) {
         const Eigen::Vector2d last = points.back();
@@ -61,7 +73,7 @@ control::RoadModel buildRoad(const std::string& edge, const std::string& vclass)
       }
       points.push_back(next);
     }
-    road.lanes.push_back({id, i, libsumo::Lane::getWidth(id), libsumo::Lane::getMaxSpeed(id),
+    road.lanes.push_back({id, i, Api::Lane::getWidth(id), Api::Lane::getMaxSpeed(id),
                           control::SmoothCurve(points), 0.0});
   }
   if (road.lanes.empty()) throw std::runtime_error("edge '" + edge + "' has no lane the ego's class '" + vclass + "' may use");
@@ -189,7 +201,10 @@ Scenario loadScenario(const fs::path& path) {
   return s;
 }
 
-RunResult runScenario(const Scenario& scenario, const RunOptions& options) {
+namespace {
+
+template <class Api>
+RunResult runWith(const Scenario& scenario, const RunOptions& options) {
   const auto wall_start = std::chrono::steady_clock::now();
   RunResult result;
   result.out_dir = options.out_dir.empty() ? fs::path("out") / scenario.name : options.out_dir;
@@ -227,37 +242,40 @@ RunResult runScenario(const Scenario& scenario, const RunOptions& options) {
       args.insert(args.end(), {"--lanechange.duration", "3"});
     if (options.driver == EgoDriver::sumo && options.sumo_lane_change == SumoLaneChange::sl2015)
       args.insert(args.end(), {"--lateral-resolution", "0.8"});
+    // Live view: sumo-gui in real time, closing when the run ends (replay shows it again).
+    std::optional<GuiView> view;
+    if (options.gui) view.emplace(/*quit_at_end=*/true);
     try {
-      libsumo::Simulation::start(args);
+      Api::Simulation::start(view ? view->command(args) : args);
     } catch (const std::exception& e) {
       throw std::runtime_error(std::string("SUMO failed to start on ") + scenario.sumocfg.string() + ": " + e.what());
     }
     sumo_running = true;
-    const double dt = libsumo::Simulation::getDeltaT();
+    const double dt = Api::Simulation::getDeltaT();
     // Wait for the ego to depart.
-    const auto loaded = libsumo::Simulation::getLoadedIDList();
+    const auto loaded = Api::Simulation::getLoadedIDList();
     if (std::find(loaded.begin(), loaded.end(), ego) == loaded.end()) {
       std::string known;
       for (const auto& id : loaded) known += (known.empty() ? "" : ", ") + id;
       throw std::runtime_error("unknown ego id '" + ego + "' (vehicles loaded at start: " + known + ")");
     }
     auto ego_present = [&] {
-      const auto ids = libsumo::Vehicle::getIDList();
+      const auto ids = Api::Vehicle::getIDList();
       return std::find(ids.begin(), ids.end(), ego) != ids.end();
     };
     while (!ego_present()) {
-      if (libsumo::Simulation::getTime() >= end_time)
+      if (Api::Simulation::getTime() >= end_time)
         throw std::runtime_error("ego '" + ego + "' never departed before t = " + fixed(end_time, 1) + " s");
-      libsumo::Simulation::step();
+      Api::Simulation::step();
     }
-    const std::string vclass = libsumo::Vehicle::getVehicleClass(ego);
+    const std::string vclass = Api::Vehicle::getVehicleClass(ego);
     control::HighwayParams params = options.params;
-    params.ego_length = libsumo::Vehicle::getLength(ego);
-    params.ego_width = libsumo::Vehicle::getWidth(ego);
-    params.max_speed = libsumo::Vehicle::getMaxSpeed(ego);
-    const control::RoadModel road = buildRoad(libsumo::Vehicle::getRoadID(ego), vclass);
+    params.ego_length = Api::Vehicle::getLength(ego);
+    params.ego_width = Api::Vehicle::getWidth(ego);
+    params.max_speed = Api::Vehicle::getMaxSpeed(ego);
+    const control::RoadModel road = buildRoad<Api>(Api::Vehicle::getRoadID(ego), vclass);
     if (options.driver != EgoDriver::sumo && road.lanes.size() < 2)
-      throw std::runtime_error("edge '" + libsumo::Vehicle::getRoadID(ego) + "' has no drivable neighbour lane for the ego");
+      throw std::runtime_error("edge '" + Api::Vehicle::getRoadID(ego) + "' has no drivable neighbour lane for the ego");
     summary["ego_length_m"] = params.ego_length;
     summary["ego_width_m"] = params.ego_width;
     std::map<std::string, std::pair<double, double>> sizes;  // id → length, width
@@ -266,29 +284,35 @@ RunResult runScenario(const Scenario& scenario, const RunOptions& options) {
       params.lateral = options.driver == EgoDriver::dcc ? control::LateralController::dcc
                                                          : control::LateralController::pure_pursuit;
       controller.emplace(road, params, options.commands);
-      const auto p = libsumo::Vehicle::getPosition(ego);
-      controller->reset({p.x, p.y, fromSumoAngleDeg(libsumo::Vehicle::getAngle(ego)), 0.0},
-                        libsumo::Vehicle::getSpeed(ego));
-      libsumo::Vehicle::setLaneChangeMode(ego, 0);
-      libsumo::Vehicle::setSpeedMode(ego, 0);
+      const auto p = Api::Vehicle::getPosition(ego);
+      controller->reset({p.x, p.y, fromSumoAngleDeg(Api::Vehicle::getAngle(ego)), 0.0},
+                        Api::Vehicle::getSpeed(ego));
+      Api::Vehicle::setLaneChangeMode(ego, 0);
+      Api::Vehicle::setSpeedMode(ego, 0);
     }
+    if (view) {
+      const auto p = Api::Vehicle::getPosition(ego);
+      view->followEgo(ego, p.x, p.y);
+    }
+    StepPacer pacer(std::chrono::duration<double>(view ? dt : 0.0));
     std::vector<control::CommandedChange> sumo_commands = options.commands;
     double last_progress = 0.0;
-    while (libsumo::Simulation::getTime() < end_time - 0.5 * dt) {
-      sim_time = libsumo::Simulation::getTime();
+    while (Api::Simulation::getTime() < end_time - 0.5 * dt) {
+      sim_time = Api::Simulation::getTime();
       std::vector<control::TrafficVehicle> traffic;
-      for (const auto& id : libsumo::Vehicle::getIDList()) {
+      for (const auto& id : Api::Vehicle::getIDList()) {
         if (id == ego) continue;
-        if (!sizes.count(id)) sizes[id] = {libsumo::Vehicle::getLength(id), libsumo::Vehicle::getWidth(id)};
-        const auto p = libsumo::Vehicle::getPosition(id);
+        if (!sizes.count(id)) sizes[id] = {Api::Vehicle::getLength(id), Api::Vehicle::getWidth(id)};
+        const auto p = Api::Vehicle::getPosition(id);
         const auto proj = road.reference().project({p.x, p.y});
-        traffic.push_back({id, proj.s, proj.lateral, libsumo::Vehicle::getSpeed(id), sizes[id].first, sizes[id].second});
+        traffic.push_back({id, proj.s, proj.lateral, Api::Vehicle::getSpeed(id), sizes[id].first, sizes[id].second});
       }
       EgoRow row{};
       if (ccpilot_drives) {
         const control::ControlStep step = controller->step(sim_time, dt, traffic);
         controller_us.push_back(step.plan_time_us);
-        libsumo::Vehicle::moveToXY(ego, "", -1, step.q.x, step.q.y, toSumoAngleDeg(step.q.theta), kMoveToXYKeepExactPose);
+        Api::Vehicle::moveToXY(ego, "", -1, step.q.x, step.q.y, toSumoAngleDeg(step.q.theta), kMoveToXYKeepExactPose);
+        if (view) view->showPlan(step.plan, step.manoeuvre);
         const double v = step.speed;
         row = {sim_time + dt, step.q.x, step.q.y, step.q.theta, step.q.kappa, step.sigma, v, step.acceleration,
                v * v * step.q.kappa, v * v * v * step.sigma + 2.0 * v * step.acceleration * step.q.kappa,
@@ -302,12 +326,13 @@ RunResult runScenario(const Scenario& scenario, const RunOptions& options) {
         min_gap = std::min(min_gap, step.min_gap);
         min_ttc = std::min(min_ttc, step.min_ttc);
       } else if (!sumo_commands.empty() && sim_time >= sumo_commands.front().time) {
-        const int lane = libsumo::Vehicle::getLaneIndex(ego) + sumo_commands.front().direction;
-        libsumo::Vehicle::changeLane(ego, lane, 5.0);
+        const int lane = Api::Vehicle::getLaneIndex(ego) + sumo_commands.front().direction;
+        Api::Vehicle::changeLane(ego, lane, 5.0);
         sumo_commands.erase(sumo_commands.begin());
       }
-      libsumo::Simulation::step();
+      Api::Simulation::step();
       ++steps;
+      pacer.wait();
       if (!ego_present()) {
         const auto proj = road.reference().project({row.x, row.y});
         if (proj.s < road.reference().length() - 50.0)
@@ -316,23 +341,23 @@ RunResult runScenario(const Scenario& scenario, const RunOptions& options) {
         break;
       }
       if (!ccpilot_drives) {
-        const auto p = libsumo::Vehicle::getPosition(ego);
-        row = {libsumo::Simulation::getTime(), p.x, p.y, fromSumoAngleDeg(libsumo::Vehicle::getAngle(ego)), 0, 0,
-               libsumo::Vehicle::getSpeed(ego), libsumo::Vehicle::getAcceleration(ego), 0, 0,
-               libsumo::Vehicle::getLaneIndex(ego), libsumo::Vehicle::getLateralLanePosition(ego), "sumo", "sumo", 0, 0, 0};
+        const auto p = Api::Vehicle::getPosition(ego);
+        row = {Api::Simulation::getTime(), p.x, p.y, fromSumoAngleDeg(Api::Vehicle::getAngle(ego)), 0, 0,
+               Api::Vehicle::getSpeed(ego), Api::Vehicle::getAcceleration(ego), 0, 0,
+               Api::Vehicle::getLaneIndex(ego), Api::Vehicle::getLateralLanePosition(ego), "sumo", "sumo", 0, 0, 0};
       }
       writeEgoRow(ego_csv, row);
       if (options.progress) {
         const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
         if (wall - last_progress > 1.0) {
           last_progress = wall;
-          std::cerr << "\r  t = " << fixed(libsumo::Simulation::getTime(), 1) << " / " << fixed(end_time, 1)
-                    << " s, real-time factor " << fixed(libsumo::Simulation::getTime() / wall, 1) << std::flush;
+          std::cerr << "\r  t = " << fixed(Api::Simulation::getTime(), 1) << " / " << fixed(end_time, 1)
+                    << " s, real-time factor " << fixed(Api::Simulation::getTime() / wall, 1) << std::flush;
         }
       }
     }
     if (options.progress && last_progress > 0) std::cerr << "\n";
-    libsumo::Simulation::close();
+    Api::Simulation::close();
     sumo_running = false;
     ego_csv.close();
     // Comfort from what SUMO executed (its fcd), not from the controller's log.
@@ -382,7 +407,7 @@ RunResult runScenario(const Scenario& scenario, const RunOptions& options) {
     result.message = e.what();
     if (sumo_running) {
       try {
-        libsumo::Simulation::close();
+        Api::Simulation::close();
       } catch (...) {
       }
     }
@@ -409,6 +434,12 @@ RunResult runScenario(const Scenario& scenario, const RunOptions& options) {
   } catch (...) {
   }
   return result;
+}
+
+}  // namespace
+
+RunResult runScenario(const Scenario& scenario, const RunOptions& options) {
+  return options.gui ? runWith<Gui>(scenario, options) : runWith<InProcess>(scenario, options);
 }
 
 }  // namespace ccpilot::sumo

@@ -11,6 +11,7 @@ using CommandAction = std::function<int()>;
 
 void addPlanCommand(CLI::App& parent, CommandAction& run);
 void addRunCommand(CLI::App& parent, CommandAction& run);
+void addReplayCommand(CLI::App& parent, CommandAction& run);
 void addPaperCommand(CLI::App& parent, CommandAction& run);
 
 }  // namespace ccpilot::app

@@ -38,6 +38,9 @@ struct RunOptions {
   std::filesystem::path out_dir;      ///< empty: out/<scenario name>
   int seed = 42;
   bool progress = true;               ///< progress line on stderr
+  /// Run in a sumo-gui window (libtraci; needs a display) in real time: the ego
+  /// red and followed, its planned path and manoeuvre drawn; quits at the end.
+  bool gui = false;
   control::HighwayParams params;
   std::vector<control::CommandedChange> commands;
 };
@@ -49,7 +52,8 @@ struct RunResult {
   nlohmann::json summary;
 };
 
-/// Runs the scenario headless (libsumo, in-process). Never throws for a
+/// Runs the scenario headless (libsumo, in-process) or, with options.gui, in
+/// sumo-gui through libtraci: the same loop either way. Never throws for a
 /// failed run: the result says why, and whatever was recorded is flushed
 /// (ego.csv, summary.json with status "error", SUMO's outputs closed).
 RunResult runScenario(const Scenario& scenario, const RunOptions& options);

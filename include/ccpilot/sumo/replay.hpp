@@ -1,0 +1,66 @@
+#pragma once
+// `ccpilot replay`: a recorded `ccpilot run` shown again in sumo-gui.
+//
+// SUMO 1.15 has no fcd replay of its own. sumo-gui is started (libtraci) on the
+// run's network without its routes, with the routes' vehicle types; every
+// vehicle of the run's fcd.xml is added when it first appears, put at its
+// recorded pose each step (moveToXY, keepRoute 2, SUMO's own angle) and removed
+// when it disappears. The ego is red and followed by the view; the path planned
+// at the step (plans.jsonl) is drawn from it, labelled with the manoeuvre.
+//
+// What replay reads from OUTDIR: fcd.xml, summary.json ("sumocfg", "ego") and,
+// when the ego was driven by ccpilot, plans.jsonl (see sumo_run.cpp).
+#include <cstddef>
+#include <filesystem>
+#include <limits>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace ccpilot::sumo {
+
+/// OUTDIR is not a replayable run: a file is missing or malformed, or the fcd
+/// does not belong to the network named by the run's sumocfg.
+class ReplayInputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// sumo-gui cannot open a window: DISPLAY is not set.
+class NoDisplayError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct ReplayOptions {
+  /// Real-time factor (> 0); unset: as fast as sumo-gui draws.
+  std::optional<double> speed;
+  /// PNGs go here (created), one every `every` steps and after the last one;
+  /// sumo-gui then quits. Empty: the window stays open until the user closes it.
+  std::filesystem::path screenshot_dir;
+  int every = 10;
+  double begin = -std::numeric_limits<double>::infinity();  ///< first fcd time to show [s]
+  double end = std::numeric_limits<double>::infinity();     ///< last fcd time to show [s]
+};
+
+struct ReplayResult {
+  std::size_t steps = 0;
+  std::size_t vehicles = 0;          ///< distinct vehicles shown
+  std::size_t samples_compared = 0;  ///< vehicle poses read back from sumo-gui
+  /// Largest distance between a pose read back from sumo-gui after its step
+  /// and the fcd sample it was moved to [m], with where it happened.
+  double max_deviation_m = 0.0;
+  std::string worst_vehicle;
+  double worst_time = 0.0;
+  std::vector<std::filesystem::path> screenshots;
+};
+
+/// Checks OUTDIR (ReplayInputError), then the display (NoDisplayError), then
+/// replays; std::runtime_error when sumo-gui fails.
+ReplayResult replayRun(const std::filesystem::path& out_dir, const ReplayOptions& options);
+
+/// Whether an X display is set (DISPLAY), which sumo-gui needs.
+bool displayAvailable();
+
+}  // namespace ccpilot::sumo

@@ -1,0 +1,111 @@
+#pragma once
+// sumo-gui through libtraci, for `ccpilot run --gui` and `ccpilot replay`.
+//
+// libsumo.h and libtraci.h cannot share a translation unit: libtraci.h defines
+// LIBTRACI and includes libsumo.h, which is `#pragma once`, so the second of the
+// two declares nothing. gui_api.cpp is therefore the only file that includes
+// libtraci.h, and forwards the calls ccpilot makes. Gui's members have libsumo's
+// names and signatures, so the run loop is one template over libsumo's classes
+// or these (value types such as libsumo::TraCIPosition are shared).
+#include <libsumo/TraCIDefs.h>
+
+#include <chrono>
+#include <filesystem>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "ccpilot/geometry/path.hpp"
+
+namespace ccpilot::sumo {
+
+struct Gui {
+  struct Simulation {
+    /// Starts cmd (binary first: sumo-gui) with a TraCI port and connects to it;
+    /// throws if it exits or does not listen within a minute.
+    static std::pair<int, std::string> start(const std::vector<std::string>& cmd);
+    /// Without --quit-on-end this returns only when the user closes the window.
+    static void close();
+    static void step();
+    static double getTime();
+    static double getDeltaT();
+    static std::vector<std::string> getLoadedIDList();
+  };
+  struct Vehicle {
+    static std::vector<std::string> getIDList();
+    static libsumo::TraCIPosition getPosition(const std::string& id);
+    static double getAngle(const std::string& id);
+    static double getSpeed(const std::string& id);
+    static double getAcceleration(const std::string& id);
+    static double getLength(const std::string& id);
+    static double getWidth(const std::string& id);
+    static double getMaxSpeed(const std::string& id);
+    static std::string getVehicleClass(const std::string& id);
+    static std::string getRoadID(const std::string& id);
+    static int getLaneIndex(const std::string& id);
+    static double getLateralLanePosition(const std::string& id);
+    static void setLaneChangeMode(const std::string& id, int mode);
+    static void setSpeedMode(const std::string& id, int mode);
+    static void moveToXY(const std::string& id, const std::string& edge, int lane, double x, double y, double angle,
+                         int keep_route);
+    static void changeLane(const std::string& id, int lane, double duration);
+    /// Departs at the next step, wherever moveToXY puts it.
+    static void add(const std::string& id, const std::string& route, const std::string& type);
+    static void remove(const std::string& id);
+  };
+  struct Lane {
+    static std::vector<std::string> getAllowed(const std::string& id);
+    static std::vector<std::string> getDisallowed(const std::string& id);
+    static libsumo::TraCIPositionVector getShape(const std::string& id);
+    static double getWidth(const std::string& id);
+    static double getMaxSpeed(const std::string& id);
+  };
+  struct Edge {
+    static int getLaneNumber(const std::string& id);
+  };
+  struct Route {
+    static void add(const std::string& id, const std::vector<std::string>& edges);
+  };
+};
+
+/// What ccpilot shows in sumo-gui, live or replayed: the ego in red and
+/// followed by the view, the path planned at the step as a line from the ego,
+/// and the manoeuvre as a label beside it.
+class GuiView {
+ public:
+  /// quit_at_end: sumo-gui exits when the client closes (screenshots, tests);
+  /// otherwise the window stays open until the user closes it.
+  explicit GuiView(bool quit_at_end);
+  ~GuiView();
+  GuiView(const GuiView&) = delete;
+  GuiView& operator=(const GuiView&) = delete;
+
+  /// `sumo_command` (binary first) for sumo-gui, with the view's options added.
+  std::vector<std::string> command(const std::vector<std::string>& sumo_command) const;
+  /// Colours the ego, centres the view on its pose (x, y) [m] and tracks it.
+  void followEgo(const std::string& ego, double x, double y);
+  /// Draws `plan` (empty: hides the line) and labels it with `manoeuvre`.
+  void showPlan(const geometry::Path& plan, const std::string& manoeuvre);
+  /// Saves the view as PNG after the next simulation step.
+  void screenshot(const std::filesystem::path& png) const;
+
+ private:
+  std::filesystem::path settings_file_;
+  bool quit_at_end_;
+  bool plan_shown_ = false;
+};
+
+/// Sleeps so that successive wait() calls are `period` apart in wall time
+/// (a zero period never sleeps): a real-time factor for the GUI, whose own
+/// delay setting has no effect while a TraCI client drives it.
+class StepPacer {
+ public:
+  explicit StepPacer(std::chrono::duration<double> period);
+  void wait();
+
+ private:
+  std::chrono::steady_clock::duration period_;
+  std::chrono::steady_clock::time_point next_;
+};
+
+}  // namespace ccpilot::sumo

@@ -1,0 +1,338 @@
+#include "ccpilot/sumo/replay.hpp"
+
+#include <pugixml.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+#include <unistd.h>
+
+#include "ccpilot/geometry/path.hpp"
+#include "ccpilot/sumo/fcd_reader.hpp"
+#include "ccpilot/sumo/sumo_frame.hpp"
+#include "gui_api.hpp"
+
+namespace ccpilot::sumo {
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+// fcd positions are written with --precision 6; a recorded pose outside the
+// network's boundary by more than this means the run used another network.
+constexpr double kOffNetworkMargin = 50.0;  // [m]
+constexpr double kTimeKeysPerSecond = 1000.0;  // SUMO's time resolution: 1 ms
+
+long timeKey(double t) { return std::lround(t * kTimeKeysPerSecond); }
+
+std::string fixed(double v, int digits) {
+  std::ostringstream s;
+  s.setf(std::ios::fixed);
+  s.precision(digits);
+  s << v;
+  return s.str();
+}
+
+pugi::xml_document loadXml(const fs::path& file, const std::string& what) {
+  pugi::xml_document doc;
+  if (!fs::exists(file)) throw ReplayInputError(what + " '" + file.string() + "' does not exist");
+  const auto parsed = doc.load_file(file.c_str());
+  if (!parsed) throw ReplayInputError(what + " '" + file.string() + "' is not valid XML: " + parsed.description());
+  return doc;
+}
+
+/// The files named by a sumocfg option (<input><net-file value="a,b"/>), relative to the cfg.
+std::vector<fs::path> configFiles(const pugi::xml_document& cfg, const char* option, const fs::path& cfg_dir) {
+  std::vector<fs::path> files;
+  std::stringstream list(cfg.child("configuration").child("input").child(option).attribute("value").as_string());
+  for (std::string name; std::getline(list, name, ',');) {
+    name.erase(0, name.find_first_not_of(' '));
+    name.erase(name.find_last_not_of(' ') + 1);
+    if (!name.empty()) files.push_back(fs::path(name).is_absolute() ? fs::path(name) : cfg_dir / name);
+  }
+  return files;
+}
+
+struct Network {
+  fs::path file;
+  std::map<std::string, std::string> edge_of_lane;
+  std::string first_edge;  ///< a non-internal edge, for vehicles first seen off road
+  double xmin = 0, ymin = 0, xmax = 0, ymax = 0;  ///< convBoundary
+};
+
+Network readNetwork(const fs::path& file) {
+  const auto doc = loadXml(file, "network");
+  Network net;
+  net.file = file;
+  const auto root = doc.child("net");
+  if (!root) throw ReplayInputError("network '" + file.string() + "' has no <net> root");
+  const std::string boundary = root.child("location").attribute("convBoundary").as_string();
+  if (std::sscanf(boundary.c_str(), "%lf,%lf,%lf,%lf", &net.xmin, &net.ymin, &net.xmax, &net.ymax) != 4)
+    throw ReplayInputError("network '" + file.string() + "': <location convBoundary> missing or malformed");
+  for (const auto edge : root.children("edge")) {
+    const std::string id = edge.attribute("id").as_string();
+    if (net.first_edge.empty() && std::string(edge.attribute("function").as_string()) != "internal") net.first_edge = id;
+    for (const auto lane : edge.children("lane")) net.edge_of_lane[lane.attribute("id").as_string()] = id;
+  }
+  if (net.first_edge.empty()) throw ReplayInputError("network '" + file.string() + "' has no edge");
+  return net;
+}
+
+/// The vehicle types of the run's route files (written to an additional file
+/// for sumo-gui, which gets no routes) and which vehicle has which type.
+class VehicleTypes {
+ public:
+  explicit VehicleTypes(const std::vector<fs::path>& route_files) {
+    auto root = types_.append_child("additional");
+    for (const auto& file : route_files) {
+      const auto doc = loadXml(file, "route file");
+      for (const auto node : doc.child("routes").children()) {
+        const std::string tag = node.name();
+        if (tag == "vType" || tag == "vTypeDistribution") root.append_copy(node);
+        const char* type = node.attribute("type").as_string(nullptr);
+        if (!type) continue;
+        if (tag == "vehicle" || tag == "trip") of_vehicle_[node.attribute("id").as_string()] = type;
+        if (tag == "flow") of_flow_[node.attribute("id").as_string()] = type;
+      }
+    }
+  }
+
+  bool empty() const { return !types_.child("additional").first_child(); }
+  void write(const fs::path& file) const {
+    if (!types_.save_file(file.c_str())) throw std::runtime_error("cannot write " + file.string());
+  }
+  /// The type of vehicle `id` ("<flow>.<n>" for flow vehicles), or SUMO's default.
+  std::string of(const std::string& id) const {
+    if (const auto it = of_vehicle_.find(id); it != of_vehicle_.end()) return it->second;
+    if (const auto dot = id.rfind('.'); dot != std::string::npos)
+      if (const auto it = of_flow_.find(id.substr(0, dot)); it != of_flow_.end()) return it->second;
+    return "DEFAULT_VEHTYPE";
+  }
+
+ private:
+  pugi::xml_document types_;
+  std::map<std::string, std::string> of_vehicle_, of_flow_;
+};
+
+struct PlannedStep {
+  geometry::Path path;
+  std::string manoeuvre;
+};
+
+std::map<long, PlannedStep> readPlans(const fs::path& file) {
+  std::map<long, PlannedStep> plans;
+  std::ifstream in(file);
+  if (!in) return plans;  // a run driven by SUMO itself plans nothing
+  int line_number = 0;
+  for (std::string line; std::getline(in, line);) {
+    ++line_number;
+    if (line.empty()) continue;
+    try {
+      const json j = json::parse(line);
+      const auto& start = j.at("start");
+      std::vector<geometry::Segment> segments;
+      for (const auto& s : j.at("segments")) segments.push_back({s.at(0), s.at(1), s.at(2)});
+      plans[timeKey(j.at("t"))] = {geometry::Path({start.at("x"), start.at("y"), start.at("theta"), start.at("kappa")},
+                                                  std::move(segments)),
+                                   j.at("manoeuvre")};
+    } catch (const json::exception& e) {
+      throw ReplayInputError(file.string() + ":" + std::to_string(line_number) + ": " + e.what());
+    }
+  }
+  return plans;
+}
+
+/// Everything replay takes from OUTDIR, checked.
+struct Recording {
+  fs::path sumocfg;
+  std::string ego;
+  Network net;
+  std::vector<fs::path> route_files;
+  FcdData fcd;
+  std::map<long, PlannedStep> plans;
+};
+
+Recording readRecording(const fs::path& out_dir) {
+  if (!fs::is_directory(out_dir)) throw ReplayInputError("'" + out_dir.string() + "' is not a directory");
+  Recording r;
+  const fs::path summary_file = out_dir / "summary.json";
+  json summary;
+  try {
+    std::ifstream in(summary_file);
+    if (!in) throw ReplayInputError("'" + out_dir.string() + "' has no summary.json: is it a `ccpilot run` output?");
+    summary = json::parse(in);
+    r.sumocfg = summary.at("sumocfg").get<std::string>();
+    r.ego = summary.at("ego").get<std::string>();
+  } catch (const json::exception& e) {
+    throw ReplayInputError(summary_file.string() + ": " + e.what());
+  }
+  const auto cfg = loadXml(r.sumocfg, "SUMO configuration (summary.json \"sumocfg\")");
+  const auto nets = configFiles(cfg, "net-file", r.sumocfg.parent_path());
+  if (nets.size() != 1)
+    throw ReplayInputError(r.sumocfg.string() + " must name one net-file, names " + std::to_string(nets.size()));
+  r.net = readNetwork(nets.front());
+  r.route_files = configFiles(cfg, "route-files", r.sumocfg.parent_path());
+  const fs::path fcd_file = out_dir / "fcd.xml";
+  if (!fs::exists(fcd_file)) throw ReplayInputError("'" + out_dir.string() + "' has no fcd.xml");
+  try {
+    r.fcd = readFcd(fcd_file);
+  } catch (const std::runtime_error& e) {
+    throw ReplayInputError(e.what());
+  }
+  if (r.fcd.vehicles.empty()) throw ReplayInputError(fcd_file.string() + " records no vehicle");
+  for (const auto& [id, samples] : r.fcd.vehicles)
+    for (const auto& s : samples) {
+      const bool lane_known = s.lane.empty() || r.net.edge_of_lane.count(s.lane);
+      const bool inside = s.x > r.net.xmin - kOffNetworkMargin && s.x < r.net.xmax + kOffNetworkMargin &&
+                          s.y > r.net.ymin - kOffNetworkMargin && s.y < r.net.ymax + kOffNetworkMargin;
+      if (!lane_known || !inside)
+        throw ReplayInputError("fcd.xml: vehicle '" + id + "' at t = " + fixed(s.t, 2) + " s is " +
+                               (lane_known ? "at (" + fixed(s.x, 1) + ", " + fixed(s.y, 1) + "), outside"
+                                           : "on lane '" + s.lane + "', which is not in") +
+                               " the network " + r.net.file.string() + ": the run used another network");
+    }
+  r.plans = readPlans(out_dir / "plans.jsonl");
+  return r;
+}
+
+using Frame = std::vector<std::pair<std::string, const FcdSample*>>;
+
+/// A scratch file removed at scope exit.
+struct ScratchFile {
+  fs::path path;
+  ~ScratchFile() {
+    std::error_code ignored;
+    fs::remove(path, ignored);
+  }
+};
+
+void checkOptions(const ReplayOptions& o) {
+  if (o.speed && !(std::isfinite(*o.speed) && *o.speed > 0))
+    throw std::invalid_argument("ReplayOptions.speed must be > 0, got " + std::to_string(*o.speed));
+  if (o.every < 1) throw std::invalid_argument("ReplayOptions.every must be >= 1, got " + std::to_string(o.every));
+  if (!(o.begin <= o.end))
+    throw std::invalid_argument("ReplayOptions.begin (" + std::to_string(o.begin) + ") must not be after end (" +
+                                std::to_string(o.end) + ")");
+}
+
+}  // namespace
+
+bool displayAvailable() {
+  const char* display = std::getenv("DISPLAY");
+  return display && *display;
+}
+
+ReplayResult replayRun(const fs::path& out_dir, const ReplayOptions& options) {
+  checkOptions(options);
+  const Recording rec = readRecording(out_dir);
+  // The fcd by time step; its spacing is the run's step length.
+  std::map<long, Frame> frames;
+  for (const auto& [id, samples] : rec.fcd.vehicles)
+    for (const auto& s : samples) frames[timeKey(s.t)].emplace_back(id, &s);
+  long step_keys = 0;
+  for (auto it = frames.begin(), next = std::next(it); next != frames.end(); ++it, ++next)
+    step_keys = step_keys == 0 ? next->first - it->first : std::min(step_keys, next->first - it->first);
+  if (step_keys == 0) throw ReplayInputError(rec.fcd.file.string() + " has fewer than 2 time steps");
+  const double dt = step_keys / kTimeKeysPerSecond;
+  constexpr double kLongestTime = 1e9;  // [s], keeps the unbounded defaults within timeKey's range
+  const auto first = frames.lower_bound(timeKey(std::max(options.begin, -kLongestTime)));
+  const auto last = frames.upper_bound(timeKey(std::min(options.end, kLongestTime)));
+  if (first == last)
+    throw ReplayInputError(rec.fcd.file.string() + " has no time step between --begin " + fixed(options.begin, 2) +
+                           " and --end " + fixed(options.end, 2) + " (it spans " + fixed(frames.begin()->first / 1e3, 2) +
+                           " to " + fixed(frames.rbegin()->first / 1e3, 2) + " s)");
+  const long first_key = first->first, last_key = std::prev(last)->first;
+  const VehicleTypes types(rec.route_files);
+  if (!displayAvailable()) throw NoDisplayError("sumo-gui needs an X display and DISPLAY is not set");
+  if (!options.screenshot_dir.empty()) fs::create_directories(options.screenshot_dir);
+
+  ReplayResult result;
+  const ScratchFile types_file{fs::temp_directory_path() / ("ccpilot_replay_types_" + std::to_string(::getpid()) + ".xml")};
+  std::vector<std::string> args{"sumo", "-n", rec.net.file.string(), "--step-length", fixed(dt, 3),
+                                "--begin", fixed(first_key / kTimeKeysPerSecond, 3),
+                                "--xml-validation", "never", "--xml-validation.net", "never",
+                                "--no-step-log", "true", "--no-warnings", "true",
+                                // Recorded overlaps are shown, not resolved.
+                                "--collision.action", "none", "--time-to-teleport", "-1"};
+  if (!types.empty()) {
+    types.write(types_file.path);
+    args.insert(args.end(), {"--additional-files", types_file.path.string()});
+  }
+  if (!std::getenv("SUMO_HOME")) setenv("SUMO_HOME", "/usr/share/sumo", 0);
+  GuiView view(/*quit_at_end=*/!options.screenshot_dir.empty());
+  Gui::Simulation::start(view.command(args));
+  double now = first_key / kTimeKeysPerSecond;
+  try {
+    std::set<std::string> shown, routes, seen;
+    bool following = false;
+    StepPacer pacer(std::chrono::duration<double>(options.speed ? dt / *options.speed : 0.0));
+    const Frame no_vehicles;
+    for (long key = first_key; key <= last_key; key += step_keys, ++result.steps) {
+      now = key / kTimeKeysPerSecond;
+      const auto at = frames.find(key);
+      const Frame& frame = at == frames.end() ? no_vehicles : at->second;
+      std::set<std::string> present;
+      for (const auto& entry : frame) present.insert(entry.first);
+      for (auto it = shown.begin(); it != shown.end();) {
+        if (present.count(*it)) { ++it; continue; }
+        Gui::Vehicle::remove(*it);
+        it = shown.erase(it);
+      }
+      for (const auto& [id, s] : frame) {
+        if (shown.insert(id).second) {
+          const auto lane = rec.net.edge_of_lane.find(s->lane);
+          const std::string edge = lane == rec.net.edge_of_lane.end() ? rec.net.first_edge : lane->second;
+          const std::string route = "ccpilot_replay_" + edge;
+          if (routes.insert(route).second) Gui::Route::add(route, {edge});
+          Gui::Vehicle::add(id, route, types.of(id));
+          seen.insert(id);
+        }
+        Gui::Vehicle::moveToXY(id, "", -1, s->x, s->y, s->angle_deg, kMoveToXYKeepExactPose);
+      }
+      if (!following && present.count(rec.ego)) {
+        const FcdSample& ego = *std::find_if(frame.begin(), frame.end(), [&](const auto& e) { return e.first == rec.ego; })->second;
+        view.followEgo(rec.ego, ego.x, ego.y);
+        following = true;
+      }
+      const auto plan = rec.plans.find(key);
+      view.showPlan(plan != rec.plans.end() && present.count(rec.ego) ? plan->second.path : geometry::Path{},
+                    plan != rec.plans.end() ? plan->second.manoeuvre : "");
+      const bool final_step = key + step_keys > last_key;
+      if (!options.screenshot_dir.empty() && (result.steps % std::size_t(options.every) == 0 || final_step)) {
+        char name[32];
+        std::snprintf(name, sizeof name, "t%07.2f.png", now);
+        result.screenshots.push_back(options.screenshot_dir / name);
+        view.screenshot(result.screenshots.back());
+      }
+      Gui::Simulation::step();
+      for (const auto& [id, s] : frame) {
+        const auto p = Gui::Vehicle::getPosition(id);
+        const double deviation = std::hypot(p.x - s->x, p.y - s->y);
+        ++result.samples_compared;
+        if (deviation > result.max_deviation_m) {
+          result.max_deviation_m = deviation;
+          result.worst_vehicle = id;
+          result.worst_time = s->t;
+        }
+      }
+      pacer.wait();
+    }
+    result.vehicles = seen.size();
+  } catch (const std::exception& e) {
+    try {
+      Gui::Simulation::close();
+    } catch (...) {
+    }
+    throw std::runtime_error("replay at t = " + fixed(now, 2) + " s: " + e.what());
+  }
+  Gui::Simulation::close();
+  return result;
+}
+
+}  // namespace ccpilot::sumo
