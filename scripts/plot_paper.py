@@ -22,7 +22,8 @@ import matplotlib
 matplotlib.use("Agg")  # files only, no display needed
 import matplotlib.pyplot as plt  # noqa: E402
 
-DPI = 90
+DPI = 90      # the case figures embedded in REPORT.md
+RUN_DPI = 72  # every run's own three plots
 
 
 def read_csv(path):
@@ -73,9 +74,9 @@ def draw_kappa(ax, trajectory, label, **style):
     ax.step(trajectory["s"], trajectory["kappa"], where="post", lw=1.1, label=label, **style)
 
 
-def save(fig, path):
+def save(fig, path, dpi=DPI):
     fig.tight_layout()
-    fig.savefig(path, dpi=DPI)
+    fig.savefig(path, dpi=dpi)
     plt.close(fig)
 
 
@@ -88,7 +89,7 @@ def run_figures(directory):
     draw_path(ax, trajectory, "vehicle", color="tab:blue")
     ax.plot(trajectory["x"][:1], trajectory["y"][:1], "o", color="tab:blue")
     finish_path_axes(ax, f"{title}: overshoot {summary['overshoot_m']:.3f} m")
-    save(fig, f"{directory}/path.png")
+    save(fig, f"{directory}/path.png", RUN_DPI)
 
     fig, ax = plt.subplots(figsize=(7, 3.2))
     draw_kappa(ax, trajectory, "κ", color="tab:blue")
@@ -96,7 +97,7 @@ def run_figures(directory):
     ax.set_ylabel("κ [1/m]")
     ax.set_title(f"{title}: max κ jump {summary['max_kappa_jump']:.3g} 1/m", fontsize=10)
     ax.grid(True, alpha=0.3)
-    save(fig, f"{directory}/kappa.png")
+    save(fig, f"{directory}/kappa.png", RUN_DPI)
 
     fig, ax = plt.subplots(figsize=(7, 3.2))
     ax.step(trajectory["s"], trajectory["sigma"], where="post", lw=1.1, color="tab:blue",
@@ -108,7 +109,7 @@ def run_figures(directory):
     ax.set_title(f"{title}: max |σ| {summary['max_abs_sigma']:.3g} 1/m²", fontsize=10)
     ax.grid(True, alpha=0.3)
     ax.legend(fontsize=7, loc="best")
-    save(fig, f"{directory}/sigma.png")
+    save(fig, f"{directory}/sigma.png", RUN_DPI)
 
 
 def overview_figure(spec):

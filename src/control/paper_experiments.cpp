@@ -69,7 +69,7 @@ std::vector<Point2> squareTwoLaps() {
   return points;
 }
 
-// Five way-points with left and right turns of 53° to 117°, in the spirit of fig. 5a.
+// Five way-points, turning 53° left, 53° right and 63° right, in the spirit of fig. 5a.
 const std::vector<Point2> kWaypoints{{0, 0}, {10, 0}, {16, 8}, {26, 8}, {30, 0}};
 
 double polylineLength(const std::vector<Point2>& points) {
@@ -341,7 +341,7 @@ json summaryJson(const PaperRun& run, const ClosedLoopRun& closed, const RunMetr
 
 std::string trajectoryCsv(const ClosedLoopRun& closed, double speed_mps) {
   std::ostringstream out;
-  out.precision(12);
+  out.precision(10);  // sub-micrometre at these distances
   out << "t,x,y,theta,kappa,sigma,v,cross_track\n";
   for (const ExecutedStep& step : closed.steps) {
     const Configuration& q = step.state;
@@ -623,7 +623,7 @@ Claim continuityClaim(const std::vector<const std::vector<Outcome>*>& cases) {
   }
   return {"DCC's curvature is continuous and within its bounds in every run; pure pursuit's jumps",
           dcc_jump <= kContinuityTolerance && bounds_kept && pp_min_jump > kContinuityTolerance,
-          "largest DCC κ jump " + number(dcc_jump) + " 1/m, |σ| ≤ " + number(max_sigma) + " 1/m² (bound " +
+          "largest DCC κ jump " + number(dcc_jump) + " 1/m, \\|σ\\| ≤ " + number(max_sigma) + " 1/m² (bound " +
               number(sigma_limit) + "); smallest PP max κ jump per run " + metres(pp_min_jump) + " 1/m"};
 }
 
@@ -780,7 +780,7 @@ std::string reportMarkdown(const fs::path& root, const std::vector<Outcome>& lin
 
   const auto small_table = [&](const std::vector<Outcome>& outcomes) {
     md << "| run | half-turn distance [m] | overshoot [m] | settling [m] | final cross-track [m] | "
-          "max |κ| [1/m] | max |σ| [1/m²] | max κ jump [1/m] |\n|---|---|---|---|---|---|---|---|\n";
+          "max \\|κ\\| [1/m] | max \\|σ\\| [1/m²] | max κ jump [1/m] |\n|---|---|---|---|---|---|---|---|\n";
     for (const Outcome& o : outcomes) {
       const RunMetrics& m = o.metrics;
       md << "| " << o.run.label << " | "
@@ -796,8 +796,9 @@ std::string reportMarkdown(const fs::path& root, const std::vector<Outcome>& lin
   md << "\n## Way-points (fig. 5a): " << kWaypoints.size() << " way-points, LA = 3 m, v = 1 m/s\n\n";
   small_table(waypoints);
   md << "\n" << imageLink(root, root / "waypoints" / "overview.png", "way-points");
-  md << "\nEvery run's own files (trajectory.csv, summary.json, path.png, kappa.png, sigma.png) are in "
-        "<case>/<run>/; each case's figures in runs.csv.\n";
+  md << "\nEach run's directory <case>/<run>/ holds path.png, kappa.png, sigma.png and summary.json (its "
+        "figures, parameters and fallback log), and trajectory.csv and reference.csv, which the repository does "
+        "not keep; each case's table of figures is <case>/runs.csv.\n";
   return md.str();
 }
 
