@@ -62,13 +62,15 @@ control::RoadModel buildRoad(const std::string& edge, const std::string& vclass)
   for (int i = 0; i < count; ++i) {
     const std::string id = edge + "_" + std::to_string(i);
     if (!drivableFor<Api>(id, vclass)) continue;
-    // Knots every ≤ 5 m, so the spline follows long straight segments closely.
+    // Knots about every 5 m, so the spline follows long straight segments closely.
     std::vector<Eigen::Vector2d> points;
     for (const auto& p : Api::Lane::getShape(id).value) {
       const Eigen::Vector2d next(p.x, p.y);
       if (!points.empty()) {
         const Eigen::Vector2d last = points.back();
-        const int pieces = int(std::ceil((next - last).norm() / 5.0));
+        // floor, not ceil: a vertex spacing just over 5 m (an arc) is left alone,
+        // else chord midpoints between arc points make the spline zig-zag.
+        const int pieces = std::max(1, int(std::floor((next - last).norm() / 5.0)));
         for (int k = 1; k < pieces; ++k) points.push_back(last + (next - last) * (double(k) / pieces));
       }
       points.push_back(next);
