@@ -61,6 +61,7 @@ void addReplayCommand(CLI::App& parent, CommandAction& run) {
                 << r.max_deviation_m << " m";
       if (!r.worst_vehicle.empty()) std::cout << " (" << r.worst_vehicle << " at t = " << r.worst_time << " s)";
       std::cout << "\n";
+      if (r.closed_at) std::cout << "the window was closed at t = " << *r.closed_at << " s, before the end\n";
       if (!r.screenshots.empty())
         std::cout << "screenshots: " << r.screenshots.size() << " PNGs in " << o.screenshot_dir.string() << "/\n";
       return kExitOk;

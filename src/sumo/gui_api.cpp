@@ -1,6 +1,11 @@
 // The only translation unit that includes libtraci (see gui_api.hpp).
-#include <arpa/inet.h>
+// libtraci.h comes first: TraCIDefs.h, which gui_api.hpp includes, picks the
+// namespace (libtraci or libsumo) when it is first included.
 #include <libsumo/libtraci.h>
+
+#include "gui_api.hpp"
+
+#include <arpa/inet.h>
 #include <netinet/in.h>
 #include <signal.h>
 #include <spawn.h>
@@ -11,12 +16,11 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <csignal>
 #include <cstring>
 #include <fstream>
 #include <sstream>
 #include <thread>
-
-#include "gui_api.hpp"
 
 extern char** environ;
 
@@ -70,6 +74,34 @@ std::string exitDescription(int status) {
   return "stopped";
 }
 
+// Whether sumo-gui has exited (reaping it), allowing it a moment to finish:
+// its socket closes while the process is still on its way out.
+bool sumoGuiExited() {
+  constexpr auto kExitGrace = std::chrono::seconds(1);
+  const auto deadline = std::chrono::steady_clock::now() + kExitGrace;
+  while (sumo_gui_pid > 0) {
+    if (::waitpid(sumo_gui_pid, nullptr, WNOHANG) == sumo_gui_pid) {
+      sumo_gui_pid = -1;
+    } else {
+      if (std::chrono::steady_clock::now() > deadline) return false;
+      std::this_thread::sleep_for(kStartPoll);
+    }
+  }
+  return true;
+}
+
+// A libtraci call. Once the user has closed the window every call fails on the
+// socket; that is reported as GuiClosedError rather than as a socket error.
+template <class Call>
+auto guarded(Call call) -> decltype(call()) {
+  try {
+    return call();
+  } catch (const std::exception&) {
+    if (sumoGuiExited()) throw GuiClosedError("the sumo-gui window was closed");
+    throw;
+  }
+}
+
 }  // namespace
 
 std::pair<int, std::string> Gui::Simulation::start(const std::vector<std::string>& cmd) {
@@ -96,68 +128,126 @@ std::pair<int, std::string> Gui::Simulation::start(const std::vector<std::string
     std::this_thread::sleep_for(kStartPoll);
   }
   sumo_gui_pid = pid;
-  return libtraci::Simulation::init(port, 0);
+  // Writing to the socket of a closed window must fail with an error, not end the process.
+  std::signal(SIGPIPE, SIG_IGN);
+  return guarded([&] { return libtraci::Simulation::init(port, 0); });
 }
 
 void Gui::Simulation::close() {
-  libtraci::Simulation::close();
+  try {
+    libtraci::Simulation::close();
+  } catch (const std::exception&) {
+    if (sumoGuiExited()) return;  // the window was closed first: nothing left to close
+    ::kill(std::exchange(sumo_gui_pid, -1), SIGTERM);
+    throw;
+  }
   // Without --quit-on-end this waits for the user to close the window.
   const pid_t pid = std::exchange(sumo_gui_pid, -1);
   if (pid > 0) ::waitpid(pid, nullptr, 0);
 }
-void Gui::Simulation::step() { libtraci::Simulation::step(); }
-double Gui::Simulation::getTime() { return libtraci::Simulation::getTime(); }
-double Gui::Simulation::getDeltaT() { return libtraci::Simulation::getDeltaT(); }
-std::vector<std::string> Gui::Simulation::getLoadedIDList() { return libtraci::Simulation::getLoadedIDList(); }
-
-std::vector<std::string> Gui::Vehicle::getIDList() { return libtraci::Vehicle::getIDList(); }
-libsumo::TraCIPosition Gui::Vehicle::getPosition(const std::string& id) { return libtraci::Vehicle::getPosition(id); }
-double Gui::Vehicle::getAngle(const std::string& id) { return libtraci::Vehicle::getAngle(id); }
-double Gui::Vehicle::getSpeed(const std::string& id) { return libtraci::Vehicle::getSpeed(id); }
-double Gui::Vehicle::getAcceleration(const std::string& id) { return libtraci::Vehicle::getAcceleration(id); }
-double Gui::Vehicle::getLength(const std::string& id) { return libtraci::Vehicle::getLength(id); }
-double Gui::Vehicle::getWidth(const std::string& id) { return libtraci::Vehicle::getWidth(id); }
-double Gui::Vehicle::getMaxSpeed(const std::string& id) { return libtraci::Vehicle::getMaxSpeed(id); }
-std::string Gui::Vehicle::getVehicleClass(const std::string& id) { return libtraci::Vehicle::getVehicleClass(id); }
-std::string Gui::Vehicle::getRoadID(const std::string& id) { return libtraci::Vehicle::getRoadID(id); }
-int Gui::Vehicle::getLaneIndex(const std::string& id) { return libtraci::Vehicle::getLaneIndex(id); }
-double Gui::Vehicle::getLateralLanePosition(const std::string& id) {
-  return libtraci::Vehicle::getLateralLanePosition(id);
+void Gui::Simulation::step() {
+  guarded([&] { libtraci::Simulation::step(); });
 }
-void Gui::Vehicle::setLaneChangeMode(const std::string& id, int mode) { libtraci::Vehicle::setLaneChangeMode(id, mode); }
-void Gui::Vehicle::setSpeedMode(const std::string& id, int mode) { libtraci::Vehicle::setSpeedMode(id, mode); }
+double Gui::Simulation::getTime() {
+  return guarded([&] { return libtraci::Simulation::getTime(); });
+}
+double Gui::Simulation::getDeltaT() {
+  return guarded([&] { return libtraci::Simulation::getDeltaT(); });
+}
+std::vector<std::string> Gui::Simulation::getLoadedIDList() {
+  return guarded([&] { return libtraci::Simulation::getLoadedIDList(); });
+}
+
+std::vector<std::string> Gui::Vehicle::getIDList() {
+  return guarded([&] { return libtraci::Vehicle::getIDList(); });
+}
+libsumo::TraCIPosition Gui::Vehicle::getPosition(const std::string& id) {
+  return guarded([&] { return libtraci::Vehicle::getPosition(id); });
+}
+double Gui::Vehicle::getAngle(const std::string& id) {
+  return guarded([&] { return libtraci::Vehicle::getAngle(id); });
+}
+double Gui::Vehicle::getSpeed(const std::string& id) {
+  return guarded([&] { return libtraci::Vehicle::getSpeed(id); });
+}
+double Gui::Vehicle::getAcceleration(const std::string& id) {
+  return guarded([&] { return libtraci::Vehicle::getAcceleration(id); });
+}
+double Gui::Vehicle::getLength(const std::string& id) {
+  return guarded([&] { return libtraci::Vehicle::getLength(id); });
+}
+double Gui::Vehicle::getWidth(const std::string& id) {
+  return guarded([&] { return libtraci::Vehicle::getWidth(id); });
+}
+double Gui::Vehicle::getMaxSpeed(const std::string& id) {
+  return guarded([&] { return libtraci::Vehicle::getMaxSpeed(id); });
+}
+std::string Gui::Vehicle::getVehicleClass(const std::string& id) {
+  return guarded([&] { return libtraci::Vehicle::getVehicleClass(id); });
+}
+std::string Gui::Vehicle::getRoadID(const std::string& id) {
+  return guarded([&] { return libtraci::Vehicle::getRoadID(id); });
+}
+int Gui::Vehicle::getLaneIndex(const std::string& id) {
+  return guarded([&] { return libtraci::Vehicle::getLaneIndex(id); });
+}
+double Gui::Vehicle::getLateralLanePosition(const std::string& id) {
+  return guarded([&] { return libtraci::Vehicle::getLateralLanePosition(id); });
+}
+void Gui::Vehicle::setLaneChangeMode(const std::string& id, int mode) {
+  guarded([&] { libtraci::Vehicle::setLaneChangeMode(id, mode); });
+}
+void Gui::Vehicle::setSpeedMode(const std::string& id, int mode) {
+  guarded([&] { libtraci::Vehicle::setSpeedMode(id, mode); });
+}
 void Gui::Vehicle::moveToXY(const std::string& id, const std::string& edge, int lane, double x, double y, double angle,
                             int keep_route) {
-  libtraci::Vehicle::moveToXY(id, edge, lane, x, y, angle, keep_route);
+  guarded([&] { libtraci::Vehicle::moveToXY(id, edge, lane, x, y, angle, keep_route); });
 }
 void Gui::Vehicle::changeLane(const std::string& id, int lane, double duration) {
-  libtraci::Vehicle::changeLane(id, lane, duration);
+  guarded([&] { libtraci::Vehicle::changeLane(id, lane, duration); });
 }
 void Gui::Vehicle::add(const std::string& id, const std::string& route, const std::string& type) {
-  libtraci::Vehicle::add(id, route, type, "now");
+  guarded([&] { libtraci::Vehicle::add(id, route, type, "now"); });
 }
-void Gui::Vehicle::remove(const std::string& id) { libtraci::Vehicle::remove(id); }
+void Gui::Vehicle::remove(const std::string& id) {
+  guarded([&] { libtraci::Vehicle::remove(id); });
+}
 
-std::vector<std::string> Gui::Lane::getAllowed(const std::string& id) { return libtraci::Lane::getAllowed(id); }
-std::vector<std::string> Gui::Lane::getDisallowed(const std::string& id) { return libtraci::Lane::getDisallowed(id); }
-libsumo::TraCIPositionVector Gui::Lane::getShape(const std::string& id) { return libtraci::Lane::getShape(id); }
-double Gui::Lane::getWidth(const std::string& id) { return libtraci::Lane::getWidth(id); }
-double Gui::Lane::getMaxSpeed(const std::string& id) { return libtraci::Lane::getMaxSpeed(id); }
+std::vector<std::string> Gui::Lane::getAllowed(const std::string& id) {
+  return guarded([&] { return libtraci::Lane::getAllowed(id); });
+}
+std::vector<std::string> Gui::Lane::getDisallowed(const std::string& id) {
+  return guarded([&] { return libtraci::Lane::getDisallowed(id); });
+}
+libsumo::TraCIPositionVector Gui::Lane::getShape(const std::string& id) {
+  return guarded([&] { return libtraci::Lane::getShape(id); });
+}
+double Gui::Lane::getWidth(const std::string& id) {
+  return guarded([&] { return libtraci::Lane::getWidth(id); });
+}
+double Gui::Lane::getMaxSpeed(const std::string& id) {
+  return guarded([&] { return libtraci::Lane::getMaxSpeed(id); });
+}
 
-int Gui::Edge::getLaneNumber(const std::string& id) { return libtraci::Edge::getLaneNumber(id); }
+int Gui::Edge::getLaneNumber(const std::string& id) {
+  return guarded([&] { return libtraci::Edge::getLaneNumber(id); });
+}
 
-void Gui::Route::add(const std::string& id, const std::vector<std::string>& edges) { libtraci::Route::add(id, edges); }
+void Gui::Route::add(const std::string& id, const std::vector<std::string>& edges) {
+  guarded([&] { libtraci::Route::add(id, edges); });
+}
 
 namespace {
 
 const std::string kView = "View #0";
 const std::string kPlanPolygon = "ccpilot_plan", kManoeuvreLabel = "ccpilot_manoeuvre";
 const libsumo::TraCIColor kEgoColour(230, 20, 20), kPlanColour(0, 170, 255), kLabelColour(0, 0, 0, 0);
-constexpr double kViewWidth = 200.0;       // [m] of road across the window
-constexpr double kPlanSampleStep = 1.0;    // [m] between drawn points of the planned path
-constexpr double kPlanLineWidth = 0.3;     // [m]
-constexpr double kLabelOffset = 9.0;       // [m] left of the ego, clear of its lane
-constexpr int kPlanLayer = 100;            // above lanes and vehicles
+constexpr double kViewWidth = 200.0;     // [m] of road across the window
+constexpr double kPlanSampleStep = 1.0;  // [m] between drawn points of the planned path
+constexpr double kPlanLineWidth = 0.3;   // [m]
+constexpr double kLabelOffset = 9.0;     // [m] left of the ego, clear of its lane
+constexpr int kPlanLayer = 100;          // above lanes and vehicles
 
 // The manoeuvre label is a POI's type, shown as text readable on road and ground.
 constexpr const char* kViewSettings = R"(<viewsettings>
@@ -197,21 +287,25 @@ std::vector<std::string> GuiView::command(const std::vector<std::string>& sumo_c
 }
 
 void GuiView::followEgo(const std::string& ego, double x, double y) {
-  libtraci::Vehicle::setColor(ego, kEgoColour);
-  // Zoom is relative to the whole network; scale it to kViewWidth of road.
-  const auto visible = libtraci::GUI::getBoundary(kView).value;
-  const double width = visible.size() == 2 ? visible[1].x - visible[0].x : 0.0;
-  if (width > 0) libtraci::GUI::setZoom(kView, libtraci::GUI::getZoom(kView) * width / kViewWidth);
-  // Tracking takes over only once the ego is on the road; centre on it until then.
-  libtraci::GUI::setOffset(kView, x, y);
-  libtraci::GUI::trackVehicle(kView, ego);
+  guarded([&] {
+    libtraci::Vehicle::setColor(ego, kEgoColour);
+    // Zoom is relative to the whole network; scale it to kViewWidth of road.
+    const auto visible = libtraci::GUI::getBoundary(kView).value;
+    const double width = visible.size() == 2 ? visible[1].x - visible[0].x : 0.0;
+    if (width > 0) libtraci::GUI::setZoom(kView, libtraci::GUI::getZoom(kView) * width / kViewWidth);
+    // Tracking takes over only once the ego is on the road; centre on it until then.
+    libtraci::GUI::setOffset(kView, x, y);
+    libtraci::GUI::trackVehicle(kView, ego);
+  });
 }
 
 void GuiView::showPlan(const geometry::Path& plan, const std::string& manoeuvre) {
   if (plan.empty()) {
     if (plan_shown_) {
-      libtraci::Polygon::remove(kPlanPolygon, kPlanLayer);
-      libtraci::POI::remove(kManoeuvreLabel);
+      guarded([&] {
+        libtraci::Polygon::remove(kPlanPolygon, kPlanLayer);
+        libtraci::POI::remove(kManoeuvreLabel);
+      });
       plan_shown_ = false;
     }
     return;
@@ -225,18 +319,22 @@ void GuiView::showPlan(const geometry::Path& plan, const std::string& manoeuvre)
   }
   const auto& q = plan.start();
   const double label_x = q.x - kLabelOffset * std::sin(q.theta), label_y = q.y + kLabelOffset * std::cos(q.theta);
-  if (!plan_shown_) {
-    libtraci::Polygon::add(kPlanPolygon, shape, kPlanColour, false, "plan", kPlanLayer, kPlanLineWidth);
-    libtraci::POI::add(kManoeuvreLabel, label_x, label_y, kLabelColour, manoeuvre, kPlanLayer);
-    plan_shown_ = true;
-    return;
-  }
-  libtraci::Polygon::setShape(kPlanPolygon, shape);
-  libtraci::POI::setPosition(kManoeuvreLabel, label_x, label_y);
-  libtraci::POI::setType(kManoeuvreLabel, manoeuvre);
+  guarded([&] {
+    if (!plan_shown_) {
+      libtraci::Polygon::add(kPlanPolygon, shape, kPlanColour, false, "plan", kPlanLayer, kPlanLineWidth);
+      libtraci::POI::add(kManoeuvreLabel, label_x, label_y, kLabelColour, manoeuvre, kPlanLayer);
+      return;
+    }
+    libtraci::Polygon::setShape(kPlanPolygon, shape);
+    libtraci::POI::setPosition(kManoeuvreLabel, label_x, label_y);
+    libtraci::POI::setType(kManoeuvreLabel, manoeuvre);
+  });
+  plan_shown_ = true;
 }
 
-void GuiView::screenshot(const fs::path& png) const { libtraci::GUI::screenshot(kView, png.string()); }
+void GuiView::screenshot(const fs::path& png) const {
+  guarded([&] { libtraci::GUI::screenshot(kView, png.string()); });
+}
 
 StepPacer::StepPacer(std::chrono::duration<double> period)
     : period_(std::chrono::duration_cast<std::chrono::steady_clock::duration>(period)),

@@ -11,6 +11,7 @@
 
 #include <chrono>
 #include <filesystem>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
@@ -18,6 +19,12 @@
 #include "ccpilot/geometry/path.hpp"
 
 namespace ccpilot::sumo {
+
+/// The user closed the sumo-gui window (any call after that fails with this).
+class GuiClosedError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
 
 struct Gui {
   struct Simulation {

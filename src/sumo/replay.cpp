@@ -77,7 +77,8 @@ Network readNetwork(const fs::path& file) {
     throw ReplayInputError("network '" + file.string() + "': <location convBoundary> missing or malformed");
   for (const auto edge : root.children("edge")) {
     const std::string id = edge.attribute("id").as_string();
-    if (net.first_edge.empty() && std::string(edge.attribute("function").as_string()) != "internal") net.first_edge = id;
+    const bool internal = std::string(edge.attribute("function").as_string()) == "internal";
+    if (net.first_edge.empty() && !internal) net.first_edge = id;
     for (const auto lane : edge.children("lane")) net.edge_of_lane[lane.attribute("id").as_string()] = id;
   }
   if (net.first_edge.empty()) throw ReplayInputError("network '" + file.string() + "' has no edge");
@@ -203,6 +204,62 @@ Recording readRecording(const fs::path& out_dir) {
 
 using Frame = std::vector<std::pair<std::string, const FcdSample*>>;
 
+/// The recorded vehicles in sumo-gui: added when they first appear in the fcd,
+/// moved to their pose every step, removed when they are gone.
+class ReplayedTraffic {
+ public:
+  ReplayedTraffic(const Network& net, const VehicleTypes& types) : net_(net), types_(types) {}
+
+  /// Before the step: the vehicles of `frame`, at their recorded poses.
+  void place(const Frame& frame) {
+    std::set<std::string> present;
+    for (const auto& entry : frame) present.insert(entry.first);
+    for (auto it = shown_.begin(); it != shown_.end();) {
+      if (present.count(*it)) {
+        ++it;
+        continue;
+      }
+      Gui::Vehicle::remove(*it);
+      it = shown_.erase(it);
+    }
+    for (const auto& [id, sample] : frame) {
+      if (shown_.insert(id).second) add(id, sample->lane);
+      Gui::Vehicle::moveToXY(id, "", -1, sample->x, sample->y, sample->angle_deg, kMoveToXYKeepExactPose);
+    }
+  }
+
+  /// After the step: how far each vehicle of `frame` is from its recorded pose.
+  void readBack(const Frame& frame, ReplayResult& result) const {
+    for (const auto& [id, sample] : frame) {
+      const auto p = Gui::Vehicle::getPosition(id);
+      const double deviation = std::hypot(p.x - sample->x, p.y - sample->y);
+      ++result.samples_compared;
+      if (deviation > result.max_deviation_m) {
+        result.max_deviation_m = deviation;
+        result.worst_vehicle = id;
+        result.worst_time = sample->t;
+      }
+    }
+  }
+
+  std::size_t vehiclesSeen() const { return seen_.size(); }
+
+ private:
+  // A one-edge route on the vehicle's first lane; moveToXY (keepRoute 2) takes it anywhere.
+  void add(const std::string& id, const std::string& lane) {
+    const auto on = net_.edge_of_lane.find(lane);
+    const std::string edge = on == net_.edge_of_lane.end() ? net_.first_edge : on->second;
+    const std::string route = "ccpilot_replay_" + edge;
+    if (routes_.insert(route).second) Gui::Route::add(route, {edge});
+    Gui::Vehicle::add(id, route, types_.of(id));
+    seen_.insert(id);
+  }
+
+  const Network& net_;
+  const VehicleTypes& types_;
+  std::set<std::string> shown_, routes_, seen_;
+};
+
 /// A scratch file removed at scope exit.
 struct ScratchFile {
   fs::path path;
@@ -245,15 +302,17 @@ ReplayResult replayRun(const fs::path& out_dir, const ReplayOptions& options) {
   const auto last = frames.upper_bound(timeKey(std::min(options.end, kLongestTime)));
   if (first == last)
     throw ReplayInputError(rec.fcd.file.string() + " has no time step between --begin " + fixed(options.begin, 2) +
-                           " and --end " + fixed(options.end, 2) + " (it spans " + fixed(frames.begin()->first / 1e3, 2) +
-                           " to " + fixed(frames.rbegin()->first / 1e3, 2) + " s)");
+                           " and --end " + fixed(options.end, 2) + " (it spans " +
+                           fixed(frames.begin()->first / kTimeKeysPerSecond, 2) + " to " +
+                           fixed(frames.rbegin()->first / kTimeKeysPerSecond, 2) + " s)");
   const long first_key = first->first, last_key = std::prev(last)->first;
   const VehicleTypes types(rec.route_files);
   if (!displayAvailable()) throw NoDisplayError("sumo-gui needs an X display and DISPLAY is not set");
   if (!options.screenshot_dir.empty()) fs::create_directories(options.screenshot_dir);
 
   ReplayResult result;
-  const ScratchFile types_file{fs::temp_directory_path() / ("ccpilot_replay_types_" + std::to_string(::getpid()) + ".xml")};
+  const ScratchFile types_file{fs::temp_directory_path() /
+                               ("ccpilot_replay_types_" + std::to_string(::getpid()) + ".xml")};
   std::vector<std::string> args{"sumo", "-n", rec.net.file.string(), "--step-length", fixed(dt, 3),
                                 "--begin", fixed(first_key / kTimeKeysPerSecond, 3),
                                 "--xml-validation", "never", "--xml-validation.net", "never",
@@ -265,11 +324,12 @@ ReplayResult replayRun(const fs::path& out_dir, const ReplayOptions& options) {
     args.insert(args.end(), {"--additional-files", types_file.path.string()});
   }
   if (!std::getenv("SUMO_HOME")) setenv("SUMO_HOME", "/usr/share/sumo", 0);
-  GuiView view(/*quit_at_end=*/!options.screenshot_dir.empty());
+  const bool interactive = options.screenshot_dir.empty();
+  GuiView view(/*quit_at_end=*/!interactive);
   Gui::Simulation::start(view.command(args));
+  ReplayedTraffic traffic(rec.net, types);
   double now = first_key / kTimeKeysPerSecond;
   try {
-    std::set<std::string> shown, routes, seen;
     bool following = false;
     StepPacer pacer(std::chrono::duration<double>(options.speed ? dt / *options.speed : 0.0));
     const Frame no_vehicles;
@@ -277,53 +337,34 @@ ReplayResult replayRun(const fs::path& out_dir, const ReplayOptions& options) {
       now = key / kTimeKeysPerSecond;
       const auto at = frames.find(key);
       const Frame& frame = at == frames.end() ? no_vehicles : at->second;
-      std::set<std::string> present;
-      for (const auto& entry : frame) present.insert(entry.first);
-      for (auto it = shown.begin(); it != shown.end();) {
-        if (present.count(*it)) { ++it; continue; }
-        Gui::Vehicle::remove(*it);
-        it = shown.erase(it);
-      }
-      for (const auto& [id, s] : frame) {
-        if (shown.insert(id).second) {
-          const auto lane = rec.net.edge_of_lane.find(s->lane);
-          const std::string edge = lane == rec.net.edge_of_lane.end() ? rec.net.first_edge : lane->second;
-          const std::string route = "ccpilot_replay_" + edge;
-          if (routes.insert(route).second) Gui::Route::add(route, {edge});
-          Gui::Vehicle::add(id, route, types.of(id));
-          seen.insert(id);
-        }
-        Gui::Vehicle::moveToXY(id, "", -1, s->x, s->y, s->angle_deg, kMoveToXYKeepExactPose);
-      }
-      if (!following && present.count(rec.ego)) {
-        const FcdSample& ego = *std::find_if(frame.begin(), frame.end(), [&](const auto& e) { return e.first == rec.ego; })->second;
-        view.followEgo(rec.ego, ego.x, ego.y);
+      traffic.place(frame);
+      const auto ego = std::find_if(frame.begin(), frame.end(), [&](const auto& e) { return e.first == rec.ego; });
+      if (!following && ego != frame.end()) {
+        view.followEgo(rec.ego, ego->second->x, ego->second->y);
         following = true;
       }
       const auto plan = rec.plans.find(key);
-      view.showPlan(plan != rec.plans.end() && present.count(rec.ego) ? plan->second.path : geometry::Path{},
+      view.showPlan(plan != rec.plans.end() && ego != frame.end() ? plan->second.path : geometry::Path{},
                     plan != rec.plans.end() ? plan->second.manoeuvre : "");
       const bool final_step = key + step_keys > last_key;
-      if (!options.screenshot_dir.empty() && (result.steps % std::size_t(options.every) == 0 || final_step)) {
+      if (!interactive && (result.steps % std::size_t(options.every) == 0 || final_step)) {
         char name[32];
         std::snprintf(name, sizeof name, "t%07.2f.png", now);
-        result.screenshots.push_back(options.screenshot_dir / name);
-        view.screenshot(result.screenshots.back());
+        result.screenshots.push_back({now, options.screenshot_dir / name});
+        view.screenshot(result.screenshots.back().file);
       }
       Gui::Simulation::step();
-      for (const auto& [id, s] : frame) {
-        const auto p = Gui::Vehicle::getPosition(id);
-        const double deviation = std::hypot(p.x - s->x, p.y - s->y);
-        ++result.samples_compared;
-        if (deviation > result.max_deviation_m) {
-          result.max_deviation_m = deviation;
-          result.worst_vehicle = id;
-          result.worst_time = s->t;
-        }
-      }
+      traffic.readBack(frame, result);
       pacer.wait();
     }
-    result.vehicles = seen.size();
+  } catch (const GuiClosedError& e) {
+    Gui::Simulation::close();  // nothing left to close but libtraci's side
+    result.vehicles = traffic.vehiclesSeen();
+    if (interactive) {  // the user stopped it: what was shown so far is the result
+      result.closed_at = now;
+      return result;
+    }
+    throw std::runtime_error("replay at t = " + fixed(now, 2) + " s: " + e.what());
   } catch (const std::exception& e) {
     try {
       Gui::Simulation::close();
@@ -331,6 +372,7 @@ ReplayResult replayRun(const fs::path& out_dir, const ReplayOptions& options) {
     }
     throw std::runtime_error("replay at t = " + fixed(now, 2) + " s: " + e.what());
   }
+  result.vehicles = traffic.vehiclesSeen();
   Gui::Simulation::close();
   return result;
 }

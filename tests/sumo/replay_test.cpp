@@ -8,9 +8,11 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
@@ -37,6 +39,8 @@ constexpr double kMinGreyVariance = 100.0;
 // view's 200 m width; a few dozen is a safe floor that absence cannot reach.
 constexpr int kMinColourPixels = 30;
 constexpr int kColourTolerance = 12;  // per 8-bit channel
+// A planned path this long is ≥ 60 px at the view's 200 m across 1270 px.
+constexpr double kLongPlan = 10.0;  // [m]
 
 const std::string kBinary = CCPILOT_BINARY;
 const fs::path kScenarios = fs::path(CCPILOT_SOURCE_DIR) / "sumo_scenarios";
@@ -142,6 +146,19 @@ int pixelsOfColour(const Image& image, Rgb colour) {
 constexpr Rgb kEgoRed{230, 20, 20};
 constexpr Rgb kPlanBlue{0, 170, 255};
 
+/// Length [m] of the path planned at each step of plans.jsonl, by time in 0.1 s steps.
+std::map<long, double> planLengths(const fs::path& plans_jsonl) {
+  std::map<long, double> lengths;
+  std::ifstream in(plans_jsonl);
+  for (std::string line; std::getline(in, line);) {
+    const auto plan = nlohmann::json::parse(line);
+    double length = 0.0;
+    for (const auto& segment : plan.at("segments")) length += segment.at(0).get<double>();
+    lengths[std::lround(plan.at("t").get<double>() * 10)] = length;
+  }
+  return lengths;
+}
+
 std::size_t sampleCount(const FcdData& fcd) {
   std::size_t n = 0;
   for (const auto& [id, samples] : fcd.vehicles) n += samples.size();
@@ -155,27 +172,34 @@ TEST(Gui, ReplayPutsEveryVehicleAtItsRecordedPoseAndSavesScreenshots) {
   const FcdData fcd = readFcd(run / "fcd.xml");
   ReplayOptions options;
   options.screenshot_dir = scratch.path() / "png";
-  options.every = 50;
+  options.every = 10;
   const ReplayResult r = replayRun(run, options);
   EXPECT_EQ(r.steps, 150u);  // 0.0 … 14.9 s at 0.1 s
   EXPECT_EQ(r.vehicles, fcd.vehicles.size());
   EXPECT_EQ(r.samples_compared, sampleCount(fcd));  // every vehicle at every step
   EXPECT_LE(r.max_deviation_m, kPoseTolerance) << r.worst_vehicle << " at t = " << r.worst_time;
   std::cout << "max deviation " << r.max_deviation_m << " m over " << r.samples_compared << " poses\n";
-  // Steps 0, 50 and 100, and the last one.
-  ASSERT_EQ(r.screenshots.size(), 4u);
-  for (const auto& png : r.screenshots) {
+  // One a second, and the last step.
+  ASSERT_EQ(r.screenshots.size(), 16u);
+  const auto plan_lengths = planLengths(run / "plans.jsonl");
+  int frames_with_long_plans = 0;
+  for (const auto& [t, png] : r.screenshots) {
     ASSERT_TRUE(fs::exists(png)) << png;
     const Image image = readPng(png);
     EXPECT_GT(image.width * image.height, 0) << png;
     EXPECT_GT(greyVariance(image), kMinGreyVariance) << png;
     EXPECT_GE(pixelsOfColour(image, kEgoRed), kMinColourPixels) << png << ": ego not highlighted";
-    // The first fcd sample is SUMO's insertion, before any control step: no plan yet.
-    if (png == r.screenshots.front())
-      EXPECT_EQ(pixelsOfColour(image, kPlanBlue), 0) << png;
-    else
+    // Lane keeping plans a step or two ahead only; lane changes plan tens of metres.
+    const auto plan = plan_lengths.find(std::lround(t * 10));
+    if (plan == plan_lengths.end()) {
+      EXPECT_EQ(pixelsOfColour(image, kPlanBlue), 0) << png << ": a path drawn at a step that planned none";
+    } else if (plan->second >= kLongPlan) {
+      ++frames_with_long_plans;
       EXPECT_GE(pixelsOfColour(image, kPlanBlue), kMinColourPixels) << png << ": planned path not drawn";
+    }
   }
+  // The overtake's first lane change (about 1 to 7 s) is in the window.
+  EXPECT_GE(frames_with_long_plans, 3);
 }
 
 TEST(Gui, LiveRunDrivesTheSameTrajectoryAsTheHeadlessRun) {

@@ -44,6 +44,11 @@ struct ReplayOptions {
   double end = std::numeric_limits<double>::infinity();     ///< last fcd time to show [s]
 };
 
+struct Screenshot {
+  double t = 0.0;  ///< fcd time shown [s]
+  std::filesystem::path file;
+};
+
 struct ReplayResult {
   std::size_t steps = 0;
   std::size_t vehicles = 0;          ///< distinct vehicles shown
@@ -53,7 +58,9 @@ struct ReplayResult {
   double max_deviation_m = 0.0;
   std::string worst_vehicle;
   double worst_time = 0.0;
-  std::vector<std::filesystem::path> screenshots;
+  std::vector<Screenshot> screenshots;
+  /// Set when the user closed the window before the end: the fcd time then [s].
+  std::optional<double> closed_at;
 };
 
 /// Checks OUTDIR (ReplayInputError), then the display (NoDisplayError), then
