@@ -24,8 +24,8 @@ using nlohmann::json;
 
 namespace {
 
-// fcd positions are written with --precision 6; a recorded pose outside the
-// network's boundary by more than this means the run used another network.
+// A recorded pose this far outside the network's boundary means the run used
+// another network (vehicles may leave the road a little, never by 50 m).
 constexpr double kOffNetworkMargin = 50.0;  // [m]
 constexpr double kTimeKeysPerSecond = 1000.0;  // SUMO's time resolution: 1 ms
 
