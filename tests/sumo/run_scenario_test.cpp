@@ -13,9 +13,9 @@ namespace {
 namespace fs = std::filesystem;
 
 const fs::path kScenarios = fs::path(CCPILOT_SOURCE_DIR) / "sumo_scenarios";
-// Lateral comfort bounds of the default run (j ≤ 0.5 m/s³, a ≤ 1 m/s²) plus
-// what speed changes add (2·v·a·κ) and finite differences of 1e-6 m positions.
-constexpr double kJerkLimit = 0.6;          // [m/s³], 0.5 s moving average
+// Lateral comfort bounds of the default run (j ≤ 0.5 m/s³, a ≤ 1 m/s²), plus
+// what finite differences of SUMO's 1e-6 m positions add.
+constexpr double kJerkLimit = 0.51;         // [m/s³], 0.5 s moving average
 constexpr double kAccelerationLimit = 1.0;  // [m/s²]
 
 fs::path outDir(const std::string& name) {
