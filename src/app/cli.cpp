@@ -15,6 +15,9 @@ int runCli(int argc, char** argv) {
   addPlanCommand(app, run);
   addPaperCommand(app, run);
   addRunCommand(app, run);
+  addCompareCommand(app, run);
+  addTestCommand(app, run);
+  addSweepCommand(app, run);
   addReplayCommand(app, run);
   try {
     app.parse(argc, argv);

@@ -4,6 +4,7 @@
 
 #include "ccpilot/app/cli.hpp"
 #include "ccpilot/app/commands.hpp"
+#include "ccpilot/sumo/comparison.hpp"
 #include "ccpilot/sumo/replay.hpp"
 #include "ccpilot/sumo/sumo_run.hpp"
 
@@ -22,6 +23,8 @@ struct RunArgs {
   bool no_overtaking = false, no_keep_right = false, quiet = false;
   std::vector<std::string> lane_changes;
   double j_lat = 0.5, a_lat = 1.0;
+  double pp_lookahead = control::HighwayParams{}.pure_pursuit_lookahead_time;
+  bool no_plots = false;
 };
 
 control::CommandedChange parseLaneChange(const std::string& text) {
@@ -61,6 +64,9 @@ void addRunCommand(CLI::App& parent, CommandAction& run) {
       ->check(CLI::PositiveNumber)->capture_default_str();
   cmd->add_flag("--no-overtaking", a->no_overtaking, "never overtake on the controller's own initiative");
   cmd->add_flag("--no-keep-right", a->no_keep_right, "do not return to the right after overtaking");
+  cmd->add_option("--pp-lookahead", a->pp_lookahead, "pure pursuit look-ahead [s of travel]")
+      ->check(CLI::PositiveNumber)->capture_default_str();
+  cmd->add_flag("--no-plots", a->no_plots, "do not draw the PNG plots (scripts/plot_run.py)");
   cmd->add_flag("--quiet", a->quiet, "no progress line");
   cmd->add_flag("--gui", a->gui, "run in a sumo-gui window in real time (quits at the end; see `ccpilot replay`)");
   cmd->callback([a, &run] {
@@ -97,6 +103,7 @@ void addRunCommand(CLI::App& parent, CommandAction& run) {
       o.params.keep_right = !a->no_keep_right;
       o.params.comfort.lateral_jerk_max = a->j_lat;
       o.params.comfort.lateral_acceleration_max = a->a_lat;
+      o.params.pure_pursuit_lookahead_time = a->pp_lookahead;
       const sumo::RunResult r = sumo::runScenario(scenario, o);
       if (!r.ok) {
         std::cerr << "ccpilot run: error: " << r.message << "\n  partial outputs in " << r.out_dir.string() << "/\n";
@@ -113,6 +120,14 @@ void addRunCommand(CLI::App& parent, CommandAction& run) {
                 << s["road_frame"]["peak_avg_j_lat_0_5s"] << " m/s^3 (road frame)\n"
                 << "  wall time " << s["wall_time_s"] << " s, real-time factor " << s["real_time_factor"] << "\n"
                 << "outputs: " << r.out_dir.string() << "/ (fcd.xml, collisions.xml, ego.csv, summary.json, lanes.json)\n";
+      if (!a->no_plots) {
+        try {  // a plot that fails is a warning: the run itself succeeded
+          for (const auto& png : sumo::plotRun(r.out_dir, std::filesystem::path(CCPILOT_SOURCE_DIR) / "scripts"))
+            std::cout << "plot: " << png.string() << "\n";
+        } catch (const std::exception& e) {
+          std::cerr << "ccpilot run: warning: no plots: " << e.what() << "\n";
+        }
+      }
       return kExitOk;
     };
   });

@@ -11,6 +11,9 @@ using CommandAction = std::function<int()>;
 
 void addPlanCommand(CLI::App& parent, CommandAction& run);
 void addRunCommand(CLI::App& parent, CommandAction& run);
+void addCompareCommand(CLI::App& parent, CommandAction& run);
+void addTestCommand(CLI::App& parent, CommandAction& run);
+void addSweepCommand(CLI::App& parent, CommandAction& run);
 void addReplayCommand(CLI::App& parent, CommandAction& run);
 void addPaperCommand(CLI::App& parent, CommandAction& run);
 
