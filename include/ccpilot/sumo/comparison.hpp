@@ -1,0 +1,93 @@
+#pragma once
+// `ccpilot compare`: one scenario driven by each controller, each run in its own
+// process, and the table of what SUMO executed. Also the per-run figures and
+// plots that `test` and `sweep` share.
+//
+// Every figure comes from the run's summary.json, i.e. from SUMO's fcd through
+// the one metrics module (control/comfort_metrics.hpp for comfort,
+// control/manoeuvre_metrics.hpp for lane changes, overtakes, gaps); lateral
+// comfort is in the road frame (derivatives of the offset from the lane centre).
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace ccpilot::sumo {
+
+/// Controller names of compare/test/sweep and the `ccpilot run` options they stand for:
+/// dcc, pp, sumo-instant (LC2013), sumo-duration (LC2013, --lanechange.duration 3),
+/// sumo-sl2015 (SL2015, --lateral-resolution 0.8).
+const std::vector<std::string>& knownControllers();
+/// Throws std::invalid_argument naming the controller and listing the known ones.
+std::vector<std::string> controllerRunArgs(const std::string& controller);
+
+/// What one run achieved, read from its summary.json.
+struct RunFigures {
+  bool ok = false;
+  std::string status;   ///< summary "status", or "missing" without a summary
+  std::string message;
+  double peak_abs_a_lat = 0.0;       ///< [m/s²]
+  double peak_abs_j_lat = 0.0;       ///< [m/s³]
+  double peak_avg_j_lat = 0.0;       ///< peak of the 0.5 s moving average of |j_lat| [m/s³]
+  double rms_j_lat = 0.0;            ///< [m/s³]
+  std::vector<double> lane_change_s; ///< duration of each lane change [s]
+  int overtakes = 0;                 ///< completed overtakes
+  std::optional<double> overtake_s;  ///< duration of the first completed overtake [s]
+  std::optional<double> min_gap_m, min_ttc_s;
+  int collisions = 0, footprint_overlaps = 0;
+};
+
+/// Throws std::runtime_error naming the missing or mistyped summary entry.
+RunFigures runFigures(const nlohmann::json& summary);
+/// Reads run_dir/summary.json; a missing or unreadable one gives status "missing".
+RunFigures readRunFigures(const std::filesystem::path& run_dir);
+
+/// CSV columns shared by comparison.csv and sweep.csv (after their own leading columns).
+std::string figuresCsvHeader();
+std::string figuresCsvCells(const RunFigures& figures);
+/// A figure for tables: 3 significant digits, no exponent.
+std::string formatFigure(double value);
+
+struct ComparisonRow {
+  std::string controller;
+  RunFigures figures;
+};
+
+/// Markdown table, one row per controller, then the ratios of DCC's peak 0.5 s
+/// average |j_lat| to every other controller's (when dcc is among them).
+std::string comparisonMarkdown(const std::string& scenario, const std::vector<ComparisonRow>& rows);
+void writeComparisonCsv(const std::filesystem::path& file, const std::vector<ComparisonRow>& rows);
+
+struct CompareOptions {
+  std::filesystem::path scenario;
+  std::filesystem::path out_dir;
+  std::vector<std::string> controllers = knownControllers();
+  int jobs = 2;
+  std::filesystem::path executable;   ///< the ccpilot binary to start
+  std::filesystem::path scripts_dir;  ///< holds plot_run.py and plot_compare.py
+  std::vector<std::string> run_args;  ///< passed to every run (e.g. --end 20)
+};
+
+struct Comparison {
+  std::vector<ComparisonRow> rows;
+  std::filesystem::path csv, markdown;
+  std::vector<std::filesystem::path> plots;  ///< overlay PNGs
+  std::string plot_warning;                  ///< non-empty when plotting failed
+  bool all_ok() const;
+};
+
+/// Runs the scenario once per controller into out_dir/<controller>/ (full `run`
+/// outputs with their PNGs, run.log), then writes comparison.csv, comparison.md
+/// and the overlay plots. Throws std::invalid_argument on an unknown controller,
+/// a repeated one or jobs < 1; a failed run is a row with its status, not a throw.
+Comparison compareControllers(const CompareOptions& options);
+
+/// Draws a finished run's PNGs (scripts/plot_run.py: ego path over the lanes,
+/// lateral offset / a_lat / j_lat against time) and returns their paths.
+/// Throws std::runtime_error with the script's complaint when it fails.
+std::vector<std::filesystem::path> plotRun(const std::filesystem::path& run_dir,
+                                           const std::filesystem::path& scripts_dir);
+
+}  // namespace ccpilot::sumo

@@ -1,0 +1,70 @@
+// `ccpilot compare`: parse the options, compare the controllers, print the table.
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <thread>
+
+#include "ccpilot/app/cli.hpp"
+#include "ccpilot/app/commands.hpp"
+#include "ccpilot/sumo/comparison.hpp"
+#include "ccpilot/sumo/run_processes.hpp"
+
+namespace ccpilot::app {
+
+void addCompareCommand(CLI::App& parent, CommandAction& run) {
+  struct Args {
+    std::string scenario = "sumo_scenarios/highway_overtake";
+    std::string out;
+    std::string controllers;
+    int jobs = int(std::max(1u, std::thread::hardware_concurrency()));
+    double end = -1.0;
+  };
+  auto a = std::make_shared<Args>();
+  for (const auto& c : sumo::knownControllers()) a->controllers += (a->controllers.empty() ? "" : ",") + c;
+  CLI::App* cmd = parent.add_subcommand("compare", "Run one scenario with each controller and tabulate what SUMO executed");
+  cmd->add_option("scenario", a->scenario, "scenario directory (one .sumocfg) or .sumocfg file")->capture_default_str();
+  cmd->add_option("--out", a->out, "output directory: <controller>/ runs, comparison.csv/.md, overlay PNGs")->required();
+  cmd->add_option("--controllers", a->controllers, "comma-separated: dcc, pp, sumo-instant, sumo-duration, sumo-sl2015")
+      ->capture_default_str();
+  cmd->add_option("--jobs", a->jobs, "runs at a time (each its own process)")->check(CLI::PositiveNumber)->capture_default_str();
+  cmd->add_option("--end", a->end, "simulation end time [s] for every run (default: the scenario's)")->check(CLI::PositiveNumber);
+  cmd->callback([a, &run] {
+    run = [a] {
+      sumo::CompareOptions o;
+      o.scenario = a->scenario;
+      o.out_dir = a->out;
+      o.controllers.clear();
+      std::stringstream list(a->controllers);
+      for (std::string c; std::getline(list, c, ',');) o.controllers.push_back(c);
+      o.jobs = a->jobs;
+      o.executable = sumo::currentExecutable();
+      o.scripts_dir = std::filesystem::path(CCPILOT_SOURCE_DIR) / "scripts";
+      if (a->end > 0) o.run_args = {"--end", std::to_string(a->end)};
+      if (!std::filesystem::exists(o.scenario)) {
+        std::cerr << "ccpilot compare: scenario '" << a->scenario << "' does not exist\n";
+        return kExitUsage;
+      }
+      sumo::Comparison c;
+      try {
+        c = sumo::compareControllers(o);
+      } catch (const std::invalid_argument& e) {
+        std::cerr << "ccpilot compare: " << e.what() << "\n";
+        return kExitUsage;
+      }
+      std::ifstream table(c.markdown);
+      std::cout << table.rdbuf() << "\n";
+      if (!c.plot_warning.empty()) std::cerr << "ccpilot compare: warning: overlay plots failed: " << c.plot_warning << "\n";
+      std::cout << "outputs: " << o.out_dir.string() << "/ (comparison.csv, comparison.md";
+      for (const auto& p : c.plots) std::cout << ", " << p.filename().string();
+      std::cout << ", <controller>/ with each run's fcd.xml, summary.json, series.csv, PNGs)\n";
+      for (const auto& row : c.rows)
+        if (!row.figures.ok)
+          std::cerr << "ccpilot compare: " << row.controller << " " << row.figures.status << ": " << row.figures.message
+                    << " (log: " << (o.out_dir / row.controller / "run.log").string() << ")\n";
+      return c.all_ok() ? kExitOk : kExitFailure;
+    };
+  });
+}
+
+}  // namespace ccpilot::app

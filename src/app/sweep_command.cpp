@@ -1,0 +1,83 @@
+// `ccpilot sweep`: parse the options, run (one or all of) the cross product, say where it went.
+#include <filesystem>
+#include <iostream>
+#include <thread>
+
+#include "ccpilot/app/cli.hpp"
+#include "ccpilot/app/commands.hpp"
+#include "ccpilot/sumo/run_processes.hpp"
+#include "ccpilot/sumo/sweep.hpp"
+
+namespace ccpilot::app {
+
+void addSweepCommand(CLI::App& parent, CommandAction& run) {
+  struct Args {
+    std::string scenario;
+    std::vector<std::string> sets;
+    std::string out;
+    int jobs = int(std::max(1u, std::thread::hardware_concurrency()));
+    long long index = -1;
+    bool collect = false, list = false;
+    double end = -1.0;
+  };
+  auto a = std::make_shared<Args>();
+  std::string names;
+  for (const auto& p : sumo::sweepParameters()) names += (names.empty() ? "" : ", ") + p.name;
+  CLI::App* cmd = parent.add_subcommand("sweep", "Run a scenario over the cross product of parameter values");
+  cmd->add_option("scenario", a->scenario, "scenario directory (one .sumocfg) or .sumocfg file")->required();
+  cmd->add_option("--set", a->sets, "NAME=V1,V2,... (repeatable; the first varies slowest); NAME one of " + names)
+      ->required();
+  cmd->add_option("--out", a->out, "output directory: runs/<index>/, sweep.csv, sweep_<NAME>.png")->required();
+  cmd->add_option("--jobs", a->jobs, "runs at a time (each its own process)")->check(CLI::PositiveNumber)->capture_default_str();
+  cmd->add_option("--index", a->index, "run only combination INDEX (0-based; e.g. $SLURM_ARRAY_TASK_ID)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_flag("--collect", a->collect, "run nothing: write sweep.csv and the plots from OUT/runs/");
+  cmd->add_flag("--list", a->list, "print each combination's index and values and exit");
+  cmd->add_option("--end", a->end, "simulation end time [s] for every run (default: the scenario's)")->check(CLI::PositiveNumber);
+  cmd->callback([a, &run] {
+    run = [a] {
+      sumo::SweepOptions o;
+      o.scenario = a->scenario;
+      o.out_dir = a->out;
+      o.jobs = a->jobs;
+      o.collect_only = a->collect;
+      if (a->index >= 0) o.index = std::size_t(a->index);
+      o.executable = sumo::currentExecutable();
+      o.scripts_dir = std::filesystem::path(CCPILOT_SOURCE_DIR) / "scripts";
+      if (a->end > 0) o.run_args = {"--end", std::to_string(a->end)};
+      sumo::SweepResult r;
+      try {
+        for (const auto& text : a->sets) o.parameters.push_back(sumo::parseSweepSet(text));
+        const std::size_t count = sumo::combinationCount(o.parameters);
+        if (a->list) {
+          for (std::size_t i = 0; i < count; ++i) {
+            std::cout << i;
+            const auto values = sumo::combinationValues(o.parameters, i);
+            for (std::size_t k = 0; k < values.size(); ++k) std::cout << " " << o.parameters[k].name << "=" << values[k];
+            std::cout << "\n";
+          }
+          std::cout << count << " combinations\n";
+          return kExitOk;
+        }
+        if (!std::filesystem::exists(o.scenario)) throw std::invalid_argument("scenario '" + a->scenario + "' does not exist");
+        r = sumo::runSweep(o);
+      } catch (const std::logic_error& e) {  // bad --set, --index out of range
+        std::cerr << "ccpilot sweep: " << e.what() << "\n";
+        return kExitUsage;
+      }
+      if (o.index) {
+        std::cout << "ccpilot sweep: combination " << *o.index << " of " << r.combinations << " "
+                  << (r.failed ? "failed" : "done") << ": " << sumo::sweepRunDir(o.out_dir, *o.index).string() << "/\n";
+        return r.failed ? kExitFailure : kExitOk;
+      }
+      if (!r.plot_warning.empty()) std::cerr << "ccpilot sweep: warning: plots failed: " << r.plot_warning << "\n";
+      std::cout << "ccpilot sweep: " << r.runs_started << " runs of " << r.combinations << " combinations, " << r.failed
+                << " not ok\noutputs: " << r.csv.string();
+      for (const auto& p : r.plots) std::cout << ", " << p.string();
+      std::cout << "\n";
+      return r.failed ? kExitFailure : kExitOk;
+    };
+  });
+}
+
+}  // namespace ccpilot::app

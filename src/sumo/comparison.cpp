@@ -1,0 +1,258 @@
+#include "ccpilot/sumo/comparison.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <numeric>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+#include "ccpilot/sumo/run_processes.hpp"
+
+namespace ccpilot::sumo {
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+std::string joined(const std::vector<std::string>& items, const std::string& separator) {
+  std::string text;
+  for (const auto& item : items) text += (text.empty() ? "" : separator) + item;
+  return text;
+}
+
+std::string csvNumber(double value) {
+  std::ostringstream out;
+  out << std::setprecision(10) << value;
+  return out.str();
+}
+
+std::string csvOptional(const std::optional<double>& value) { return value ? csvNumber(*value) : ""; }
+std::string tableOptional(const std::optional<double>& value) { return value ? formatFigure(*value) : "—"; }
+
+}  // namespace
+
+const std::vector<std::string>& knownControllers() {
+  static const std::vector<std::string> names{"dcc", "pp", "sumo-instant", "sumo-duration", "sumo-sl2015"};
+  return names;
+}
+
+std::vector<std::string> controllerRunArgs(const std::string& controller) {
+  if (controller == "dcc" || controller == "pp") return {"--controller", controller};
+  const std::string prefix = "sumo-";
+  if (controller.rfind(prefix, 0) == 0) {
+    const std::string model = controller.substr(prefix.size());
+    if (model == "instant" || model == "duration" || model == "sl2015") return {"--controller", "sumo", "--sumo-lc", model};
+  }
+  throw std::invalid_argument("unknown controller '" + controller + "' (known: " + joined(knownControllers(), ", ") + ")");
+}
+
+RunFigures runFigures(const json& summary) {
+  RunFigures f;
+  std::string entry = "status";
+  try {
+    f.status = summary.at("status").get<std::string>();
+    entry = "message";
+    f.message = summary.value("message", std::string());
+    f.ok = f.status == "ok";
+    if (!f.ok) return f;
+    const auto number = [&](const json& parent, const std::string& key) {
+      entry = key;
+      return parent.at(key).get<double>();
+    };
+    const auto optional = [&](const json& parent, const std::string& key) -> std::optional<double> {
+      entry = key;
+      const json& value = parent.at(key);
+      if (value.is_null()) return std::nullopt;
+      return value.get<double>();
+    };
+    entry = "road_frame";
+    const json& road = summary.at("road_frame");
+    f.peak_abs_a_lat = number(road, "peak_abs_a_lat");
+    f.peak_abs_j_lat = number(road, "peak_abs_j_lat");
+    f.peak_avg_j_lat = number(road, "peak_avg_j_lat_0_5s");
+    f.rms_j_lat = number(road, "rms_j_lat");
+    entry = "lane_changes";
+    for (const auto& change : summary.at("lane_changes")) f.lane_change_s.push_back(number(change, "duration_s"));
+    entry = "fcd";
+    const json& fcd = summary.at("fcd");
+    entry = "overtakes_completed";
+    f.overtakes = fcd.at("overtakes_completed").get<int>();
+    entry = "overtakes";
+    const json& overtakes = fcd.at("overtakes");
+    if (!overtakes.empty()) f.overtake_s = number(overtakes.front(), "duration_s");
+    f.min_gap_m = optional(fcd, "min_gap_m");
+    f.min_ttc_s = optional(fcd, "min_ttc_s");
+    entry = "collisions";
+    f.collisions = summary.at("collisions").get<int>();
+    entry = "footprint_overlaps";
+    f.footprint_overlaps = summary.at("footprint_overlaps").get<int>();
+  } catch (const json::exception& e) {
+    throw std::runtime_error("summary.json: missing or mistyped '" + entry + "' (" + e.what() + ")");
+  }
+  return f;
+}
+
+RunFigures readRunFigures(const fs::path& run_dir) {
+  const fs::path file = run_dir / "summary.json";
+  std::ifstream in(file);
+  RunFigures missing;
+  missing.status = "missing";
+  if (!in) {
+    missing.message = "no " + file.string();
+    return missing;
+  }
+  try {
+    return runFigures(json::parse(in));
+  } catch (const std::exception& e) {
+    missing.message = file.string() + ": " + e.what();
+    return missing;
+  }
+}
+
+std::string figuresCsvHeader() {
+  return "status,peak_abs_a_lat,peak_abs_j_lat,peak_avg_j_lat_0_5s,rms_j_lat,lane_changes,mean_lane_change_s,"
+         "overtakes,overtake_s,min_gap_m,min_ttc_s,collisions,footprint_overlaps";
+}
+
+std::string figuresCsvCells(const RunFigures& f) {
+  if (!f.ok) return f.status + ",,,,,,,,,,,,";
+  std::optional<double> mean_change;
+  if (!f.lane_change_s.empty())
+    mean_change = std::accumulate(f.lane_change_s.begin(), f.lane_change_s.end(), 0.0) / double(f.lane_change_s.size());
+  return f.status + "," + csvNumber(f.peak_abs_a_lat) + "," + csvNumber(f.peak_abs_j_lat) + "," +
+         csvNumber(f.peak_avg_j_lat) + "," + csvNumber(f.rms_j_lat) + "," + std::to_string(f.lane_change_s.size()) +
+         "," + csvOptional(mean_change) + "," + std::to_string(f.overtakes) + "," + csvOptional(f.overtake_s) + "," +
+         csvOptional(f.min_gap_m) + "," + csvOptional(f.min_ttc_s) + "," + std::to_string(f.collisions) + "," +
+         std::to_string(f.footprint_overlaps);
+}
+
+std::string formatFigure(double value) {
+  if (!std::isfinite(value)) return value > 0 ? "inf" : value < 0 ? "-inf" : "nan";
+  if (value == 0.0) return "0";
+  // Round to 3 significant digits first, so 0.09999 prints as 0.100, not 0.1000.
+  const auto decade = [](double v) { return int(std::floor(std::log10(std::abs(v)) + 1e-9)); };
+  const double scale = std::pow(10.0, 2 - decade(value));
+  const double rounded = std::round(value * scale) / scale;
+  const int decimals = std::clamp(2 - decade(rounded), 0, 9);  // none from 100 up
+  std::ostringstream out;
+  out << std::fixed << std::setprecision(decimals) << rounded;
+  return out.str();
+}
+
+std::string comparisonMarkdown(const std::string& scenario, const std::vector<ComparisonRow>& rows) {
+  std::ostringstream md;
+  md << "**" << scenario << "**, from SUMO's fcd (lateral figures in the road frame):\n\n"
+     << "| controller | peak \\|a_lat\\| [m/s²] | peak \\|j_lat\\| [m/s³] | peak 0.5 s avg \\|j_lat\\| [m/s³] | "
+        "RMS j_lat [m/s³] | lane changes [s] | overtake [s] | min gap [m] | min TTC [s] | collisions / overlaps |\n"
+     << "|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const auto& [controller, f] : rows) {
+    if (!f.ok) {
+      std::string message = f.message;
+      std::replace(message.begin(), message.end(), '\n', ' ');
+      md << "| " << controller << " | " << f.status << ": " << message << " | | | | | | | | |\n";
+      continue;
+    }
+    std::vector<std::string> changes;
+    for (double d : f.lane_change_s) changes.push_back(formatFigure(d));
+    md << "| " << controller << " | " << formatFigure(f.peak_abs_a_lat) << " | " << formatFigure(f.peak_abs_j_lat)
+       << " | " << formatFigure(f.peak_avg_j_lat) << " | " << formatFigure(f.rms_j_lat) << " | "
+       << (changes.empty() ? "—" : joined(changes, ", ")) << " | " << tableOptional(f.overtake_s) << " | "
+       << tableOptional(f.min_gap_m) << " | " << tableOptional(f.min_ttc_s) << " | " << f.collisions << " / "
+       << f.footprint_overlaps << " |\n";
+  }
+  const auto dcc = std::find_if(rows.begin(), rows.end(), [](const ComparisonRow& r) { return r.controller == "dcc"; });
+  if (dcc != rows.end() && dcc->figures.ok && dcc->figures.peak_avg_j_lat > 0) {
+    std::vector<std::string> ratios;
+    for (const auto& [controller, f] : rows)
+      if (controller != "dcc" && f.ok)
+        ratios.push_back(controller + " " + formatFigure(f.peak_avg_j_lat / dcc->figures.peak_avg_j_lat) + "×");
+    if (!ratios.empty())
+      md << "\nPeak 0.5 s-average |j_lat| relative to DCC's (" << formatFigure(dcc->figures.peak_avg_j_lat)
+         << " m/s³): " << joined(ratios, ", ") << ".\n";
+  }
+  return md.str();
+}
+
+void writeComparisonCsv(const fs::path& file, const std::vector<ComparisonRow>& rows) {
+  std::ofstream out(file);
+  if (!out) throw std::runtime_error("cannot write " + file.string());
+  out << "controller," << figuresCsvHeader() << "\n";
+  for (const auto& row : rows) out << row.controller << "," << figuresCsvCells(row.figures) << "\n";
+}
+
+bool Comparison::all_ok() const {
+  return std::all_of(rows.begin(), rows.end(), [](const ComparisonRow& r) { return r.figures.ok; });
+}
+
+Comparison compareControllers(const CompareOptions& options) {
+  if (options.controllers.empty()) throw std::invalid_argument("no controllers to compare");
+  std::set<std::string> seen;
+  for (const auto& c : options.controllers) {
+    controllerRunArgs(c);
+    if (!seen.insert(c).second) throw std::invalid_argument("controller '" + c + "' is listed twice");
+  }
+  if (options.jobs < 1) throw std::invalid_argument("jobs must be at least 1, got " + std::to_string(options.jobs));
+  fs::create_directories(options.out_dir);
+  std::vector<ProcessJob> jobs;
+  for (const auto& c : options.controllers) {
+    const fs::path dir = options.out_dir / c;
+    fs::create_directories(dir);
+    fs::remove(dir / "summary.json");  // never read a previous run's figures
+    std::vector<std::string> args{"run", options.scenario.string(), "--out", dir.string(), "--quiet"};
+    const auto controller = controllerRunArgs(c);
+    args.insert(args.end(), controller.begin(), controller.end());
+    args.insert(args.end(), options.run_args.begin(), options.run_args.end());
+    jobs.push_back({args, dir / "run.log"});
+  }
+  std::size_t done = 0;
+  std::cerr << "compare " << progressBar(0, jobs.size()) << std::flush;
+  runProcesses(options.executable, jobs, options.jobs, [&](std::size_t index, const ProcessOutcome& outcome) {
+    std::cerr << "\rcompare " << progressBar(++done, jobs.size()) << "  " << options.controllers[index]
+              << (outcome.exit_code == 0 ? " ok" : " failed (exit " + std::to_string(outcome.exit_code) + ")")
+              << "          " << std::flush;
+  });
+  std::cerr << "\n";
+
+  Comparison result;
+  for (const auto& c : options.controllers) {
+    RunFigures f = readRunFigures(options.out_dir / c);
+    if (f.status == "missing") f.message = "no summary.json;" + logTail(options.out_dir / c / "run.log", 2);
+    result.rows.push_back({c, f});
+  }
+  result.csv = options.out_dir / "comparison.csv";
+  result.markdown = options.out_dir / "comparison.md";
+  writeComparisonCsv(result.csv, result.rows);
+  const std::string scenario = fs::weakly_canonical(options.scenario).filename().string();
+  std::ofstream(result.markdown) << comparisonMarkdown(scenario, result.rows);
+  std::vector<std::string> plotted;
+  for (const auto& row : result.rows)
+    if (row.figures.ok) plotted.push_back(row.controller);
+  if (!plotted.empty()) {
+    try {
+      runPlotScript(options.scripts_dir / "plot_compare.py",
+                    {options.out_dir.string(), "--controllers", joined(plotted, ","), "--title", scenario},
+                    options.out_dir / "plot_compare.log");
+      for (const char* name : {"compare_lateral.png", "compare_peaks.png"}) result.plots.push_back(options.out_dir / name);
+    } catch (const std::exception& e) {
+      result.plot_warning = e.what();
+    }
+  }
+  return result;
+}
+
+std::vector<fs::path> plotRun(const fs::path& run_dir, const fs::path& scripts_dir) {
+  runPlotScript(scripts_dir / "plot_run.py", {run_dir.string()}, run_dir / "plot.log");
+  std::vector<fs::path> plots;
+  for (const char* name : {"path.png", "lateral.png"}) {
+    if (!fs::exists(run_dir / name))
+      throw std::runtime_error("plot_run.py did not write " + (run_dir / name).string());
+    plots.push_back(run_dir / name);
+  }
+  return plots;
+}
+
+}  // namespace ccpilot::sumo

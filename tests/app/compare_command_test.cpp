@@ -1,0 +1,95 @@
+// `ccpilot compare` through the real binary, with real SUMO runs: every file it
+// promises, the printed table, and what the table says about the controllers.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <map>
+#include <sstream>
+#include <vector>
+
+#include "tool_run.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using ccpilot::testing::readFile;
+using ccpilot::testing::runCcpilot;
+using ccpilot::testing::ScratchDir;
+
+// Three of the five, to keep the test short: ccpilot's and SUMO's two extremes.
+const std::vector<std::string> kControllers{"dcc", "sumo-instant", "sumo-sl2015"};
+// Bounds of the default DCC run (j ≤ 0.5 m/s³ plus what speed changes add).
+constexpr double kDccAverageJerkLimit = 0.6;  // [m/s³]
+// The claim about SUMO's instantaneous LC2013 lane change.
+constexpr double kInstantOverDccAtLeast = 100.0;
+
+/// comparison.csv as controller → column → cell.
+std::map<std::string, std::map<std::string, std::string>> readTable(const fs::path& file) {
+  std::istringstream in(readFile(file));
+  const auto split = [](const std::string& line) {
+    std::vector<std::string> cells;
+    std::stringstream s(line);
+    for (std::string cell; std::getline(s, cell, ',');) cells.push_back(cell);
+    if (!line.empty() && line.back() == ',') cells.push_back("");
+    return cells;
+  };
+  std::string line;
+  std::getline(in, line);
+  const auto header = split(line);
+  std::map<std::string, std::map<std::string, std::string>> table;
+  while (std::getline(in, line)) {
+    const auto cells = split(line);
+    EXPECT_EQ(cells.size(), header.size()) << line;
+    for (std::size_t i = 1; i < std::min(cells.size(), header.size()); ++i) table[cells[0]][header[i]] = cells[i];
+  }
+  return table;
+}
+
+TEST(CompareCommand, WritesEveryFileAndPrintsTheTable) {
+  const ScratchDir dir;
+  // 32 s is enough for every controller's overtake of the truck (SL2015's ends at 29.4 s).
+  const auto r = runCcpilot("compare sumo_scenarios/highway_overtake --controllers dcc,sumo-instant,sumo-sl2015 --end 32 "
+                            "--jobs 2 --out '" + dir.path().string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  for (const auto& c : kControllers) {
+    EXPECT_NE(r.out.find("| " + c + " |"), std::string::npos) << c << " row missing from:\n" << r.out;
+    for (const char* file : {"fcd.xml", "collisions.xml", "ego.csv", "summary.json", "lanes.json", "series.csv",
+                             "path.png", "lateral.png", "run.log"})
+      EXPECT_TRUE(fs::exists(dir.path() / c / file)) << c << "/" << file;
+  }
+  for (const char* file : {"comparison.csv", "comparison.md", "compare_lateral.png", "compare_peaks.png"})
+    EXPECT_TRUE(fs::exists(dir.path() / file)) << file;
+  EXPECT_EQ(readFile(dir.path() / "comparison.md") + "\n", r.out.substr(0, r.out.find("outputs:")));
+
+  auto table = readTable(dir.path() / "comparison.csv");
+  ASSERT_EQ(table.size(), kControllers.size());
+  for (const auto& c : kControllers) {
+    EXPECT_EQ(table[c]["status"], "ok") << c;
+    EXPECT_EQ(table[c]["overtakes"], "1") << c << ": every controller overtakes the truck";
+    EXPECT_EQ(table[c]["lane_changes"], "2") << c;
+    EXPECT_EQ(table[c]["collisions"], "0") << c;
+  }
+  const double dcc = std::stod(table["dcc"]["peak_avg_j_lat_0_5s"]);
+  EXPECT_LE(dcc, kDccAverageJerkLimit);
+  EXPECT_GE(std::stod(table["sumo-instant"]["peak_avg_j_lat_0_5s"]), kInstantOverDccAtLeast * dcc);
+  // A one-step lane change lasts one step.
+  EXPECT_EQ(table["sumo-instant"]["mean_lane_change_s"], "0.1");
+}
+
+TEST(CompareCommand, UnknownControllerIsAUsageErrorNamingIt) {
+  const ScratchDir dir;
+  const auto r = runCcpilot("compare sumo_scenarios/lane_change --controllers dcc,lc2013 --out '" + dir.path().string() + "'");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("unknown controller 'lc2013' (known: dcc, pp, sumo-instant"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir.path() / "dcc")) << "nothing runs before the arguments are checked";
+}
+
+TEST(CompareCommand, MissingScenarioOrOutIsAUsageError) {
+  const ScratchDir dir;
+  const auto missing = runCcpilot("compare sumo_scenarios/nowhere --out '" + dir.path().string() + "'");
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_NE(missing.err.find("scenario 'sumo_scenarios/nowhere' does not exist"), std::string::npos) << missing.err;
+  EXPECT_EQ(runCcpilot("compare sumo_scenarios/lane_change").exit_code, 2);  // --out is required
+}
+
+}  // namespace

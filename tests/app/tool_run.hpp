@@ -1,0 +1,62 @@
+#pragma once
+// Running the real `ccpilot` binary from a test: its exit code, stdout, stderr,
+// and scratch directories unique to the test process.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+namespace ccpilot::testing {
+
+struct ToolRun {
+  int exit_code = -1;
+  std::string out, err;
+};
+
+inline std::string readFile(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+/// A fresh directory named after the running test, removed at scope exit.
+class ScratchDir {
+ public:
+  explicit ScratchDir(const std::string& tag = "") {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    path_ = std::filesystem::temp_directory_path() /
+            ("ccpilot_" + std::string(info->test_suite_name()) + "_" + info->name() + "_" + std::to_string(::getpid()) + tag);
+    std::filesystem::remove_all(path_);
+    std::filesystem::create_directories(path_);
+  }
+  ~ScratchDir() {
+    std::error_code ignored;
+    std::filesystem::remove_all(path_, ignored);
+  }
+  ScratchDir(const ScratchDir&) = delete;
+  ScratchDir& operator=(const ScratchDir&) = delete;
+  const std::filesystem::path& path() const { return path_; }
+
+ private:
+  std::filesystem::path path_;
+};
+
+/// Runs `ccpilot <args>` (args shell-quoted where needed) from the source
+/// directory, as a user would, and collects exit code, stdout and stderr.
+inline ToolRun runCcpilot(const std::string& args) {
+  const ScratchDir io("_io");
+  const auto out = io.path() / "stdout", err = io.path() / "stderr";
+  const std::string command = "cd '" CCPILOT_SOURCE_DIR "' && SUMO_HOME=/usr/share/sumo '" CCPILOT_BINARY "' " + args +
+                              " < /dev/null > '" + out.string() + "' 2> '" + err.string() + "'";
+  const int status = std::system(command.c_str());
+  ToolRun run;
+  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  run.out = readFile(out);
+  run.err = readFile(err);
+  return run;
+}
+
+}  // namespace ccpilot::testing

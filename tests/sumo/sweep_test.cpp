@@ -1,0 +1,152 @@
+// `ccpilot sweep`'s cross product, its parameter validation, --index and --collect,
+// the last two with real `ccpilot run` processes on a short scenario.
+#include "ccpilot/sumo/sweep.hpp"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace ccpilot::sumo {
+namespace {
+
+namespace fs = std::filesystem;
+using Strings = std::vector<std::string>;
+
+const fs::path kScenarios = fs::path(CCPILOT_SOURCE_DIR) / "sumo_scenarios";
+
+std::string setError(const std::string& text) {
+  try {
+    parseSweepSet(text);
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "";
+}
+
+Strings csvLines(const fs::path& file) {
+  std::ifstream in(file);
+  Strings lines;
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  return lines;
+}
+
+TEST(SweepParameters, ParsesNameAndValues) {
+  const SweepParameter p = parseSweepSet("j_lat_max=0.25,0.5,1");
+  EXPECT_EQ(p.name, "j_lat_max");
+  EXPECT_EQ(p.values, (Strings{"0.25", "0.5", "1"}));
+  EXPECT_EQ(parseSweepSet("controller=dcc,sumo-sl2015").values, (Strings{"dcc", "sumo-sl2015"}));
+  EXPECT_EQ(parseSweepSet("seed=-3,4").values, (Strings{"-3", "4"}));
+}
+
+TEST(SweepParameters, BadNamesAndValuesAreNamed) {
+  EXPECT_NE(setError("speed=20,30").find("unknown parameter 'speed' (known: j_lat_max"), std::string::npos);
+  EXPECT_NE(setError("j_lat_max=0.5,abc").find("--set j_lat_max: bad value 'abc' (expected number > 0"), std::string::npos);
+  EXPECT_NE(setError("a_lat_max=0").find("bad value '0'"), std::string::npos);
+  EXPECT_NE(setError("a_lat_max=1.5x").find("bad value '1.5x'"), std::string::npos);
+  EXPECT_NE(setError("seed=1.5").find("bad value '1.5'"), std::string::npos);
+  EXPECT_NE(setError("controller=dcc,lc2013").find("bad value 'lc2013'"), std::string::npos);
+  EXPECT_NE(setError("j_lat_max=0.5,,1").find("empty value"), std::string::npos);
+  EXPECT_NE(setError("j_lat_max=0.5,").find("empty value"), std::string::npos);
+  EXPECT_NE(setError("j_lat_max=").find("empty value"), std::string::npos);
+  EXPECT_NE(setError("j_lat_max").find("expected NAME=V1,V2"), std::string::npos);
+}
+
+TEST(SweepCombinations, CrossProductWithTheFirstParameterSlowest) {
+  const std::vector<SweepParameter> params{parseSweepSet("j_lat_max=0.25,0.5,1"), parseSweepSet("controller=dcc,pp")};
+  ASSERT_EQ(combinationCount(params), 6u);
+  std::vector<Strings> all;
+  for (std::size_t i = 0; i < 6; ++i) all.push_back(combinationValues(params, i));
+  EXPECT_EQ(all, (std::vector<Strings>{{"0.25", "dcc"}, {"0.25", "pp"}, {"0.5", "dcc"},
+                                       {"0.5", "pp"}, {"1", "dcc"}, {"1", "pp"}}));
+  EXPECT_EQ(combinationRunArgs(params, 3), (Strings{"--j-lat-max", "0.5", "--controller", "pp"}));
+  try {
+    combinationValues(params, 6);
+    FAIL() << "no exception";
+  } catch (const std::out_of_range& e) {
+    EXPECT_NE(std::string(e.what()).find("--index 6 is out of range: the sweep has 6 combinations (0..5)"),
+              std::string::npos) << e.what();
+  }
+}
+
+TEST(SweepCombinations, RepeatedOrNoParameterIsRejected) {
+  EXPECT_THROW(combinationCount({}), std::invalid_argument);
+  EXPECT_THROW(combinationCount({parseSweepSet("seed=1"), parseSweepSet("seed=2")}), std::invalid_argument);
+  EXPECT_EQ(sweepRunDir("out", 7), fs::path("out/runs/0007"));
+  EXPECT_EQ(sweepRunDir("out", 12345), fs::path("out/runs/12345"));
+}
+
+TEST(SweepRun, IndexRunsOneCombinationAndCollectTabulatesWhatIsThere) {
+  SweepOptions o;
+  o.scenario = kScenarios / "lane_change";
+  o.out_dir = fs::temp_directory_path() / ("ccpilot_sweep_test_" + std::to_string(::getpid()));
+  fs::remove_all(o.out_dir);
+  o.parameters = {parseSweepSet("j_lat_max=0.5,1"), parseSweepSet("controller=dcc,pp")};
+  o.executable = CCPILOT_BINARY;
+  o.scripts_dir = fs::path(CCPILOT_SOURCE_DIR) / "scripts";
+  o.run_args = {"--end", "10", "--lane-change", "2:left"};
+  o.progress = false;
+
+  // One array task: combination 2 (j_lat_max 1, dcc) only.
+  o.index = 2;
+  const SweepResult one = runSweep(o);
+  EXPECT_EQ(one.combinations, 4u);
+  EXPECT_EQ(one.runs_started, 1u);
+  EXPECT_EQ(one.failed, 0u);
+  EXPECT_TRUE(one.csv.empty());
+  EXPECT_TRUE(fs::exists(sweepRunDir(o.out_dir, 2) / "summary.json"));
+  EXPECT_FALSE(fs::exists(sweepRunDir(o.out_dir, 0)));
+  o.index = 5;
+  EXPECT_THROW(runSweep(o), std::out_of_range);
+
+  // The collecting step after the array: one row a combination, missing ones marked.
+  o.index.reset();
+  o.collect_only = true;
+  const SweepResult collected = runSweep(o);
+  EXPECT_EQ(collected.runs_started, 0u);
+  EXPECT_EQ(collected.failed, 3u);
+  EXPECT_TRUE(collected.plot_warning.empty()) << collected.plot_warning;
+  const Strings lines = csvLines(collected.csv);
+  ASSERT_EQ(lines.size(), 5u);
+  EXPECT_EQ(lines[0].rfind("index,j_lat_max,controller,status,peak_abs_a_lat,", 0), 0u) << lines[0];
+  EXPECT_EQ(lines[1].rfind("0,0.5,dcc,missing,", 0), 0u) << lines[1];
+  EXPECT_EQ(lines[3].rfind("2,1,dcc,ok,", 0), 0u) << lines[3];
+  for (const char* png : {"sweep_j_lat_max.png", "sweep_controller.png"}) EXPECT_TRUE(fs::exists(o.out_dir / png)) << png;
+  fs::remove_all(o.out_dir);
+}
+
+TEST(SweepRun, AllCombinationsRunInParallelOneRowEach) {
+  SweepOptions o;
+  o.scenario = kScenarios / "lane_change";
+  o.out_dir = fs::temp_directory_path() / ("ccpilot_sweep_all_test_" + std::to_string(::getpid()));
+  fs::remove_all(o.out_dir);
+  o.parameters = {parseSweepSet("j_lat_max=0.25,1")};
+  o.executable = CCPILOT_BINARY;
+  o.scripts_dir = fs::path(CCPILOT_SOURCE_DIR) / "scripts";
+  o.run_args = {"--end", "12", "--lane-change", "1:left", "--no-keep-right"};
+  o.jobs = 2;
+  o.progress = false;
+  const SweepResult r = runSweep(o);
+  EXPECT_EQ(r.runs_started, 2u);
+  EXPECT_EQ(r.failed, 0u);
+  const Strings lines = csvLines(r.csv);
+  ASSERT_EQ(lines.size(), 3u);
+  // The jerk bound shows in what SUMO executed: the fifth cell is peak |j_lat|.
+  const auto peak_jerk = [](const std::string& line) {
+    std::stringstream cells(line);
+    std::string cell;
+    for (int column = 0; column < 5; ++column) std::getline(cells, cell, ',');
+    return std::stod(cell);
+  };
+  EXPECT_EQ(lines[1].rfind("0,0.25,ok,", 0), 0u) << lines[1];
+  EXPECT_EQ(lines[2].rfind("1,1,ok,", 0), 0u) << lines[2];
+  EXPECT_LT(peak_jerk(lines[1]), peak_jerk(lines[2]));
+  EXPECT_EQ(r.plots, (std::vector<fs::path>{o.out_dir / "sweep_j_lat_max.png"}));
+  EXPECT_TRUE(fs::exists(r.plots.front()));
+  fs::remove_all(o.out_dir);
+}
+
+}  // namespace
+}  // namespace ccpilot::sumo
