@@ -78,10 +78,11 @@ std::optional<Path> HighwayController::planTo(const Configuration& target, doubl
   if (!r.ok()) r = geometry::planDcc(q_, target, bounds, {1.0, 1.0, 1.0, 1.0});
   status = std::string(geometry::toString(r.status));
   if (!r.ok()) return std::nullopt;
-  // A path that loops around to reach the target is a planner answer, not a way to drive.
-  double turning = 0.0;
-  for (const auto& seg : r.path.segments()) turning += std::abs(seg.kappa + 0.5 * seg.sigma * seg.length) * seg.length;
-  if (turning > std::abs(geometry::wrapAngle(target.theta - q_.theta)) + 1.0) {
+  // A path that turns more than 1 rad beyond the heading change it achieves
+  // (an S curve's two turns) loops around to reach the target: a planner
+  // answer, not a way to drive.
+  constexpr double kMaxExtraTurning = 1.0;  // [rad]
+  if (r.path.totalTurning() > std::abs(geometry::wrapAngle(target.theta - q_.theta)) + kMaxExtraTurning) {
     status = "looping";
     return std::nullopt;
   }

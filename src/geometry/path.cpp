@@ -162,4 +162,15 @@ Path Path::head(double s) const {
   return Path(start_, std::move(first));
 }
 
+double Path::totalTurning() const {
+  double turning = 0.0;
+  for (const Segment& seg : segments_) {
+    const double k0 = seg.kappa, k1 = seg.kappa + seg.sigma * seg.length;
+    // Where κ changes sign inside a clothoid, |κ| integrates as two triangles.
+    turning += (k0 * k1 >= 0.0) ? 0.5 * std::abs(k0 + k1) * seg.length
+                                : (k0 * k0 + k1 * k1) / (2.0 * std::abs(seg.sigma));
+  }
+  return turning;
+}
+
 }  // namespace ccpilot::geometry

@@ -86,6 +86,13 @@ TEST(Path, SampleCoversPathAndEndsAtEnd) {
   EXPECT_TRUE(p.sample(0.0).empty());
 }
 
+TEST(Path, TotalTurningCountsBothDirections) {
+  // Left arc 1 rad, then a clothoid from κ 0.5 to −0.5 over 2 m (0.25 + 0.25 rad).
+  const Path p({0, 0, 0, 0}, {{2.0, 0.5, 0.0}, {2.0, 0.5, -0.5}});
+  EXPECT_NEAR(p.totalTurning(), 1.5, 1e-15);
+  EXPECT_NEAR(examplePath().totalTurning(), 0.45 + 0.6 + 0.45, 1e-12);  // clothoid, arc, clothoid
+}
+
 TEST(Path, HeadAndTailSplitThePath) {
   const Path p = examplePath();
   for (double s : {0.0, 1.0, 2.0, 2.7, 5.9, 6.0}) {

@@ -48,6 +48,8 @@ class Path {
   Path tail(double s) const;
   /// The first s metres of the path.
   Path head(double s) const;
+  /// Total heading change ∫|κ| ds [rad]: how much the path turns, whichever way.
+  double totalTurning() const;
 
  private:
   /// Index of the segment holding arc length s and the arc length where it starts.
