@@ -76,6 +76,7 @@ def main():
             if not numeric:
                 ax.set_xticks(range(len(values)), values, rotation=30)
             ax.grid(True, alpha=0.3)
+            ax.ticklabel_format(axis="y", useOffset=False, style="plain")
         if others:
             axes.flat[0].legend(fontsize=7)
         note = f" ({left_out} runs not ok, left out)" if left_out else ""

@@ -27,7 +27,7 @@ void addSweepCommand(CLI::App& parent, CommandAction& run) {
   cmd->add_option("scenario", a->scenario, "scenario directory (one .sumocfg) or .sumocfg file")->required();
   cmd->add_option("--set", a->sets, "NAME=V1,V2,... (repeatable; the first varies slowest); NAME one of " + names)
       ->required();
-  cmd->add_option("--out", a->out, "output directory: runs/<index>/, sweep.csv, sweep_<NAME>.png")->required();
+  cmd->add_option("--out", a->out, "output directory: runs/<index>/, sweep.csv, sweep_<NAME>.png (required but with --list)");
   cmd->add_option("--jobs", a->jobs, "runs at a time (each its own process)")->check(CLI::PositiveNumber)->capture_default_str();
   cmd->add_option("--index", a->index, "run only combination INDEX (0-based; e.g. $SLURM_ARRAY_TASK_ID)")
       ->check(CLI::NonNegativeNumber);
@@ -59,6 +59,7 @@ void addSweepCommand(CLI::App& parent, CommandAction& run) {
           std::cout << count << " combinations\n";
           return kExitOk;
         }
+        if (a->out.empty()) throw std::invalid_argument("--out is required");
         if (!std::filesystem::exists(o.scenario)) throw std::invalid_argument("scenario '" + a->scenario + "' does not exist");
         r = sumo::runSweep(o);
       } catch (const std::logic_error& e) {  // bad --set, --index out of range
