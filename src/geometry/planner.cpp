@@ -252,98 +252,143 @@ void keepIfShorter(CoreSolution& best, const Core& core, const Core::Eval& e,
   if (length < best.length && length <= core.max_length) best = {theta_c, l, e.a, e.b, length};
 }
 
-constexpr int kUniformSamples = 16;    // θC over a full turn ...
-constexpr int kChordSamples = 32;      // ... and at ±π/2^k about the chord, for small turns
-constexpr int kScanSamples = kUniformSamples + kChordSamples;
-constexpr int kRefineIterations = 24;  // golden-section steps per bracket
+constexpr int kUniformSamples = 32;     // θC over a full turn ...
+constexpr int kChordSamples = 32;       // ... at ±π/2^k about the chord, for small turns ...
+constexpr int kBreakSamples = 8;        // ... and at the breaks of the core (see scanCore)
+constexpr int kMaxScanSamples = kUniformSamples + kChordSamples + kBreakSamples;
+constexpr int kRefineEvaluations = 24;  // golden-section probes per bracket ...
+constexpr double kRefineFactor = 1.25;  // ... for brackets within this factor of the best
+constexpr int kDipEvaluations = 16;     // probes for a sign change in a dip (solveSingleLine)
+// The two sides of a discontinuity are sampled this far from it [rad].
+constexpr double kBreakOffset = 1e-9;
 
-// The scan of θC: uniform in the deflection of turn A (away from ±π and 0),
-// plus samples at ±π/2, ±π/4, … ±π/2¹⁶ about the chord direction qA → qB, so
-// the small turns of road-scale queries (1e-4 rad and less) are bracketed at
-// every scale; sorted by deflection of turn A.
+// The scan of θC, by the deflection δ of turn A in (−π, π], ascending and
+// without duplicates: uniform (away from ±π and 0); at ±π/2, ±π/4, … ±π/2¹⁶
+// about the chord direction qA → qB, so the small turns of road-scale queries
+// (1e-4 rad and less) are bracketed at every scale; and at the breaks of the
+// core, where the feasible intervals of θC often end and the shortest path
+// lies: both sides of the wraps of turn A (δ = ±π) and of turn B, where R(θC)
+// jumps (a half turn to one side becomes one to the other side), the vanishing
+// of either turn, where R(θC) has a cusp, and where a turn first reaches the
+// curvature of a sitting end.
 struct Scan {
-  std::array<double, kScanSamples> theta;
-  std::array<Core::Eval, kScanSamples> eval;
+  int size = 0;
+  std::array<double, kMaxScanSamples> deflection;
+  std::array<double, kMaxScanSamples> theta;
+  std::array<Core::Eval, kMaxScanSamples> eval;
+  double b_wrap = kInf;  // δ where turn B wraps from −π to π
+  // Whether the core is continuous from sample i to sample i + 1.
+  bool continuous(int i) const { return (deflection[i] < b_wrap) == (deflection[i + 1] < b_wrap); }
 };
 
+// Smallest |deflection| of a turn that reaches the curvature of a sitting end:
+// min(σ1, σ2) |δ| ≥ κ² (eq. 6–7), nudged past the rounding of the turn; signed.
+double sittingDeflection(const End& e, double sigma1, double sigma2) {
+  const double exact = e.required_peak * e.required_peak / std::min(sigma1, sigma2);
+  return e.required_sign * (exact * (1.0 + 4.0 * kRoundingSlack) + 1e-15);
+}
+
 Scan scanCore(const Core& core) {
-  const double theta_a = core.start.core.theta;
-  const Vec chord = position(core.goal.core) - position(core.start.core);
-  const double theta_chord = chord.squaredNorm() > 0 ? std::atan2(chord.y(), chord.x()) : theta_a;
-  std::array<double, kScanSamples> deflection;
-  for (int i = 0; i < kUniformSamples; ++i)
-    deflection[i] = -kPi + (i + 0.5) * (2.0 * kPi / kUniformSamples);
+  const double theta_a = core.start.core.theta, theta_b = core.goal.core.theta;
+  const double theta_chord = core.chord.squaredNorm() > 0 ? std::atan2(core.chord.y(), core.chord.x()) : theta_a;
+  Scan scan;
+  auto add = [&](double deflection) { scan.deflection[scan.size++] = deflection; };
+  for (int i = 0; i < kUniformSamples; ++i) add(-kPi + (i + 0.5) * (2.0 * kPi / kUniformSamples));
   for (int k = 0; k < kChordSamples / 2; ++k) {
     const double offset = std::ldexp(kPi, -(k + 1));
-    deflection[kUniformSamples + 2 * k] = wrapAngle(theta_chord + offset - theta_a);
-    deflection[kUniformSamples + 2 * k + 1] = wrapAngle(theta_chord - offset - theta_a);
+    add(wrapAngle(theta_chord + offset - theta_a));
+    add(wrapAngle(theta_chord - offset - theta_a));
   }
-  std::sort(deflection.begin(), deflection.end());
-  Scan scan;
-  for (int i = 0; i < kScanSamples; ++i) {
-    scan.theta[i] = theta_a + deflection[i];
+  add(-kPi + kBreakOffset);
+  add(kPi - kBreakOffset);
+  // Turn B wraps at θC = θB − π; away from turn A's own wrap, sample both sides.
+  const double b_wrap = wrapAngle(theta_b - kPi - theta_a);
+  if (std::abs(b_wrap) < kPi - 2.0 * kBreakOffset) {
+    scan.b_wrap = b_wrap;
+    add(b_wrap - kBreakOffset);
+    add(b_wrap + kBreakOffset);
+  }
+  add(0.0);
+  add(wrapAngle(theta_b - theta_a));
+  if (core.start.kind == EndKind::sitting) add(sittingDeflection(core.start, core.sigma.a1, core.sigma.a2));
+  if (core.goal.kind == EndKind::sitting)
+    add(wrapAngle(theta_b - theta_a - sittingDeflection(core.goal, core.sigma.b1, core.sigma.b2)));
+  std::sort(scan.deflection.begin(), scan.deflection.begin() + scan.size);
+  scan.size = int(std::unique(scan.deflection.begin(), scan.deflection.begin() + scan.size) -
+                  scan.deflection.begin());
+  for (int i = 0; i < scan.size; ++i) {
+    scan.theta[i] = theta_a + scan.deflection[i];
     scan.eval[i] = core.evaluate(scan.theta[i]);
   }
   return scan;
 }
 
-// A bracket [θ(i−1), θ(i+1)] around a local minimum of the scanned length
-// for one choice of zero line.
-struct Bracket {
-  ZeroLine zero;
-  double lo, hi, length;
+// A bracket lo ≤ mid ≤ hi of a minimum, with the lowest value at mid, shrunk by
+// golden section: every probe keeps the lowest point in the middle, so a probe
+// that is infeasible (∞) or lands past a break only narrows the bracket.
+struct GoldenBracket {
+  double lo, mid, hi;
+  double f_lo, f_mid, f_hi;
+
+  double probe() const {
+    const double golden = 0.5 * (3.0 - std::sqrt(5.0));
+    return hi - mid > mid - lo ? mid + golden * (hi - mid) : mid - golden * (mid - lo);
+  }
+  void update(double x, double f) {
+    const bool right = x > mid;
+    if (f < f_mid) {
+      (right ? lo : hi) = mid;
+      (right ? f_lo : f_hi) = f_mid;
+      mid = x;
+      f_mid = f;
+    } else {
+      (right ? hi : lo) = x;
+      (right ? f_hi : f_lo) = f;
+    }
+  }
 };
 
-// Scans the length over θC for one choice of zero line (eq. 18), keeping the
-// best sample and the bracket around its best local minimum.
-void scanLength(const Core& core, const Scan& scan, ZeroLine zero, CoreSolution& best,
-                std::vector<Bracket>& brackets) {
-  std::array<double, kScanSamples> length;
-  for (int i = 0; i < kScanSamples; ++i) {
-    const double theta_c = scan.theta[i];
-    const auto l = lineLengths(core, scan.eval[i], zero);
-    length[i] = l ? totalLength(core, scan.eval[i], *l) : kInf;
-    if (l) keepIfShorter(best, core, scan.eval[i], *l, theta_c);
-  }
-  for (int i = 0; i < kScanSamples; ++i) {
-    if (!std::isfinite(length[i])) continue;
-    const double left = i > 0 ? length[i - 1] : kInf;
-    const double right = i + 1 < kScanSamples ? length[i + 1] : kInf;
-    if (length[i] > left || length[i] > right) continue;  // not a local minimum of the scan
-    brackets.push_back({zero, i > 0 ? scan.theta[i - 1] : scan.theta[i] - 1e-3,
-                        i + 1 < kScanSamples ? scan.theta[i + 1] : scan.theta[i] + 1e-3, length[i]});
+// A local minimum of the scanned length for one choice of zero line: the
+// sample `mid` and its neighbours.
+struct Bracket {
+  ZeroLine zero;
+  double lo, mid, hi, length;
+};
+
+// Minimises the length over θC for one choice of zero line (eq. 18) in a bracket.
+void refine(const Core& core, const Bracket& bracket, CoreSolution& best) {
+  GoldenBracket g{bracket.lo, bracket.mid, bracket.hi, kInf, bracket.length, kInf};
+  for (int k = 0; k < kRefineEvaluations; ++k) {
+    const double theta_c = g.probe();
+    const Core::Eval e = core.evaluate(theta_c);
+    const auto l = lineLengths(core, e, bracket.zero);
+    if (l) keepIfShorter(best, core, e, *l, theta_c);
+    g.update(theta_c, l ? totalLength(core, e, *l) : kInf);
   }
 }
 
-// Golden-section refinement of one bracket (the length is unimodal there for
-// all but pathological queries; the scan already holds a feasible sample).
-void refine(const Core& core, const Bracket& bracket, CoreSolution& best) {
-  auto objective = [&](double theta_c) {
-    const Core::Eval e = core.evaluate(theta_c);
-    const auto l = lineLengths(core, e, bracket.zero);
-    if (!l) return kInf;
-    keepIfShorter(best, core, e, *l, theta_c);
-    return totalLength(core, e, *l);
-  };
-  const double golden = 0.5 * (std::sqrt(5.0) - 1.0);
-  double lo = bracket.lo, hi = bracket.hi;
-  double x1 = hi - golden * (hi - lo), x2 = lo + golden * (hi - lo);
-  double f1 = objective(x1), f2 = objective(x2);
-  for (int k = 0; k < kRefineIterations; ++k) {
-    if (f1 <= f2) {
-      hi = x2; x2 = x1; f2 = f1;
-      x1 = hi - golden * (hi - lo); f1 = objective(x1);
-    } else {
-      lo = x1; x1 = x2; f1 = f2;
-      x2 = lo + golden * (hi - lo); f2 = objective(x2);
-    }
+// Scans the length over θC for one choice of zero line (eq. 18), keeping the
+// best sample and the brackets of the local minima.
+void scanLength(const Core& core, const Scan& scan, ZeroLine zero, CoreSolution& best,
+                std::vector<Bracket>& brackets) {
+  std::array<double, kMaxScanSamples> length;
+  for (int i = 0; i < scan.size; ++i) {
+    const auto l = lineLengths(core, scan.eval[i], zero);
+    length[i] = l ? totalLength(core, scan.eval[i], *l) : kInf;
+    if (l) keepIfShorter(best, core, scan.eval[i], *l, scan.theta[i]);
+  }
+  for (int i = 0; i < scan.size; ++i) {
+    if (!std::isfinite(length[i])) continue;
+    const int left = std::max(i - 1, 0), right = std::min(i + 1, scan.size - 1);
+    if (length[i] > length[left] || length[i] > length[right]) continue;  // not a local minimum
+    brackets.push_back({zero, scan.theta[left], scan.theta[i], scan.theta[right], length[i]});
   }
 }
 
 // Where the shortest path has a single line, the minimum of eq. 18 sits on the
 // boundary of the two-line feasible set; solve it directly: R(θC) ∥ u(θ_line)
-// (for lC alone this is eq. 24), by bracketing sign changes of
-// cross(u(θ_line), R(θC)) on the scan and regula falsi (Illinois).
+// (for lC alone this is eq. 24), a root of the misalignment
+// cross(u(θ_line), R(θC)) between continuous neighbours of the scan.
 enum class LineSlot { a, c, b };
 
 bool slotAllowed(const Core& core, LineSlot slot) {
@@ -352,46 +397,85 @@ bool slotAllowed(const Core& core, LineSlot slot) {
   return true;
 }
 
-void solveSingleLine(const Core& core, const Scan& scan, LineSlot slot, CoreSolution& best) {
-  auto direction = [&](double theta_c) {
-    if (slot == LineSlot::a) return core.u_a;
-    if (slot == LineSlot::b) return core.u_b;
-    return unit(theta_c);
-  };
-  auto misalignment = [&](const Core::Eval& e, double theta_c) {
-    return cross(direction(theta_c), e.residual);
-  };
-  for (int i = 0; i + 1 < kScanSamples; ++i) {
-    if (!scan.eval[i].valid || !scan.eval[i + 1].valid) continue;
-    double lo = scan.theta[i], hi = scan.theta[i + 1];
-    if (!(hi > lo)) continue;
-    double g_lo = misalignment(scan.eval[i], lo), g_hi = misalignment(scan.eval[i + 1], hi);
-    if (g_lo * g_hi > 0.0) continue;
-    Core::Eval e;
-    double theta_c = lo, g = g_lo;
-    int side = 0;  // Illinois modification: halve the value of an end kept twice
-    for (int k = 0; k < 100; ++k) {
-      theta_c = g_hi == g_lo ? 0.5 * (lo + hi) : (lo * g_hi - hi * g_lo) / (g_hi - g_lo);
-      e = core.evaluate(theta_c);
-      if (!e.valid) break;
-      g = misalignment(e, theta_c);
-      if (std::abs(g) < 1e-13 * (1.0 + e.residual.norm()) || hi - lo < 1e-15) break;
-      if (g * g_hi > 0.0) {
-        hi = theta_c; g_hi = g;
-        if (side == -1) g_lo *= 0.5;
-        side = -1;
-      } else {
-        lo = theta_c; g_lo = g;
-        if (side == 1) g_hi *= 0.5;
-        side = 1;
-      }
+Vec lineDirection(const Core& core, const Core::Eval& e, LineSlot slot) {
+  if (slot == LineSlot::a) return core.u_a;
+  if (slot == LineSlot::b) return core.u_b;
+  return e.u_c;
+}
+
+double misalignment(const Core& core, const Core::Eval& e, LineSlot slot) {
+  return cross(lineDirection(core, e, slot), e.residual);
+}
+
+// Regula falsi (Illinois) for a root of the misalignment in [lo, hi], whose
+// values g_lo, g_hi differ in sign; keeps the single-line path it gives.
+void solveRoot(const Core& core, LineSlot slot, double lo, double g_lo, double hi, double g_hi,
+               CoreSolution& best) {
+  Core::Eval e;
+  double theta_c = lo, g = g_lo;
+  int side = 0;  // Illinois modification: halve the value of an end kept twice
+  for (int k = 0; k < 100; ++k) {
+    theta_c = g_hi == g_lo ? 0.5 * (lo + hi) : (lo * g_hi - hi * g_lo) / (g_hi - g_lo);
+    e = core.evaluate(theta_c);
+    if (!e.valid) return;
+    g = misalignment(core, e, slot);
+    if (std::abs(g) < 1e-13 * (1.0 + e.residual.norm()) || hi - lo < 1e-15) break;
+    if (g * g_hi > 0.0) {
+      hi = theta_c; g_hi = g;
+      if (side == -1) g_lo *= 0.5;
+      side = -1;
+    } else {
+      lo = theta_c; g_lo = g;
+      if (side == 1) g_hi *= 0.5;
+      side = 1;
     }
-    if (!e.valid || std::abs(g) > kClosureTolerance) continue;  // a jump, not a root
-    const double length = direction(theta_c).dot(e.residual);
-    if (length < -kRoundingSlack * (1.0 + e.residual.norm())) continue;
-    LineLengths lines;
-    (slot == LineSlot::a ? lines.a : slot == LineSlot::c ? lines.c : lines.b) = std::max(length, 0.0);
-    keepIfShorter(best, core, e, lines, theta_c);
+  }
+  if (std::abs(g) > kClosureTolerance) return;  // a jump, not a root
+  const double length = lineDirection(core, e, slot).dot(e.residual);
+  if (length < -kRoundingSlack * (1.0 + e.residual.norm())) return;
+  LineLengths lines;
+  (slot == LineSlot::a ? lines.a : slot == LineSlot::c ? lines.c : lines.b) = std::max(length, 0.0);
+  keepIfShorter(best, core, e, lines, theta_c);
+}
+
+// Whether the parabola through three points (x0 < x1 < x2, y1 > 0 the lowest)
+// dips below zero.
+bool parabolaDipsBelowZero(double x0, double y0, double x1, double y1, double x2, double y2) {
+  const double slope_left = (y1 - y0) / (x1 - x0), slope_right = (y2 - y1) / (x2 - x1);
+  const double curvature = (slope_right - slope_left) / (x2 - x0);  // half the second derivative
+  const double slope = slope_right - curvature * (x2 - x1);         // at x1
+  return curvature > 0.0 && y1 - slope * slope / (4.0 * curvature) < 0.0;
+}
+
+void solveSingleLine(const Core& core, const Scan& scan, LineSlot slot, CoreSolution& best) {
+  std::array<double, kMaxScanSamples> g;
+  for (int i = 0; i < scan.size; ++i) g[i] = misalignment(core, scan.eval[i], slot);
+  auto joined = [&](int i) { return scan.eval[i].valid && scan.eval[i + 1].valid && scan.continuous(i); };
+  for (int i = 0; i + 1 < scan.size; ++i)
+    if (joined(i) && g[i] * g[i + 1] <= 0.0) solveRoot(core, slot, scan.theta[i], g[i], scan.theta[i + 1], g[i + 1], best);
+  // Two roots between neighbouring samples leave no sign change, only a dip of
+  // |g| toward zero: where a parabola through the dip crosses zero, search the
+  // dip for a sign change by golden section and solve both roots.
+  for (int i = 1; i + 1 < scan.size; ++i) {
+    if (!joined(i - 1) || !joined(i) || g[i - 1] * g[i] <= 0.0 || g[i] * g[i + 1] <= 0.0) continue;
+    const double sign = g[i] > 0.0 ? 1.0 : -1.0;
+    GoldenBracket dip{scan.theta[i - 1], scan.theta[i], scan.theta[i + 1],
+                      sign * g[i - 1],   sign * g[i],   sign * g[i + 1]};
+    if (dip.f_mid > dip.f_lo || dip.f_mid > dip.f_hi ||
+        !parabolaDipsBelowZero(dip.lo, dip.f_lo, dip.mid, dip.f_mid, dip.hi, dip.f_hi))
+      continue;
+    for (int k = 0; k < kDipEvaluations; ++k) {
+      const double theta_c = dip.probe();
+      const Core::Eval e = core.evaluate(theta_c);
+      if (!e.valid) break;
+      const double value = sign * misalignment(core, e, slot);
+      if (value <= 0.0) {
+        solveRoot(core, slot, dip.lo, sign * dip.f_lo, theta_c, sign * value, best);
+        solveRoot(core, slot, theta_c, sign * value, dip.hi, sign * dip.f_hi, best);
+        break;
+      }
+      dip.update(theta_c, value);
+    }
   }
 }
 
@@ -402,11 +486,14 @@ CoreSolution solveCore(const Core& core) {
     if (slotAllowed(core, slot)) solveSingleLine(core, scan, slot, best);
   std::vector<Bracket> brackets;
   for (ZeroLine zero : {ZeroLine::b, ZeroLine::a, ZeroLine::c}) scanLength(core, scan, zero, best, brackets);
-  // Refine the two most promising brackets only: refinement shortens a
-  // bracket's best sample by a few per cent, far-off brackets cannot win.
+  // Refine from the lowest bracket up, while a bracket is within kRefineFactor
+  // of the best length found so far: refinement rarely lowers a sample by more.
   std::sort(brackets.begin(), brackets.end(),
             [](const Bracket& x, const Bracket& y) { return x.length < y.length; });
-  for (std::size_t k = 0; k < std::min<std::size_t>(2, brackets.size()); ++k) refine(core, brackets[k], best);
+  for (const Bracket& bracket : brackets) {
+    if (bracket.length > kRefineFactor * best.length) break;
+    refine(core, bracket, best);
+  }
   return best;
 }
 

@@ -63,6 +63,17 @@ TEST(Dcc, StartsAndEndsAtTheGivenCurvature) {
   }
 }
 
+TEST(Dcc, FindsTheShortPathWhoseFeasibleThetaCEndsAtAHalfTurn) {
+  // The short path (16.41 m: a 2.96 rad left turn, a line, a slight right turn)
+  // exists only for θC within 0.18 rad of turn A's half turn; a scan that
+  // stops short of the wrap returned a 49.6 m path instead.
+  const Configuration start{-0.0940065, -0.332032, -2.37703, 0}, goal{11.1352, 4.16141, 0.516308, 0};
+  const PlanResult r = planDcc(start, goal, kPaperBounds);
+  ASSERT_TRUE(r.ok()) << r.message;
+  EXPECT_EQ(pathDefects(r.path, start, goal, kPaperBounds), "");
+  EXPECT_LE(r.path.length(), 16.5);
+}
+
 TEST(Dcc, UnreachableGoalIsNoSolutionNotError) {
   // A goal right behind with the opposite heading needs a loop.
   const PlanResult r = planDcc({0, 0, 0, 0}, {-5, 0, kPi, 0}, kPaperBounds);
