@@ -26,6 +26,13 @@ Vec rotate(const Vec& v, double theta) {
 }
 double sinc(double z) { return std::abs(z) < 1e-8 ? 1.0 - z * z / 6.0 : std::sin(z) / z; }
 Vec position(const Configuration& q) { return {q.x, q.y}; }
+// wrapAngle without std::remainder for angles within a turn of (−π, π], as
+// differences of wrapped angles are; ±2π is exact there (Sterbenz).
+double wrapNear(double angle) {
+  if (angle > kPi && angle <= 3.0 * kPi) return angle - 2.0 * kPi;
+  if (angle <= -kPi && angle > -3.0 * kPi) return angle + 2.0 * kPi;
+  return angle > -kPi && angle <= kPi ? angle : wrapAngle(angle);
+}
 
 // Relative slack for lengths and bounds that come out of rounding.
 constexpr double kRoundingSlack = 1e-12;
@@ -43,10 +50,26 @@ struct Turn {
   double length() const { return length1 + arc_length + length2; }
 };
 
-Turn makeTurn(double deflection, double sigma1, double sigma2, double kappa_max) {
+// The sharpness of a turn's two clothoids and what follows from it alone,
+// among which their Fresnel end points when the peak is capped at κmax.
+struct TurnShape {
+  TurnShape(double s1, double s2, double kappa_limit)
+      : sigma1(s1), sigma2(s2), kappa_max(kappa_limit),
+        scale1(std::sqrt(kPi / s1)), scale2(std::sqrt(kPi / s2)),
+        capped1(fresnel(kappa_limit / std::sqrt(kPi * s1))),
+        capped2(fresnel(kappa_limit / std::sqrt(kPi * s2))) {}
+  double sigma1, sigma2, kappa_max;
+  double scale1, scale2;       // √(π/σ) (eq. 10–11)
+  FresnelCS capped1, capped2;  // at the peak κmax
+};
+
+// `rotation` is the unit vector u(deflection), which the caller knows
+// without trigonometry.
+Turn makeTurn(double deflection, const Vec& rotation, const TurnShape& shape) {
   Turn t;
   const double magnitude = std::abs(deflection);
   if (magnitude == 0.0) return t;
+  const double sigma1 = shape.sigma1, sigma2 = shape.sigma2, kappa_max = shape.kappa_max;
   t.sign = deflection > 0.0 ? 1.0 : -1.0;
   t.sigma1 = sigma1;
   t.sigma2 = sigma2;
@@ -60,13 +83,20 @@ Turn makeTurn(double deflection, double sigma1, double sigma2, double kappa_max)
   if (arc_turn < kRoundingSlack * magnitude) arc_turn = 0.0;
   t.arc_length = arc_turn / t.peak;
   // Clothoid end points by Fresnel integrals (eq. 10–11); A2 is A1's mirror walked backwards.
-  const FresnelCS f1 = fresnel(t.peak / std::sqrt(kPi * sigma1));
-  const FresnelCS f2 = sigma1 == sigma2 ? f1 : fresnel(t.peak / std::sqrt(kPi * sigma2));
-  const Vec first = std::sqrt(kPi / sigma1) * Vec(f1.c, t.sign * f1.s);
-  const Vec arc = t.arc_length * sinc(0.5 * arc_turn) * unit(t.sign * (turn1 + 0.5 * arc_turn));
-  const Vec second = rotate(std::sqrt(kPi / sigma2) * Vec(f2.c, -t.sign * f2.s), deflection);
-  t.displacement = first + arc + second;
+  const bool capped = t.peak == kappa_max;
+  const FresnelCS f1 = capped ? shape.capped1 : fresnel(t.peak / std::sqrt(kPi * sigma1));
+  const FresnelCS f2 = capped ? shape.capped2
+                       : sigma1 == sigma2 ? f1 : fresnel(t.peak / std::sqrt(kPi * sigma2));
+  const Vec first = shape.scale1 * Vec(f1.c, t.sign * f1.s);
+  const Vec second = rotate(shape.scale2 * Vec(f2.c, -t.sign * f2.s), rotation);
+  t.displacement = first + second;
+  if (arc_turn > 0.0)
+    t.displacement += t.arc_length * sinc(0.5 * arc_turn) * unit(t.sign * (turn1 + 0.5 * arc_turn));
   return t;
+}
+
+Turn makeTurn(double deflection, double sigma1, double sigma2, double kappa_max) {
+  return makeTurn(deflection, unit(deflection), TurnShape(sigma1, sigma2, kappa_max));
 }
 
 void appendSegment(std::vector<Segment>& out, double length, double kappa, double sigma) {
@@ -166,7 +196,8 @@ struct Core {
   Core(const End& s, const End& g, Sharpness sharpness, double kappa_limit, double length_limit)
       : start(s), goal(g), sigma(sharpness), kappa_max(kappa_limit), max_length(length_limit),
         u_a(unit(s.core.theta)), u_b(unit(g.core.theta)),
-        chord(position(g.core) - position(s.core)) {}
+        chord(position(g.core) - position(s.core)),
+        shape_a(sharpness.a1, sharpness.a2, kappa_limit), shape_b(sharpness.b1, sharpness.b2, kappa_limit) {}
 
   const End& start;
   const End& goal;
@@ -175,6 +206,7 @@ struct Core {
   double max_length;  // longer solutions are degenerate (near-parallel lines), not paths
   Vec u_a, u_b;       // directions of lA and lB (the θA, θB of eq. 15–16)
   Vec chord;          // qB − qA
+  TurnShape shape_a, shape_b;
 
   struct Eval {
     Turn a, b;
@@ -186,10 +218,13 @@ struct Core {
   Eval evaluate(double theta_c) const {
     Eval e;
     const double theta_a = start.core.theta, theta_b = goal.core.theta;
-    e.a = makeTurn(wrapAngle(theta_c - theta_a), sigma.a1, sigma.a2, kappa_max);
-    e.b = makeTurn(wrapAngle(theta_b - theta_c), sigma.b1, sigma.b2, kappa_max);
-    e.valid = turnMeets(e.a, start) && turnMeets(e.b, goal);
     e.u_c = unit(theta_c);
+    // u(θC − θA) and u(θB − θC) from the unit vectors of the headings.
+    const Vec rotation_a(u_a.dot(e.u_c), cross(u_a, e.u_c));
+    const Vec rotation_b(e.u_c.dot(u_b), cross(e.u_c, u_b));
+    e.a = makeTurn(wrapNear(theta_c - theta_a), rotation_a, shape_a);
+    e.b = makeTurn(wrapNear(theta_b - theta_c), rotation_b, shape_b);
+    e.valid = turnMeets(e.a, start) && turnMeets(e.b, goal);
     e.residual = chord - rotate(e.a.displacement, u_a) - rotate(e.b.displacement, e.u_c);
     return e;
   }
