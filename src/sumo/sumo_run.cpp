@@ -299,6 +299,10 @@ RunResult runWith(const Scenario& scenario, const RunOptions& options) {
     StepPacer pacer(std::chrono::duration<double>(view ? dt : 0.0));
     std::vector<control::CommandedChange> sumo_commands = options.commands;
     double last_progress = 0.0;
+    // Where the ego was last seen, whoever drives it: leaving the network there
+    // is "reached the end of its road" or "left early".
+    const auto departure = Api::Vehicle::getPosition(ego);
+    Eigen::Vector2d last_ego_xy(departure.x, departure.y);
     while (Api::Simulation::getTime() < end_time - 0.5 * dt) {
       sim_time = Api::Simulation::getTime();
       std::vector<control::TrafficVehicle> traffic;
@@ -336,7 +340,7 @@ RunResult runWith(const Scenario& scenario, const RunOptions& options) {
       ++steps;
       pacer.wait();
       if (!ego_present()) {
-        const auto proj = road.reference().project({row.x, row.y});
+        const auto proj = road.reference().project(last_ego_xy);
         if (proj.s < road.reference().length() - 50.0)
           throw std::runtime_error("ego '" + ego + "' left the simulation early at t = " + fixed(sim_time, 1) + " s");
         summary["note"] = "ego reached the end of its road at t = " + fixed(sim_time, 1) + " s";
@@ -349,6 +353,7 @@ RunResult runWith(const Scenario& scenario, const RunOptions& options) {
                Api::Vehicle::getLaneIndex(ego), Api::Vehicle::getLateralLanePosition(ego), "sumo", "sumo", 0, 0, 0};
       }
       writeEgoRow(ego_csv, row);
+      last_ego_xy = {row.x, row.y};
       if (options.progress) {
         const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
         if (wall - last_progress > 1.0) {

@@ -59,10 +59,13 @@ TEST(RunScenario, HighwayOvertakeCompletesWithBoundedJerk) {
 TEST(RunScenario, CommandedLaneChangesLeftThenRight) {
   RunOptions o;
   o.commands = {{5.0, +1}, {20.0, -1}};
+  o.params.keep_right = false;  // the return must be the commanded one, not keep-right's
   const RunResult r = run("lane_change", o, "commanded");
   ASSERT_TRUE(r.ok) << r.message;
   EXPECT_EQ(r.summary["lane_changes_completed"], 2);
   expectSafeAndComfortable(r.summary);
+  ASSERT_EQ(r.summary["lane_changes"].size(), 2u);
+  EXPECT_GE(r.summary["lane_changes"][1]["start_t"].get<double>(), 20.0);
   // ≈ 6 s at 25–30 m/s with j ≤ 0.5 m/s³ (dcc-method.md).
   for (const auto& lc : r.summary["lane_changes"]) {
     EXPECT_GT(lc["duration_s"].get<double>(), 4.0);
