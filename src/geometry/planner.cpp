@@ -51,16 +51,21 @@ struct Turn {
 };
 
 // The sharpness of a turn's two clothoids and what follows from it alone,
-// among which their Fresnel end points when the peak is capped at κmax.
+// among which, when the peak is capped at κmax, their Fresnel end points and
+// the headings where the arc between them begins and ends.
 struct TurnShape {
   TurnShape(double s1, double s2, double kappa_limit)
       : sigma1(s1), sigma2(s2), kappa_max(kappa_limit),
         scale1(std::sqrt(kPi / s1)), scale2(std::sqrt(kPi / s2)),
         capped1(fresnel(kappa_limit / std::sqrt(kPi * s1))),
-        capped2(fresnel(kappa_limit / std::sqrt(kPi * s2))) {}
+        capped2(fresnel(kappa_limit / std::sqrt(kPi * s2))),
+        capped_arc_start(unit(kappa_limit * kappa_limit / (2.0 * s1))),
+        capped_arc_end_back(unit(-kappa_limit * kappa_limit / (2.0 * s2))) {}
   double sigma1, sigma2, kappa_max;
   double scale1, scale2;       // √(π/σ) (eq. 10–11)
   FresnelCS capped1, capped2;  // at the peak κmax
+  Vec capped_arc_start;        // u(κmax²/(2σ1)), the heading after the first clothoid
+  Vec capped_arc_end_back;     // u(−κmax²/(2σ2)), back from the end heading over the second
 };
 
 // `rotation` is the unit vector u(deflection), which the caller knows
@@ -90,8 +95,15 @@ Turn makeTurn(double deflection, const Vec& rotation, const TurnShape& shape) {
   const Vec first = shape.scale1 * Vec(f1.c, t.sign * f1.s);
   const Vec second = rotate(shape.scale2 * Vec(f2.c, -t.sign * f2.s), rotation);
   t.displacement = first + second;
-  if (arc_turn > 0.0)
+  if (arc_turn > 0.0 && capped) {
+    // The arc from heading φ1 = θA1 to φ2 = |δ| − θA2 covers
+    // (sin φ2 − sin φ1, cos φ1 − cos φ2) / k, mirrored for a right turn.
+    const Vec& begin = shape.capped_arc_start;
+    const Vec end = rotate(Vec(rotation.x(), t.sign * rotation.y()), shape.capped_arc_end_back);
+    t.displacement += Vec(end.y() - begin.y(), t.sign * (begin.x() - end.x())) / t.peak;
+  } else if (arc_turn > 0.0) {
     t.displacement += t.arc_length * sinc(0.5 * arc_turn) * unit(t.sign * (turn1 + 0.5 * arc_turn));
+  }
   return t;
 }
 
