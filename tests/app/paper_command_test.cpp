@@ -1,63 +1,28 @@
 // `ccpilot paper` through the real binary: bad arguments are refused with exit
 // code 2 and a message, and one quick run writes every file it promises.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
-#include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
+
+#include "tool_run.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
+using ccpilot::testing::readFile;
+using ccpilot::testing::runCcpilot;
+using ccpilot::testing::ScratchDir;
+using ccpilot::testing::ToolRun;
 
 constexpr int kExitUsage = 2;
 
-/// A scratch directory unique to this process and test, removed at scope exit.
-class ScratchDir {
- public:
-  ScratchDir() {
-    const auto* info = testing::UnitTest::GetInstance()->current_test_info();
-    path_ = fs::temp_directory_path() / ("ccpilot_paper_cmd_" + std::to_string(::getpid()) + "_" + info->name());
-    fs::create_directories(path_);
-  }
-  ~ScratchDir() {
-    std::error_code ignored;
-    fs::remove_all(path_, ignored);
-  }
-  ScratchDir(const ScratchDir&) = delete;
-  ScratchDir& operator=(const ScratchDir&) = delete;
-  const fs::path& path() const { return path_; }
-
- private:
-  fs::path path_;
-};
-
-std::string readFile(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-struct ToolRun {
-  int exit_code = -1;
-  std::string out, err;
-};
-
-/// Runs `ccpilot paper <args>` with stdout and stderr captured in `scratch`.
-ToolRun runPaper(const std::string& args, const ScratchDir& scratch) {
-  const fs::path out = scratch.path() / "stdout", err = scratch.path() / "stderr";
-  const std::string command =
-      "'" CCPILOT_BINARY "' paper " + args + " > '" + out.string() + "' 2> '" + err.string() + "'";
-  const int status = std::system(command.c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status), readFile(out), readFile(err)};
-}
+ToolRun runPaper(const std::string& args) { return runCcpilot("paper " + args); }
 
 void expectUsageError(const std::string& args, const std::string& mentioned) {
   const ScratchDir scratch;
-  const ToolRun run = runPaper(args + " --out '" + (scratch.path() / "out").string() + "'", scratch);
+  const ToolRun run = runPaper(args + " --out '" + (scratch.path() / "out").string() + "'");
   EXPECT_EQ(run.exit_code, kExitUsage) << args << "\n" << run.err;
   EXPECT_NE(run.err.find(mentioned), std::string::npos) << args << ": stderr was\n" << run.err;
   EXPECT_FALSE(fs::exists(scratch.path() / "out" / "trajectory.csv")) << args;
@@ -78,8 +43,7 @@ TEST(PaperCommand, RejectsAnUnknownCaseOrController) {
 TEST(PaperCommand, RejectsSingleRunOptionsOnASweep) { expectUsageError("all --speed 1", "single run"); }
 
 TEST(PaperCommand, RequiresAnOutputDirectory) {
-  const ScratchDir scratch;
-  const ToolRun run = runPaper("square", scratch);
+  const ToolRun run = runPaper("square");
   EXPECT_EQ(run.exit_code, kExitUsage);
   EXPECT_NE(run.err.find("--out"), std::string::npos) << run.err;
 }
@@ -87,7 +51,7 @@ TEST(PaperCommand, RequiresAnOutputDirectory) {
 TEST(PaperCommand, OneSquareRunWritesTrajectorySummaryAndPlots) {
   const ScratchDir scratch;
   const fs::path out = scratch.path() / "run";
-  const ToolRun run = runPaper("square --controller pp --speed 2 --lookahead 3 --out '" + out.string() + "'", scratch);
+  const ToolRun run = runPaper("square --controller pp --speed 2 --lookahead 3 --out '" + out.string() + "'");
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const std::string csv = readFile(out / "trajectory.csv");
   EXPECT_EQ(csv.substr(0, csv.find('\n')), "t,x,y,theta,kappa,sigma,v,cross_track");
