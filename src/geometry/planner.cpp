@@ -572,6 +572,10 @@ Path assemble(const Configuration& start, const End& s, const End& g, const Core
 }
 
 // ------------------------------------------------------------- validation
+// Positions farther out are a units or initialisation error, not a pose: a
+// double resolves them to 1e-7 m or worse, and their squares overflow from 1e154.
+constexpr double kMaxCoordinate = 1e9;  // [m]
+
 std::optional<std::string> checkConfiguration(const Configuration& q, const char* name,
                                               double kappa_max) {
   const std::array<std::pair<const char*, double>, 4> fields{
@@ -580,6 +584,14 @@ std::optional<std::string> checkConfiguration(const Configuration& q, const char
     if (!std::isfinite(value)) {
       std::ostringstream msg;
       msg << name << "." << field << " must be finite (got " << value << ")";
+      return msg.str();
+    }
+  }
+  for (const auto& [field, value] : {std::pair{"x", q.x}, std::pair{"y", q.y}}) {
+    if (std::abs(value) > kMaxCoordinate) {
+      std::ostringstream msg;
+      msg.precision(12);
+      msg << name << "." << field << " must be within +-1e9 m (got " << value << ")";
       return msg.str();
     }
   }
@@ -662,9 +674,11 @@ std::string_view toString(PlanStatus status) {
   return "error";
 }
 
-PlanResult planScc(const Configuration& start, const Configuration& goal,
-                   const CurvatureBounds& bounds, double alpha1, double alpha2) {
-  if (auto e = checkQuery(start, goal, bounds, {{"a1", alpha1}, {"a2", alpha2}})) return errorResult(*e);
+namespace {
+
+// The planners proper, for a start at the origin (see fromStart).
+PlanResult sccFromOrigin(const Configuration& start, const Configuration& goal,
+                         const CurvatureBounds& bounds, double alpha1, double alpha2) {
   if (start.kappa != 0.0 || goal.kappa != 0.0)
     return errorResult("an SCC path needs start.kappa = goal.kappa = 0 (use planDcc)");
   const double deflection = wrapAngle(goal.theta - start.theta);
@@ -687,11 +701,8 @@ PlanResult planScc(const Configuration& start, const Configuration& goal,
   return verified(Path(start, std::move(segments)), goal);
 }
 
-PlanResult planDcc(const Configuration& start, const Configuration& goal,
-                   const CurvatureBounds& bounds, const ClothoidAlphas& alphas) {
-  if (auto e = checkQuery(start, goal, bounds,
-                          {{"a1", alphas.a1}, {"a2", alphas.a2}, {"b1", alphas.b1}, {"b2", alphas.b2}}))
-    return errorResult(*e);
+PlanResult dccFromOrigin(const Configuration& start, const Configuration& goal,
+                         const CurvatureBounds& bounds, const ClothoidAlphas& alphas) {
   const Sharpness sigma{sharpnessFromAlpha(alphas.a1, bounds), sharpnessFromAlpha(alphas.a2, bounds),
                         sharpnessFromAlpha(alphas.b1, bounds), sharpnessFromAlpha(alphas.b2, bounds)};
   CoreSolution best;
@@ -713,9 +724,8 @@ PlanResult planDcc(const Configuration& start, const Configuration& goal,
   return verified(assemble(start, best_start, best_goal, best), goal);
 }
 
-PlanResult planSmoothDcc(const Configuration& start, const Configuration& goal,
-                         const CurvatureBounds& bounds, double sigma_hint) {
-  if (auto e = checkQuery(start, goal, bounds, {})) return errorResult(*e);
+PlanResult smoothDccFromOrigin(const Configuration& start, const Configuration& goal,
+                               const CurvatureBounds& bounds, double sigma_hint) {
   struct Candidate {
     double sigma = kInf;
     End s, g;
@@ -808,6 +818,41 @@ PlanResult planSmoothDcc(const Configuration& start, const Configuration& goal,
     return noSolution(msg.str());
   }
   return verified(assemble(start, best.s, best.g, best.sol), goal);
+}
+
+Configuration seenFrom(const Configuration& q, const Configuration& origin) {
+  return {q.x - origin.x, q.y - origin.y, q.theta, q.kappa};
+}
+
+// Plans are made with the start at the origin: a path does not depend on
+// where it lies, and near the origin positions keep all their digits, so the
+// closure check is as strict far out as at (0, 0). The path is then laid out
+// from the actual start.
+PlanResult fromStart(const Configuration& start, PlanResult from_origin) {
+  if (from_origin.ok()) from_origin.path = Path(start, from_origin.path.segments());
+  return from_origin;
+}
+
+}  // namespace
+
+PlanResult planScc(const Configuration& start, const Configuration& goal,
+                   const CurvatureBounds& bounds, double alpha1, double alpha2) {
+  if (auto e = checkQuery(start, goal, bounds, {{"a1", alpha1}, {"a2", alpha2}})) return errorResult(*e);
+  return fromStart(start, sccFromOrigin(seenFrom(start, start), seenFrom(goal, start), bounds, alpha1, alpha2));
+}
+
+PlanResult planDcc(const Configuration& start, const Configuration& goal,
+                   const CurvatureBounds& bounds, const ClothoidAlphas& alphas) {
+  if (auto e = checkQuery(start, goal, bounds,
+                          {{"a1", alphas.a1}, {"a2", alphas.a2}, {"b1", alphas.b1}, {"b2", alphas.b2}}))
+    return errorResult(*e);
+  return fromStart(start, dccFromOrigin(seenFrom(start, start), seenFrom(goal, start), bounds, alphas));
+}
+
+PlanResult planSmoothDcc(const Configuration& start, const Configuration& goal,
+                         const CurvatureBounds& bounds, double sigma_hint) {
+  if (auto e = checkQuery(start, goal, bounds, {})) return errorResult(*e);
+  return fromStart(start, smoothDccFromOrigin(seenFrom(start, start), seenFrom(goal, start), bounds, sigma_hint));
 }
 
 }  // namespace ccpilot::geometry

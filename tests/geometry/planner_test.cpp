@@ -209,6 +209,43 @@ TEST(SmoothDcc, TooShortForTheBoundsIsNoSolution) {
   EXPECT_NE(sharpness_limited.message.find("sharpness"), std::string::npos) << sharpness_limited.message;
 }
 
+TEST(Planner, FarFromTheOriginPlansTheSamePath) {
+  // Up to 1e9 m out (where a double resolves 1.2e-7 m) a query plans as at the
+  // origin. The offset and the goals are exact in binary, so the relative
+  // query, and hence the segments, are the same to the bit.
+  const double offset = 9e8;  // [m]
+  struct Case {
+    const char* planner;
+    Configuration start, goal;
+  };
+  const std::vector<Case> cases{{"scc", {0, 0, 0.25, 0}, {6.5, 5.25, 1.75, 0}},
+                                {"dcc", {0, 0, 0.25, 0.5}, {10.25, -3.5, -0.75, -0.25}},
+                                {"smooth", {0, 0, 0, 0}, {200.5, 3.5, 0, 0}}};
+  auto plan = [](const std::string& planner, const Configuration& start, const Configuration& goal) {
+    if (planner == "scc") return planScc(start, goal, kPaperBounds);
+    if (planner == "dcc") return planDcc(start, goal, kPaperBounds);
+    return planSmoothDcc(start, goal, kRoadBounds);
+  };
+  auto shifted = [&](Configuration q) {
+    q.x += offset;
+    q.y -= offset;
+    return q;
+  };
+  for (const Case& c : cases) {
+    const PlanResult near = plan(c.planner, c.start, c.goal);
+    const PlanResult far = plan(c.planner, shifted(c.start), shifted(c.goal));
+    ASSERT_TRUE(near.ok()) << c.planner << ": " << near.message;
+    ASSERT_TRUE(far.ok()) << c.planner << ": " << far.message;
+    EXPECT_EQ(far.path.start().x, offset) << c.planner;
+    ASSERT_EQ(far.path.segments().size(), near.path.segments().size()) << c.planner;
+    for (std::size_t i = 0; i < near.path.segments().size(); ++i) {
+      EXPECT_EQ(far.path.segments()[i].length, near.path.segments()[i].length) << c.planner << " " << i;
+      EXPECT_EQ(far.path.segments()[i].kappa, near.path.segments()[i].kappa) << c.planner << " " << i;
+      EXPECT_EQ(far.path.segments()[i].sigma, near.path.segments()[i].sigma) << c.planner << " " << i;
+    }
+  }
+}
+
 // ---- bad input -----------------------------------------------------------
 TEST(PlannerInput, EveryBadFieldIsNamed) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
@@ -231,6 +268,10 @@ TEST(PlannerInput, EveryBadFieldIsNamed) {
       {ok_start, {10, 2, 0, nan}, kPaperBounds, {}, "goal.kappa"},
       {{0, 0, 0, 1.5}, ok_goal, kPaperBounds, {}, "start.kappa"},
       {ok_start, {10, 2, 0, -1.01}, kPaperBounds, {}, "goal.kappa"},
+      {{1e154, 0, 0, 0}, ok_goal, kPaperBounds, {}, "start.x"},
+      {{0, -2e9, 0, 0}, ok_goal, kPaperBounds, {}, "start.y"},
+      {ok_start, {1.5e9, 2, 0, 0}, kPaperBounds, {}, "goal.x"},
+      {ok_start, {10, -1e300, 0, 0}, kPaperBounds, {}, "goal.y"},
       {ok_start, ok_goal, {0.0, 0.1, 1.0}, {}, "kappa_max"},
       {ok_start, ok_goal, {-1.0, 0.1, 1.0}, {}, "kappa_max"},
       {ok_start, ok_goal, {nan, 0.1, 1.0}, {}, "kappa_max"},

@@ -29,7 +29,9 @@ double sharpnessFromAlpha(double alpha, const CurvatureBounds& bounds);
 enum class PlanStatus { ok, no_solution, error };
 std::string_view toString(PlanStatus status);
 
-/// Outcome of a planning query. "No feasible path" is a normal result.
+/// Outcome of a planning query. "No feasible path" is a normal result; bad
+/// input (a non-finite field, |κ| > kappa_max, a position beyond ±1e9 m, bounds
+/// or α out of range) is an error whose message names the field.
 struct PlanResult {
   PlanStatus status = PlanStatus::error;
   std::string message;
