@@ -50,22 +50,35 @@ struct Turn {
   double length() const { return length1 + arc_length + length2; }
 };
 
-// The sharpness of a turn's two clothoids and what follows from it alone,
-// among which, when the peak is capped at κmax, their Fresnel end points and
-// the headings where the arc between them begins and ends.
+// What every turn whose peak is capped at κmax shares: the Fresnel end points
+// of its clothoids and the headings where the arc between them begins and ends.
+struct CappedTurn {
+  CappedTurn(double sigma1, double sigma2, double kappa_max)
+      : fresnel1(fresnel(kappa_max / std::sqrt(kPi * sigma1))),
+        fresnel2(fresnel(kappa_max / std::sqrt(kPi * sigma2))),
+        arc_start(unit(kappa_max * kappa_max / (2.0 * sigma1))),
+        arc_end_back(unit(-kappa_max * kappa_max / (2.0 * sigma2))) {}
+  FresnelCS fresnel1, fresnel2;
+  Vec arc_start;     // u(κmax²/(2σ1)), the heading after the first clothoid
+  Vec arc_end_back;  // u(−κmax²/(2σ2)), back from the end heading over the second
+};
+
+// The sharpness of a turn's two clothoids and what follows from it alone.
 struct TurnShape {
   TurnShape(double s1, double s2, double kappa_limit)
       : sigma1(s1), sigma2(s2), kappa_max(kappa_limit),
-        scale1(std::sqrt(kPi / s1)), scale2(std::sqrt(kPi / s2)),
-        capped1(fresnel(kappa_limit / std::sqrt(kPi * s1))),
-        capped2(fresnel(kappa_limit / std::sqrt(kPi * s2))),
-        capped_arc_start(unit(kappa_limit * kappa_limit / (2.0 * s1))),
-        capped_arc_end_back(unit(-kappa_limit * kappa_limit / (2.0 * s2))) {}
+        scale1(std::sqrt(kPi / s1)), scale2(std::sqrt(kPi / s2)) {}
   double sigma1, sigma2, kappa_max;
-  double scale1, scale2;       // √(π/σ) (eq. 10–11)
-  FresnelCS capped1, capped2;  // at the peak κmax
-  Vec capped_arc_start;        // u(κmax²/(2σ1)), the heading after the first clothoid
-  Vec capped_arc_end_back;     // u(−κmax²/(2σ2)), back from the end heading over the second
+  double scale1, scale2;  // √(π/σ) (eq. 10–11)
+  // Computed at the first capped turn: a shape used for one turn only (SCC,
+  // each step of planSmoothDcc) need not pay for it.
+  const CappedTurn& capped() const {
+    if (!capped_) capped_.emplace(sigma1, sigma2, kappa_max);
+    return *capped_;
+  }
+
+ private:
+  mutable std::optional<CappedTurn> capped_;
 };
 
 // `rotation` is the unit vector u(deflection), which the caller knows
@@ -88,9 +101,9 @@ Turn makeTurn(double deflection, const Vec& rotation, const TurnShape& shape) {
   if (arc_turn < kRoundingSlack * magnitude) arc_turn = 0.0;
   t.arc_length = arc_turn / t.peak;
   // Clothoid end points by Fresnel integrals (eq. 10–11); A2 is A1's mirror walked backwards.
-  const bool capped = t.peak == kappa_max;
-  const FresnelCS f1 = capped ? shape.capped1 : fresnel(t.peak / std::sqrt(kPi * sigma1));
-  const FresnelCS f2 = capped ? shape.capped2
+  const CappedTurn* capped = t.peak == kappa_max ? &shape.capped() : nullptr;
+  const FresnelCS f1 = capped ? capped->fresnel1 : fresnel(t.peak / std::sqrt(kPi * sigma1));
+  const FresnelCS f2 = capped ? capped->fresnel2
                        : sigma1 == sigma2 ? f1 : fresnel(t.peak / std::sqrt(kPi * sigma2));
   const Vec first = shape.scale1 * Vec(f1.c, t.sign * f1.s);
   const Vec second = rotate(shape.scale2 * Vec(f2.c, -t.sign * f2.s), rotation);
@@ -98,8 +111,8 @@ Turn makeTurn(double deflection, const Vec& rotation, const TurnShape& shape) {
   if (arc_turn > 0.0 && capped) {
     // The arc from heading φ1 = θA1 to φ2 = |δ| − θA2 covers
     // (sin φ2 − sin φ1, cos φ1 − cos φ2) / k, mirrored for a right turn.
-    const Vec& begin = shape.capped_arc_start;
-    const Vec end = rotate(Vec(rotation.x(), t.sign * rotation.y()), shape.capped_arc_end_back);
+    const Vec& begin = capped->arc_start;
+    const Vec end = rotate(Vec(rotation.x(), t.sign * rotation.y()), capped->arc_end_back);
     t.displacement += Vec(end.y() - begin.y(), t.sign * (begin.x() - end.x())) / t.peak;
   } else if (arc_turn > 0.0) {
     t.displacement += t.arc_length * sinc(0.5 * arc_turn) * unit(t.sign * (turn1 + 0.5 * arc_turn));
