@@ -10,7 +10,6 @@ metrics module, written by each run) and writes
   DIR/compare_peaks.png    peak |a_lat|, peak |j_lat| and peak 0.5 s average |j_lat| (log scale).
 """
 import argparse
-import csv
 import json
 import os
 import sys
@@ -19,15 +18,7 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-
-
-def read_series(path):
-    with open(path, newline="") as f:
-        rows = list(csv.DictReader(f))
-    if not rows:
-        sys.exit(f"plot_compare.py: {path} has no samples")
-    return {key: np.array([float(r[key]) for r in rows]) for key in rows[0]}
+from plot_run import read_series  # noqa: E402  (same directory)
 
 
 def main():

@@ -28,7 +28,7 @@ def read_series(path):
     with open(path, newline="") as f:
         rows = list(csv.DictReader(f))
     if not rows:
-        sys.exit(f"plot_run.py: {path} has no samples")
+        sys.exit(f"{os.path.basename(sys.argv[0])}: {path} has no samples")
     return {key: np.array([float(r[key]) for r in rows]) for key in rows[0]}
 
 
