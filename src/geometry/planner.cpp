@@ -557,8 +557,9 @@ CoreSolution solveCore(const Core& core) {
   return best;
 }
 
-// Lays out the segments of a solved core between the actual start and goal.
-Path assemble(const Configuration& start, const End& s, const End& g, const CoreSolution& sol) {
+// The segments of a solved core between the actual start and goal.
+std::vector<Segment> assemble(const Configuration& start, const End& s, const End& g,
+                              const CoreSolution& sol) {
   std::vector<Segment> segments;
   if (s.kind == EndKind::transition) segments.push_back(s.transition);
   appendSegment(segments, sol.lines.a, 0.0, 0.0);
@@ -581,7 +582,7 @@ Path assemble(const Configuration& start, const End& s, const End& g, const Core
   // curvature change (≤ σmax·1e-9) is far below any tolerance.
   constexpr double kNegligibleLength = 1e-9;  // [m]
   std::erase_if(segments, [](const Segment& seg) { return seg.length <= kNegligibleLength; });
-  return Path(start, std::move(segments));
+  return segments;
 }
 
 // ------------------------------------------------------------- validation
@@ -649,15 +650,29 @@ std::optional<std::string> checkQuery(const Configuration& start, const Configur
 }
 
 PlanResult errorResult(std::string message) { return {PlanStatus::error, std::move(message), {}}; }
-PlanResult noSolution(std::string message) { return {PlanStatus::no_solution, std::move(message), {}}; }
+
+// A plan made with the start at the origin (see planFromOrigin): its
+// segments, or why there are none.
+struct Draft {
+  PlanStatus status = PlanStatus::ok;
+  std::string message;
+  std::vector<Segment> segments;
+};
+Draft noSolution(std::string message) { return {PlanStatus::no_solution, std::move(message), {}}; }
+
+// Rounding of the absolute positions along a path, per unit of their
+// magnitude: a few ulp per segment (1.2e-7 m each at 1e9 m), which no plan beats.
+constexpr double kPositionRounding = 32.0 * std::numeric_limits<double>::epsilon();
 
 // Every ok path is checked against its goal: a miss is a bug, never a result.
 PlanResult verified(Path path, const Configuration& goal) {
   const Configuration end = path.end();
   const double miss = std::hypot(end.x - goal.x, end.y - goal.y);
   const double heading_miss = std::abs(wrapAngle(end.theta - goal.theta));
-  const double scale = 1.0 + path.length();
-  if (!(miss <= kClosureTolerance * scale) || !(heading_miss <= kClosureTolerance)) {
+  const double magnitude = std::max({std::abs(path.start().x), std::abs(path.start().y),
+                                     std::abs(goal.x), std::abs(goal.y)});
+  const double allowed = kClosureTolerance * (1.0 + path.length()) + kPositionRounding * magnitude;
+  if (!(miss <= allowed) || !(heading_miss <= kClosureTolerance)) {
     std::ostringstream msg;
     msg << "internal error: path misses the goal by " << miss << " m, " << heading_miss << " rad";
     return errorResult(msg.str());
@@ -690,10 +705,8 @@ std::string_view toString(PlanStatus status) {
 namespace {
 
 // The planners proper, for a start at the origin (see fromStart).
-PlanResult sccFromOrigin(const Configuration& start, const Configuration& goal,
-                         const CurvatureBounds& bounds, double alpha1, double alpha2) {
-  if (start.kappa != 0.0 || goal.kappa != 0.0)
-    return errorResult("an SCC path needs start.kappa = goal.kappa = 0 (use planDcc)");
+Draft sccFromOrigin(const Configuration& start, const Configuration& goal,
+                    const CurvatureBounds& bounds, double alpha1, double alpha2) {
   const double deflection = wrapAngle(goal.theta - start.theta);
   const Turn turn = makeTurn(deflection, sharpnessFromAlpha(alpha1, bounds),
                              sharpnessFromAlpha(alpha2, bounds), bounds.kappa_max);
@@ -711,11 +724,11 @@ PlanResult sccFromOrigin(const Configuration& start, const Configuration& goal,
     appendTurn(segments, turn);
     appendSegment(segments, (*lines)[1], 0.0, 0.0);
   }
-  return verified(Path(start, std::move(segments)), goal);
+  return {PlanStatus::ok, "", std::move(segments)};
 }
 
-PlanResult dccFromOrigin(const Configuration& start, const Configuration& goal,
-                         const CurvatureBounds& bounds, const ClothoidAlphas& alphas) {
+Draft dccFromOrigin(const Configuration& start, const Configuration& goal,
+                    const CurvatureBounds& bounds, const ClothoidAlphas& alphas) {
   const Sharpness sigma{sharpnessFromAlpha(alphas.a1, bounds), sharpnessFromAlpha(alphas.a2, bounds),
                         sharpnessFromAlpha(alphas.b1, bounds), sharpnessFromAlpha(alphas.b2, bounds)};
   CoreSolution best;
@@ -734,11 +747,11 @@ PlanResult dccFromOrigin(const Configuration& start, const Configuration& goal,
     }
   }
   if (!std::isfinite(best.length)) return noSolution("no DCC path satisfies the bounds for this query");
-  return verified(assemble(start, best_start, best_goal, best), goal);
+  return {PlanStatus::ok, "", assemble(start, best_start, best_goal, best)};
 }
 
-PlanResult smoothDccFromOrigin(const Configuration& start, const Configuration& goal,
-                               const CurvatureBounds& bounds, double sigma_hint) {
+Draft smoothDccFromOrigin(const Configuration& start, const Configuration& goal,
+                          const CurvatureBounds& bounds, double sigma_hint) {
   struct Candidate {
     double sigma = kInf;
     End s, g;
@@ -830,20 +843,19 @@ PlanResult smoothDccFromOrigin(const Configuration& start, const Configuration& 
         << bounds.sigma_min << ", " << bounds.sigma_max << "]";
     return noSolution(msg.str());
   }
-  return verified(assemble(start, best.s, best.g, best.sol), goal);
-}
-
-Configuration seenFrom(const Configuration& q, const Configuration& origin) {
-  return {q.x - origin.x, q.y - origin.y, q.theta, q.kappa};
+  return {PlanStatus::ok, "", assemble(start, best.s, best.g, best.sol)};
 }
 
 // Plans are made with the start at the origin: a path does not depend on
-// where it lies, and near the origin positions keep all their digits, so the
-// closure check is as strict far out as at (0, 0). The path is then laid out
-// from the actual start.
-PlanResult fromStart(const Configuration& start, PlanResult from_origin) {
-  if (from_origin.ok()) from_origin.path = Path(start, from_origin.path.segments());
-  return from_origin;
+// where it lies, and near the origin positions keep all their digits (1e9 m
+// out a double resolves only 1.2e-7 m, coarser than the root tolerances). The
+// segments are then laid out from the actual start and checked there.
+template <typename Planner>
+PlanResult planFromOrigin(const Configuration& start, const Configuration& goal, Planner&& plan) {
+  Draft draft = plan(Configuration{0.0, 0.0, start.theta, start.kappa},
+                     Configuration{goal.x - start.x, goal.y - start.y, goal.theta, goal.kappa});
+  if (draft.status != PlanStatus::ok) return {draft.status, std::move(draft.message), {}};
+  return verified(Path(start, std::move(draft.segments)), goal);
 }
 
 }  // namespace
@@ -851,7 +863,11 @@ PlanResult fromStart(const Configuration& start, PlanResult from_origin) {
 PlanResult planScc(const Configuration& start, const Configuration& goal,
                    const CurvatureBounds& bounds, double alpha1, double alpha2) {
   if (auto e = checkQuery(start, goal, bounds, {{"a1", alpha1}, {"a2", alpha2}})) return errorResult(*e);
-  return fromStart(start, sccFromOrigin(seenFrom(start, start), seenFrom(goal, start), bounds, alpha1, alpha2));
+  if (start.kappa != 0.0 || goal.kappa != 0.0)
+    return errorResult("an SCC path needs start.kappa = goal.kappa = 0 (use planDcc)");
+  return planFromOrigin(start, goal, [&](const Configuration& s, const Configuration& g) {
+    return sccFromOrigin(s, g, bounds, alpha1, alpha2);
+  });
 }
 
 PlanResult planDcc(const Configuration& start, const Configuration& goal,
@@ -859,13 +875,17 @@ PlanResult planDcc(const Configuration& start, const Configuration& goal,
   if (auto e = checkQuery(start, goal, bounds,
                           {{"a1", alphas.a1}, {"a2", alphas.a2}, {"b1", alphas.b1}, {"b2", alphas.b2}}))
     return errorResult(*e);
-  return fromStart(start, dccFromOrigin(seenFrom(start, start), seenFrom(goal, start), bounds, alphas));
+  return planFromOrigin(start, goal, [&](const Configuration& s, const Configuration& g) {
+    return dccFromOrigin(s, g, bounds, alphas);
+  });
 }
 
 PlanResult planSmoothDcc(const Configuration& start, const Configuration& goal,
                          const CurvatureBounds& bounds, double sigma_hint) {
   if (auto e = checkQuery(start, goal, bounds, {})) return errorResult(*e);
-  return fromStart(start, smoothDccFromOrigin(seenFrom(start, start), seenFrom(goal, start), bounds, sigma_hint));
+  return planFromOrigin(start, goal, [&](const Configuration& s, const Configuration& g) {
+    return smoothDccFromOrigin(s, g, bounds, sigma_hint);
+  });
 }
 
 }  // namespace ccpilot::geometry
