@@ -92,7 +92,7 @@ Turn makeTurn(double deflection, const Vec& rotation, const TurnShape& shape) {
   t.sigma1 = sigma1;
   t.sigma2 = sigma2;
   // Peak curvature (eq. 6–7) and clothoid deflections k²/(2σ) (eq. 12).
-  t.peak = std::min({std::sqrt(sigma1 * magnitude), std::sqrt(sigma2 * magnitude), kappa_max});
+  t.peak = std::min(std::sqrt(std::min(sigma1, sigma2) * magnitude), kappa_max);
   t.length1 = t.peak / sigma1;
   t.length2 = t.peak / sigma2;
   const double turn1 = t.peak * t.peak / (2.0 * sigma1);
@@ -356,23 +356,23 @@ Scan scanCore(const Core& core) {
   for (int i = 0; i < kUniformSamples; ++i) add(-kPi + (i + 0.5) * (2.0 * kPi / kUniformSamples));
   for (int k = 0; k < kChordSamples / 2; ++k) {
     const double offset = std::ldexp(kPi, -(k + 1));
-    add(wrapAngle(theta_chord + offset - theta_a));
-    add(wrapAngle(theta_chord - offset - theta_a));
+    add(wrapNear(theta_chord + offset - theta_a));
+    add(wrapNear(theta_chord - offset - theta_a));
   }
   add(-kPi + kBreakOffset);
   add(kPi - kBreakOffset);
   // Turn B wraps at θC = θB − π; away from turn A's own wrap, sample both sides.
-  const double b_wrap = wrapAngle(theta_b - kPi - theta_a);
+  const double b_wrap = wrapNear(theta_b - kPi - theta_a);
   if (std::abs(b_wrap) < kPi - 2.0 * kBreakOffset) {
     scan.b_wrap = b_wrap;
     add(b_wrap - kBreakOffset);
     add(b_wrap + kBreakOffset);
   }
   add(0.0);
-  add(wrapAngle(theta_b - theta_a));
+  add(wrapNear(theta_b - theta_a));
   if (core.start.kind == EndKind::sitting) add(sittingDeflection(core.start, core.sigma.a1, core.sigma.a2));
   if (core.goal.kind == EndKind::sitting)
-    add(wrapAngle(theta_b - theta_a - sittingDeflection(core.goal, core.sigma.b1, core.sigma.b2)));
+    add(wrapNear(theta_b - theta_a - sittingDeflection(core.goal, core.sigma.b1, core.sigma.b2)));
   std::sort(scan.deflection.begin(), scan.deflection.begin() + scan.size);
   scan.size = int(std::unique(scan.deflection.begin(), scan.deflection.begin() + scan.size) -
                   scan.deflection.begin());
