@@ -219,7 +219,7 @@ struct Sharpness {
 // A DCC between two κ = 0 configurations qA, qB (paper eq. 13–17).
 struct Core {
   Core(const End& s, const End& g, Sharpness sharpness, double kappa_limit, double length_limit)
-      : start(s), goal(g), sigma(sharpness), kappa_max(kappa_limit), max_length(length_limit),
+      : start(s), goal(g), sigma(sharpness), max_length(length_limit),
         u_a(unit(s.core.theta)), u_b(unit(g.core.theta)),
         chord(position(g.core) - position(s.core)),
         shape_a(sharpness.a1, sharpness.a2, kappa_limit), shape_b(sharpness.b1, sharpness.b2, kappa_limit) {}
@@ -227,7 +227,6 @@ struct Core {
   const End& start;
   const End& goal;
   Sharpness sigma;
-  double kappa_max;
   double max_length;  // longer solutions are degenerate (near-parallel lines), not paths
   Vec u_a, u_b;       // directions of lA and lB (the θA, θB of eq. 15–16)
   Vec chord;          // qB − qA
