@@ -31,9 +31,11 @@ const std::vector<ExpectationKey>& expectationKeys() {
       {"within_s", "number > 0", "overtakes and lane_changes count only those ended by this time [s]"},
       {"collisions", "integer >= 0", "at most this many collisions in SUMO's collision output"},
       {"footprint_overlaps", "integer >= 0", "at most this many ego footprint overlaps in the fcd"},
-      {"max_a_lat", "number > 0", "peak |lateral acceleration| [m/s^2] at most"},
-      {"max_j_lat", "number > 0", "peak |lateral jerk| [m/s^3] at most"},
-      {"max_avg_j_lat", "number > 0", "peak 0.5 s moving average of |lateral jerk| [m/s^3] at most"},
+      {"max_a_lat", "number > 0",
+       "peak |lateral acceleration| [m/s^2] at most, road frame: what manoeuvres add to a curve's own (UN R79)"},
+      {"max_j_lat", "number > 0", "peak |lateral jerk| [m/s^3] at most, vehicle frame: what occupants feel"},
+      {"max_avg_j_lat", "number > 0",
+       "peak 0.5 s moving average of |lateral jerk| [m/s^3] at most, vehicle frame (ISO 11270)"},
       {"end_lane", "integer >= 0", "SUMO lane index under the ego at the end"},
       {"min_gap_m", "number >= 0", "bumper-to-bumper gap to any vehicle in the ego's path [m] at least"},
       {"min_ttc_s", "number >= 0", "time-to-collision to any vehicle in the ego's path [s] at least"},
@@ -245,8 +247,8 @@ std::vector<CheckResult> checkExpectations(const ScenarioExpectations& e, const 
   at_most("collisions", e.collisions);
   at_most("footprint_overlaps", e.footprint_overlaps);
   bound("max_a_lat", e.max_a_lat, true, {"road_frame", "peak_abs_a_lat"}, " m/s^2");
-  bound("max_j_lat", e.max_j_lat, true, {"road_frame", "peak_abs_j_lat"}, " m/s^3");
-  bound("max_avg_j_lat", e.max_avg_j_lat, true, {"road_frame", "peak_avg_j_lat_0_5s"}, " m/s^3");
+  bound("max_j_lat", e.max_j_lat, true, {"vehicle_frame", "peak_abs_j_lat"}, " m/s^3");
+  bound("max_avg_j_lat", e.max_avg_j_lat, true, {"vehicle_frame", "peak_avg_j_lat_0_5s"}, " m/s^3");
   bound("min_gap_m", e.min_gap_m, false, {"fcd", "min_gap_m"}, " m");
   bound("min_ttc_s", e.min_ttc_s, false, {"fcd", "min_ttc_s"}, " s");
   if (e.end_lane) {

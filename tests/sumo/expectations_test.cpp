@@ -31,7 +31,8 @@ std::string parseError(const json& expect) {
 
 json summary() {
   return {{"status", "ok"},
-          {"road_frame", {{"peak_abs_a_lat", 0.66}, {"peak_abs_j_lat", 0.61}, {"peak_avg_j_lat_0_5s", 0.59}}},
+          {"road_frame", {{"peak_abs_a_lat", 0.66}, {"peak_abs_j_lat", 0.71}, {"peak_avg_j_lat_0_5s", 0.69}}},
+          {"vehicle_frame", {{"peak_abs_a_lat", 0.96}, {"peak_abs_j_lat", 0.61}, {"peak_avg_j_lat_0_5s", 0.59}}},
           {"lane_changes", {{{"end_t", 6.7}, {"duration_s", 5.8}}, {{"end_t", 22.2}, {"duration_s", 4.8}}}},
           {"fcd",
            {{"overtakes", {{{"end_t", 22.2}, {"duration_s", 21.3}}}},

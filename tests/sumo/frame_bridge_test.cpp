@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "ccpilot/geometry/configuration.hpp"
+#include "ccpilot/geometry/path.hpp"
 #include "ccpilot/sumo/sumo_frame.hpp"
 #include "sumo_test_support.hpp"
 
@@ -177,21 +178,22 @@ TEST(SumoFrameBridge, StraightRoadPosesComeBackExactly) {
 }
 
 // curved_highway as built by sumo_scenarios/generate.py: middle-lane centre line
-// 300 m east from the origin, a left arc of radius 600 m about (300, 600) over
-// 90°, then north; lanes 3.5 m wide.
-constexpr double kCurveStartM = 300.0;
+// 300 m east from the origin, a 150 m clothoid, a left arc of radius 600 m, a
+// 150 m clothoid (90° in all), then north; lanes 3.5 m wide.
+constexpr double kStraightM = 300.0;
+constexpr double kTransitionM = 150.0;
 constexpr double kCurveRadiusM = 600.0;
-constexpr double kCurveSweepRad = kPi / 2;
 
 /// Pose on the curved highway's middle-lane centre line at arc length s.
 Configuration curvedCentreLine(double s) {
-  const double arc_end = kCurveStartM + kCurveRadiusM * kCurveSweepRad;
-  if (s <= kCurveStartM) return {s, 0.0, 0.0, 0.0};
-  if (s <= arc_end) {
-    const double phi = (s - kCurveStartM) / kCurveRadiusM;
-    return {kCurveStartM + kCurveRadiusM * std::sin(phi), kCurveRadiusM * (1.0 - std::cos(phi)), phi, 0.0};
-  }
-  return {kCurveStartM + kCurveRadiusM, kCurveRadiusM + (s - arc_end), kPi / 2, 0.0};
+  const double kappa = 1.0 / kCurveRadiusM, sigma = kappa / kTransitionM;
+  const double arc_m = kCurveRadiusM * kPi / 2 - kTransitionM;
+  static const geometry::Path centre({0.0, 0.0, 0.0, 0.0}, {{kStraightM, 0.0, 0.0},
+                                                            {kTransitionM, 0.0, sigma},
+                                                            {arc_m, kappa, 0.0},
+                                                            {kTransitionM, kappa, -sigma},
+                                                            {kStraightM, 0.0, 0.0}});
+  return centre.at(s);
 }
 
 TEST(SumoFrameBridge, CurvedRoadPosesComeBackExactly) {
@@ -201,9 +203,9 @@ TEST(SumoFrameBridge, CurvedRoadPosesComeBackExactly) {
   // From lane 0 across to lane 2 on the arc, back to the middle, then drifting
   // left on the northbound straight (SUMO angle just below 360°).
   const std::vector<std::pair<double, double>> lateral{
-      {0.0, -3.5}, {400.0, -3.5}, {700.0, 3.5}, {900.0, 3.5}, {1100.0, 0.0}, {1250.0, 0.0}, {1300.0, 1.5}};
+      {0.0, -3.5}, {400.0, -3.5}, {700.0, 3.5}, {900.0, 3.5}, {1100.0, 0.0}, {1400.0, 0.0}, {1450.0, 1.5}};
   constexpr double kStepM = 3.0;  // 30 m/s at 0.1 s
-  for (double s = libsumo::Vehicle::getLanePosition(kEgo) + kStepM; s < 1320.0; s += kStepM) {
+  for (double s = libsumo::Vehicle::getLanePosition(kEgo) + kStepM; s < 1470.0; s += kStepM) {
     const Configuration centre = curvedCentreLine(s);
     const double offset = offsetAt(lateral, s);
     const double slope = (offsetAt(lateral, s + kStepM) - offset) / kStepM;
