@@ -3,12 +3,11 @@
 #include <fstream>
 #include <iostream>
 #include <sstream>
-#include <thread>
 
 #include "ccpilot/app/cli.hpp"
 #include "ccpilot/app/commands.hpp"
 #include "ccpilot/sumo/comparison.hpp"
-#include "ccpilot/sumo/run_processes.hpp"
+#include "child_run_options.hpp"
 
 namespace ccpilot::app {
 
@@ -17,8 +16,7 @@ void addCompareCommand(CLI::App& parent, CommandAction& run) {
     std::string scenario = "sumo_scenarios/highway_overtake";
     std::string out;
     std::string controllers;
-    int jobs = int(std::max(1u, std::thread::hardware_concurrency()));
-    double end = -1.0;
+    ChildRunArgs runs;
   };
   auto a = std::make_shared<Args>();
   for (const auto& c : sumo::knownControllers()) a->controllers += (a->controllers.empty() ? "" : ",") + c;
@@ -27,8 +25,8 @@ void addCompareCommand(CLI::App& parent, CommandAction& run) {
   cmd->add_option("--out", a->out, "output directory: <controller>/ runs, comparison.csv/.md, overlay PNGs")->required();
   cmd->add_option("--controllers", a->controllers, "comma-separated: dcc, pp, sumo-instant, sumo-duration, sumo-sl2015")
       ->capture_default_str();
-  cmd->add_option("--jobs", a->jobs, "runs at a time (each its own process)")->check(CLI::PositiveNumber)->capture_default_str();
-  cmd->add_option("--end", a->end, "simulation end time [s] for every run (default: the scenario's)")->check(CLI::PositiveNumber);
+  addJobsOption(*cmd, a->runs.jobs);
+  addEndOption(*cmd, a->runs.end_s);
   cmd->callback([a, &run] {
     run = [a] {
       sumo::CompareOptions o;
@@ -37,10 +35,7 @@ void addCompareCommand(CLI::App& parent, CommandAction& run) {
       o.controllers.clear();
       std::stringstream list(a->controllers);
       for (std::string c; std::getline(list, c, ',');) o.controllers.push_back(c);
-      o.jobs = a->jobs;
-      o.executable = sumo::currentExecutable();
-      o.scripts_dir = std::filesystem::path(CCPILOT_SOURCE_DIR) / "scripts";
-      if (a->end > 0) o.run_args = {"--end", std::to_string(a->end)};
+      setChildRuns(a->runs, o);
       if (!std::filesystem::exists(o.scenario)) {
         std::cerr << "ccpilot compare: scenario '" << a->scenario << "' does not exist\n";
         return kExitUsage;

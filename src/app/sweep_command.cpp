@@ -1,12 +1,11 @@
 // `ccpilot sweep`: parse the options, run (one or all of) the cross product, say where it went.
 #include <filesystem>
 #include <iostream>
-#include <thread>
 
 #include "ccpilot/app/cli.hpp"
 #include "ccpilot/app/commands.hpp"
-#include "ccpilot/sumo/run_processes.hpp"
 #include "ccpilot/sumo/sweep.hpp"
+#include "child_run_options.hpp"
 
 namespace ccpilot::app {
 
@@ -15,10 +14,9 @@ void addSweepCommand(CLI::App& parent, CommandAction& run) {
     std::string scenario;
     std::vector<std::string> sets;
     std::string out;
-    int jobs = int(std::max(1u, std::thread::hardware_concurrency()));
+    ChildRunArgs runs;
     long long index = -1;
     bool collect = false, list = false;
-    double end = -1.0;
   };
   auto a = std::make_shared<Args>();
   std::string names;
@@ -28,23 +26,20 @@ void addSweepCommand(CLI::App& parent, CommandAction& run) {
   cmd->add_option("--set", a->sets, "NAME=V1,V2,... (repeatable; the first varies slowest); NAME one of " + names)
       ->required();
   cmd->add_option("--out", a->out, "output directory: runs/<index>/, sweep.csv, sweep_<NAME>.png (required but with --list)");
-  cmd->add_option("--jobs", a->jobs, "runs at a time (each its own process)")->check(CLI::PositiveNumber)->capture_default_str();
+  addJobsOption(*cmd, a->runs.jobs);
   cmd->add_option("--index", a->index, "run only combination INDEX (0-based; e.g. $SLURM_ARRAY_TASK_ID)")
       ->check(CLI::NonNegativeNumber);
   cmd->add_flag("--collect", a->collect, "run nothing: write sweep.csv and the plots from OUT/runs/");
   cmd->add_flag("--list", a->list, "print each combination's index and values and exit");
-  cmd->add_option("--end", a->end, "simulation end time [s] for every run (default: the scenario's)")->check(CLI::PositiveNumber);
+  addEndOption(*cmd, a->runs.end_s);
   cmd->callback([a, &run] {
     run = [a] {
       sumo::SweepOptions o;
       o.scenario = a->scenario;
       o.out_dir = a->out;
-      o.jobs = a->jobs;
+      setChildRuns(a->runs, o);
       o.collect_only = a->collect;
       if (a->index >= 0) o.index = std::size_t(a->index);
-      o.executable = sumo::currentExecutable();
-      o.scripts_dir = std::filesystem::path(CCPILOT_SOURCE_DIR) / "scripts";
-      if (a->end > 0) o.run_args = {"--end", std::to_string(a->end)};
       sumo::SweepResult r;
       try {
         for (const auto& text : a->sets) o.parameters.push_back(sumo::parseSweepSet(text));

@@ -61,14 +61,6 @@ std::string number(double value) {
   return out.str();
 }
 
-std::vector<Point2> squareTwoLaps() {
-  const std::vector<Point2> corners{{0, 0}, {6, 0}, {6, 6}, {0, 6}};
-  std::vector<Point2> points;
-  for (int lap = 0; lap < 2; ++lap) points.insert(points.end(), corners.begin(), corners.end());
-  points.push_back(corners.front());
-  return points;
-}
-
 // Five way-points, turning 53° left, 53° right and 63° right, in the spirit of fig. 5a.
 const std::vector<Point2> kWaypoints{{0, 0}, {10, 0}, {16, 8}, {26, 8}, {30, 0}};
 
@@ -79,7 +71,17 @@ double polylineLength(const std::vector<Point2>& points) {
   return length;
 }
 
-ControllerSettings settingsFor(ControllerKind kind, double speed_mps, double lookahead_m) {
+}  // namespace
+
+std::vector<Point2> paperSquareTwoLaps() {
+  const std::vector<Point2> corners{{0, 0}, {6, 0}, {6, 6}, {0, 6}};
+  std::vector<Point2> points;
+  for (int lap = 0; lap < 2; ++lap) points.insert(points.end(), corners.begin(), corners.end());
+  points.push_back(corners.front());
+  return points;
+}
+
+ControllerSettings paperSettings(ControllerKind kind, double speed_mps, double lookahead_m) {
   ControllerSettings s;
   s.kind = kind;
   s.speed_mps = speed_mps;
@@ -89,6 +91,8 @@ ControllerSettings settingsFor(ControllerKind kind, double speed_mps, double loo
   s.alphas = kSharpest;
   return s;
 }
+
+namespace {
 
 std::string controllerLabel(ControllerKind kind) { return kind == ControllerKind::dcc ? "DCC" : "PP"; }
 
@@ -117,7 +121,7 @@ PaperRun makeRun(PaperCase which, const ControllerSettings& settings) {
       break;
     case PaperCase::square:
     case PaperCase::lookahead:
-      run.reference_points = squareTwoLaps();
+      run.reference_points = paperSquareTwoLaps();
       run.start = {0, 0, 0, 0};
       run.name = kind + "_v" + number(settings.speed_mps) + "_la" + number(settings.lookahead_m);
       run.label = controllerLabel(settings.kind) + " v = " + number(settings.speed_mps) + " m/s, LA = " +
@@ -192,24 +196,24 @@ std::vector<PaperRun> paperRuns(PaperCase which) {
   switch (which) {
     case PaperCase::line:
       for (double sigma_max : kLineSigmaMax) {
-        ControllerSettings s = settingsFor(ControllerKind::dcc, kCaseSpeed, caseLookahead(which));
+        ControllerSettings s = paperSettings(ControllerKind::dcc, kCaseSpeed, caseLookahead(which));
         s.bounds.sigma_max = sigma_max;
         runs.push_back(makeRun(which, s));
       }
-      runs.push_back(makeRun(which, settingsFor(ControllerKind::pure_pursuit, kCaseSpeed, caseLookahead(which))));
+      runs.push_back(makeRun(which, paperSettings(ControllerKind::pure_pursuit, kCaseSpeed, caseLookahead(which))));
       break;
     case PaperCase::waypoints:
       for (ControllerKind kind : {ControllerKind::dcc, ControllerKind::pure_pursuit})
-        runs.push_back(makeRun(which, settingsFor(kind, kCaseSpeed, caseLookahead(which))));
+        runs.push_back(makeRun(which, paperSettings(kind, kCaseSpeed, caseLookahead(which))));
       break;
     case PaperCase::square:
       for (ControllerKind kind : {ControllerKind::dcc, ControllerKind::pure_pursuit})
         for (double v : kSquareSpeeds)
-          for (double la : kSquareLookaheads) runs.push_back(makeRun(which, settingsFor(kind, v, la)));
+          for (double la : kSquareLookaheads) runs.push_back(makeRun(which, paperSettings(kind, v, la)));
       break;
     case PaperCase::lookahead:
       for (ControllerKind kind : {ControllerKind::dcc, ControllerKind::pure_pursuit})
-        for (double la : kSweepLookaheads) runs.push_back(makeRun(which, settingsFor(kind, kSweepSpeed, la)));
+        for (double la : kSweepLookaheads) runs.push_back(makeRun(which, paperSettings(kind, kSweepSpeed, la)));
       break;
   }
   return runs;
@@ -219,7 +223,8 @@ PaperRun paperRun(PaperCase which, ControllerKind kind, std::optional<double> sp
                   std::optional<double> lookahead_m) {
   if (which == PaperCase::lookahead)
     throw std::invalid_argument("the lookahead case is a sweep; a single run takes line, waypoints or square");
-  const ControllerSettings settings = settingsFor(kind, speed_mps.value_or(kCaseSpeed), lookahead_m.value_or(caseLookahead(which)));
+  const ControllerSettings settings =
+      paperSettings(kind, speed_mps.value_or(kCaseSpeed), lookahead_m.value_or(caseLookahead(which)));
   validate(settings);
   return makeRun(which, settings);
 }

@@ -7,7 +7,7 @@
 #include <sstream>
 #include <vector>
 
-#include "tool_run.hpp"
+#include "../support/tool_run.hpp"
 
 namespace {
 

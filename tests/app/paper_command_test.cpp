@@ -6,7 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "tool_run.hpp"
+#include "../support/tool_run.hpp"
 
 namespace {
 

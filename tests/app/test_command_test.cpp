@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "tool_run.hpp"
+#include "../support/tool_run.hpp"
 
 namespace {
 

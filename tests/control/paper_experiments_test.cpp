@@ -79,6 +79,19 @@ TEST(RunMetrics, SquareHasOneSettlingWindowPerCornerPassed) {
   EXPECT_EQ(m.pure_pursuit_steps, closed.steps.size());
 }
 
+TEST(PaperSquare, IsTwoCounterClockwiseLapsOfTheSixMetreSquare) {
+  const std::vector<Point2> points = paperSquareTwoLaps();
+  ASSERT_EQ(points.size(), 9u);
+  const ReferencePath square = ReferencePath::polyline(points);
+  EXPECT_NEAR(square.length(), 2 * 4 * 6.0, kExact);
+  EXPECT_EQ(square.corners().size(), 7u);  // the last point closes the loop without turning
+  // Shoelace over one lap: +36 m² for a 6 m square driven counter-clockwise.
+  double twice_area = 0.0;
+  for (std::size_t i = 0; i < 4; ++i)
+    twice_area += points[i].x * points[i + 1].y - points[i + 1].x * points[i].y;
+  EXPECT_NEAR(twice_area / 2, 36.0, kExact);
+}
+
 TEST(PaperRuns, CoverThePapersGrid) {
   const std::vector<PaperRun> square = paperRuns(PaperCase::square);
   EXPECT_EQ(square.size(), 2u * 3u * 4u);  // controller × v ∈ {0.5, 1, 2} × LA ∈ {1, 1.5, 2, 3}

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "ccpilot/control/paper_experiments.hpp"
+
 namespace ccpilot::control {
 namespace {
 
@@ -15,22 +17,8 @@ constexpr double kContinuityTol = 1e-9;     // [1/m], the issue's slack on σmax
 constexpr double kBoundsRelTol = 1e-12;     // planner bounds hold up to rounding
 constexpr double kConvergedCrossTrack = 0.05;  // [m], the convergence test
 
-const geometry::CurvatureBounds kPaperBounds{1.0, 0.1, 1.0};
-const geometry::ClothoidAlphas kSharpest{1, 1, 1, 1};
-
-ControllerSettings settings(ControllerKind kind, double speed, double lookahead) {
-  ControllerSettings s;
-  s.kind = kind;
-  s.speed_mps = speed;
-  s.lookahead_m = lookahead;
-  s.bounds = kPaperBounds;
-  s.alphas = kSharpest;
-  return s;
-}
-
-ReferencePath squareTwoLaps() {
-  return ReferencePath::polyline({{0, 0}, {6, 0}, {6, 6}, {0, 6}, {0, 0}, {6, 0}, {6, 6}, {0, 6}, {0, 0}});
-}
+// The paper's square (fig. 7), as the experiments drive it.
+ReferencePath squareTwoLaps() { return ReferencePath::polyline(paperSquareTwoLaps()); }
 
 // The line case: the x-axis toward +x from (0, 5, −135°).
 ReferencePath lineReference() { return ReferencePath::polyline({{-20, 0}, {100, 0}}); }
@@ -58,7 +46,7 @@ void expectContinuousWithinBounds(const ClosedLoopRun& run, const ControllerSett
 }
 
 TEST(DccController, CurvatureIsContinuousAndWithinBoundsOnTheSquare) {
-  const ControllerSettings s = settings(ControllerKind::dcc, 1.0, 1.5);
+  const ControllerSettings s = paperSettings(ControllerKind::dcc, 1.0, 1.5);
   const ClosedLoopRun run = runClosedLoop(squareTwoLaps(), {0, 0, 0, 0}, s, 500.0);
   ASSERT_TRUE(run.reached_end);
   expectContinuousWithinBounds(run, s);
@@ -66,7 +54,7 @@ TEST(DccController, CurvatureIsContinuousAndWithinBoundsOnTheSquare) {
 
 TEST(DccController, CurvatureIsContinuousOnTheLineAtEverySharpness) {
   for (double sigma_max : {0.25, 0.5, 1.0}) {
-    ControllerSettings s = settings(ControllerKind::dcc, 1.0, 10.0);
+    ControllerSettings s = paperSettings(ControllerKind::dcc, 1.0, 10.0);
     s.bounds.sigma_max = sigma_max;
     const ClosedLoopRun run = runClosedLoop(lineReference(), kLineStart, s, 400.0);
     SCOPED_TRACE("sigma_max " + std::to_string(sigma_max));
@@ -75,20 +63,22 @@ TEST(DccController, CurvatureIsContinuousOnTheLineAtEverySharpness) {
 }
 
 TEST(DccController, LineRunConverges) {
-  const ClosedLoopRun run = runClosedLoop(lineReference(), kLineStart, settings(ControllerKind::dcc, 1.0, 10.0), 400.0);
+  const ClosedLoopRun run =
+      runClosedLoop(lineReference(), kLineStart, paperSettings(ControllerKind::dcc, 1.0, 10.0), 400.0);
   ASSERT_TRUE(run.reached_end);
   EXPECT_LT(std::abs(run.final_nearest.cross_track), kConvergedCrossTrack);
   EXPECT_LT(std::abs(run.final_state.theta), 0.01);
 }
 
 TEST(DccController, SquareRunConverges) {
-  const ClosedLoopRun run = runClosedLoop(squareTwoLaps(), {0, 0, 0, 0}, settings(ControllerKind::dcc, 1.0, 1.5), 500.0);
+  const ClosedLoopRun run =
+      runClosedLoop(squareTwoLaps(), {0, 0, 0, 0}, paperSettings(ControllerKind::dcc, 1.0, 1.5), 500.0);
   ASSERT_TRUE(run.reached_end);
   EXPECT_LT(std::abs(run.final_nearest.cross_track), kConvergedCrossTrack);
 }
 
 TEST(PurePursuit, CurvatureJumpsAndRunsConverge) {
-  const ControllerSettings s = settings(ControllerKind::pure_pursuit, 1.0, 1.5);
+  const ControllerSettings s = paperSettings(ControllerKind::pure_pursuit, 1.0, 1.5);
   const ClosedLoopRun square = runClosedLoop(squareTwoLaps(), {0, 0, 0, 0}, s, 500.0);
   ASSERT_TRUE(square.reached_end);
   double largest_jump = 0.0;
@@ -101,28 +91,30 @@ TEST(PurePursuit, CurvatureJumpsAndRunsConverge) {
   // Far above what any sharpness bound would allow in one period (σmax·v·T = 0.1 1/m).
   EXPECT_GT(largest_jump, 0.2);
   EXPECT_LT(std::abs(square.final_nearest.cross_track), kConvergedCrossTrack);
-  const ClosedLoopRun line = runClosedLoop(lineReference(), kLineStart, settings(ControllerKind::pure_pursuit, 1.0, 10.0), 400.0);
+  const ClosedLoopRun line =
+      runClosedLoop(lineReference(), kLineStart, paperSettings(ControllerKind::pure_pursuit, 1.0, 10.0), 400.0);
   ASSERT_TRUE(line.reached_end);
   EXPECT_LT(std::abs(line.final_nearest.cross_track), kConvergedCrossTrack);
 }
 
 TEST(PurePursuit, CurvatureIsTwoSinAlphaOverDistanceClipped) {
   const ReferencePath line = ReferencePath::polyline({{0, 0}, {100, 0}});
-  const ControllerSettings s = settings(ControllerKind::pure_pursuit, 1.0, 4.0);
+  const ControllerSettings s = paperSettings(ControllerKind::pure_pursuit, 1.0, 4.0);
   // From (0, 1) heading +x the target is (4, 0): α = atan2(−1, 4), d = √17.
   const Command c = purePursuitCommand({0, 1, 0, 0.3}, line, 0.0, s);
   const double expected = 2.0 * std::sin(std::atan2(-1.0, 4.0)) / std::sqrt(17.0);
   EXPECT_NEAR(c.path.start().kappa, expected, 1e-15);
   EXPECT_NEAR(c.path.length(), s.speed_mps * s.period_s, 1e-15);
   // A target behind and to the left: the law asks for more than κmax and is clipped.
-  const Command clipped = purePursuitCommand({0.5, -0.5, kPi, 0.0}, line, 0.0, settings(ControllerKind::pure_pursuit, 1.0, 0.1));
-  EXPECT_EQ(std::abs(clipped.path.start().kappa), kPaperBounds.kappa_max);
+  const Command clipped =
+      purePursuitCommand({0.5, -0.5, kPi, 0.0}, line, 0.0, paperSettings(ControllerKind::pure_pursuit, 1.0, 0.1));
+  EXPECT_EQ(std::abs(clipped.path.start().kappa), s.bounds.kappa_max);
 }
 
 TEST(DccController, PlansToTheLookaheadTargetFromTheVehicle) {
   const ReferencePath line = ReferencePath::polyline({{0, 0}, {100, 0}});
   const Configuration q{2.0, 1.0, -0.2, 0.05};
-  const Command c = dccCommand(q, line, 2.0, settings(ControllerKind::dcc, 1.0, 5.0));
+  const Command c = dccCommand(q, line, 2.0, paperSettings(ControllerKind::dcc, 1.0, 5.0));
   ASSERT_EQ(c.source, CommandSource::planned) << c.note;
   EXPECT_EQ(c.path.start().x, q.x);
   EXPECT_EQ(c.path.start().kappa, q.kappa);
@@ -137,7 +129,7 @@ TEST(DccController, FallsBackWithoutACurvatureJumpWhenThereIsNoPath) {
   // Targets straight behind with the vehicle's own heading: no DCC (two turns
   // joined by forward lines) can reach them, at LA or at 2·LA.
   const ReferencePath line = ReferencePath::polyline({{-20, 0}, {20, 0}});
-  const ControllerSettings s = settings(ControllerKind::dcc, 1.0, 5.0);
+  const ControllerSettings s = paperSettings(ControllerKind::dcc, 1.0, 5.0);
   const Configuration q{10.0, 0.0, 0.0, 0.0};
   const Command unwound = dccCommand(q, line, 0.0, s);
   EXPECT_EQ(unwound.source, CommandSource::unwind);
@@ -153,20 +145,20 @@ TEST(DccController, FallsBackWithoutACurvatureJumpWhenThereIsNoPath) {
 }
 
 TEST(DccController, UnwindsCurvatureAtSigmaMaxThenGoesStraight) {
-  const ControllerSettings s = settings(ControllerKind::dcc, 2.0, 5.0);  // v·T = 0.2 m
+  const ControllerSettings s = paperSettings(ControllerKind::dcc, 2.0, 5.0);  // v·T = 0.2 m
   const geometry::Path partial = unwindPath({0, 0, 0, 0.5}, s);  // 0.2 m is not enough to reach 0
   ASSERT_EQ(partial.segments().size(), 1u);
-  EXPECT_NEAR(partial.end().kappa, 0.5 - kPaperBounds.sigma_max * 0.2, 1e-15);
+  EXPECT_NEAR(partial.end().kappa, 0.5 - s.bounds.sigma_max * 0.2, 1e-15);
   const geometry::Path full = unwindPath({0, 0, 0, -0.05}, s);  // reaches 0 after 0.05 m
   ASSERT_EQ(full.segments().size(), 2u);
-  EXPECT_EQ(full.segments()[0].sigma, kPaperBounds.sigma_max);
+  EXPECT_EQ(full.segments()[0].sigma, s.bounds.sigma_max);
   EXPECT_NEAR(full.segments()[0].length, 0.05, 1e-15);
   EXPECT_NEAR(full.length(), 0.2, 1e-15);
   EXPECT_NEAR(full.end().kappa, 0.0, 1e-15);
 }
 
 TEST(ControllerSettings, RejectsBadValuesNamingTheField) {
-  ControllerSettings s = settings(ControllerKind::dcc, 1.0, 1.5);
+  ControllerSettings s = paperSettings(ControllerKind::dcc, 1.0, 1.5);
   s.lookahead_m = 0.0;
   try {
     validate(s);
@@ -174,9 +166,9 @@ TEST(ControllerSettings, RejectsBadValuesNamingTheField) {
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("lookahead_m"), std::string::npos) << e.what();
   }
-  s = settings(ControllerKind::dcc, -1.0, 1.5);
+  s = paperSettings(ControllerKind::dcc, -1.0, 1.5);
   EXPECT_THROW(validate(s), std::invalid_argument);
-  s = settings(ControllerKind::dcc, 1.0, 1.5);
+  s = paperSettings(ControllerKind::dcc, 1.0, 1.5);
   s.bounds.sigma_max = 0.05;  // below σmin
   EXPECT_THROW(runClosedLoop(squareTwoLaps(), {0, 0, 0, 0}, s, 10.0), std::invalid_argument);
   EXPECT_EQ(controllerKindFromString("pp"), ControllerKind::pure_pursuit);

@@ -5,8 +5,6 @@
 // ReplayInput.* need no display: they check what is rejected before sumo-gui starts.
 #include <gtest/gtest.h>
 #include <png.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <cstdlib>
@@ -21,11 +19,16 @@
 #include "ccpilot/sumo/fcd_reader.hpp"
 #include "ccpilot/sumo/replay.hpp"
 #include "ccpilot/sumo/sumo_run.hpp"
+#include "../support/tool_run.hpp"
 
 namespace ccpilot::sumo {
 namespace {
 
 namespace fs = std::filesystem;
+using ccpilot::testing::readFile;
+using ccpilot::testing::runCcpilot;
+using ccpilot::testing::ScratchDir;
+using ccpilot::testing::ToolRun;
 
 // The bound on replayed poses; moveToXY with keepRoute 2 is exact
 // (sumo-facts.md), so anything above 0 would already be suspicious.
@@ -42,47 +45,7 @@ constexpr int kColourTolerance = 12;  // per 8-bit channel
 // A planned path this long is ≥ 60 px at the view's 200 m across 1270 px.
 constexpr double kLongPlan = 10.0;  // [m]
 
-const std::string kBinary = CCPILOT_BINARY;
 const fs::path kScenarios = fs::path(CCPILOT_SOURCE_DIR) / "sumo_scenarios";
-
-/// A scratch directory unique to this process and test, removed at scope exit.
-class ScratchDir {
- public:
-  ScratchDir() {
-    const auto* info = testing::UnitTest::GetInstance()->current_test_info();
-    path_ = fs::temp_directory_path() / ("ccpilot_replay_test_" + std::to_string(::getpid()) + "_" + info->name());
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~ScratchDir() {
-    std::error_code ignored;
-    fs::remove_all(path_, ignored);
-  }
-  ScratchDir(const ScratchDir&) = delete;
-  ScratchDir& operator=(const ScratchDir&) = delete;
-  const fs::path& path() const { return path_; }
-
- private:
-  fs::path path_;
-};
-
-struct ToolRun {
-  int exit_code = -1;
-  std::string err;
-};
-
-std::string readFile(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-/// Runs `env_prefix ccpilot args` in a shell, capturing stderr.
-ToolRun runTool(const ScratchDir& scratch, const std::string& args, const std::string& env_prefix = "") {
-  const fs::path err = scratch.path() / "stderr.txt";
-  const std::string command = env_prefix + " '" + kBinary + "' " + args + " > /dev/null 2> '" + err.string() + "'";
-  const int status = std::system(command.c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, readFile(err)};
-}
 
 /// Records what `ccpilot run highway_overtake --end END --out OUT [--gui]` does.
 void recordRun(const fs::path& out, double end, bool gui = false) {
@@ -223,7 +186,7 @@ TEST(Gui, LiveRunDrivesTheSameTrajectoryAsTheHeadlessRun) {
 
 TEST(ReplayInput, DirectoryThatIsNotARunExitsWithUsageCode) {
   ScratchDir scratch;
-  const ToolRun r = runTool(scratch, "replay '" + (scratch.path() / "missing").string() + "'");
+  const ToolRun r = runCcpilot("replay '" + (scratch.path() / "missing").string() + "'");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("is not a directory"), std::string::npos) << r.err;
 }
@@ -233,7 +196,7 @@ TEST(ReplayInput, MissingFcdExitsWithUsageCode) {
   const fs::path run = scratch.path() / "run";
   recordRun(run, 1.0);
   fs::remove(run / "fcd.xml");
-  const ToolRun r = runTool(scratch, "replay '" + run.string() + "' --screenshots '" + scratch.path().string() + "'");
+  const ToolRun r = runCcpilot("replay '" + run.string() + "' --screenshots '" + scratch.path().string() + "'");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("has no fcd.xml"), std::string::npos) << r.err;
 }
@@ -246,7 +209,7 @@ TEST(ReplayInput, FcdOfAnotherNetworkExitsWithUsageCode) {
   auto summary = nlohmann::json::parse(readFile(run / "summary.json"));
   summary["sumocfg"] = (kScenarios / "lane_change" / "lane_change.sumocfg").string();
   std::ofstream(run / "summary.json") << summary.dump();
-  const ToolRun r = runTool(scratch, "replay '" + run.string() + "'");
+  const ToolRun r = runCcpilot("replay '" + run.string() + "'");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("which is not in the network"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("the run used another network"), std::string::npos) << r.err;
@@ -269,13 +232,13 @@ TEST(ReplayInput, NoDisplayPointsToXvfbRun) {
   ScratchDir scratch;
   const fs::path run = scratch.path() / "run";
   recordRun(run, 1.0);
-  const ToolRun replay = runTool(scratch, "replay '" + run.string() + "'", "env -u DISPLAY");
+  const ToolRun replay = runCcpilot("replay '" + run.string() + "'", "env -u DISPLAY");
   EXPECT_EQ(replay.exit_code, 2);
   EXPECT_NE(replay.err.find("xvfb-run -a -s \"-screen 0 1280x800x24\" ccpilot replay"), std::string::npos)
       << replay.err;
   EXPECT_NE(replay.err.find("--screenshots"), std::string::npos) << replay.err;
-  const ToolRun live = runTool(scratch, "run --gui --end 1 --out '" + (scratch.path() / "live").string() + "'",
-                               "env -u DISPLAY");
+  const ToolRun live = runCcpilot("run --gui --end 1 --out '" + (scratch.path() / "live").string() + "'",
+                                  "env -u DISPLAY");
   EXPECT_EQ(live.exit_code, 2);
   EXPECT_NE(live.err.find("xvfb-run"), std::string::npos) << live.err;
 }

@@ -32,6 +32,14 @@ struct PaperRun {
   double max_duration_s = 0.0;
 };
 
+/// The 6 m square of fig. 7, counter-clockwise from the origin, twice round:
+/// its four corners twice, then the origin again.
+std::vector<Point2> paperSquareTwoLaps();
+/// The paper's controller (§3) at the given speed and look-ahead: κmax = 1 1/m,
+/// σ in [0.1, 1] 1/m², the sharpest clothoids (all α = 1), T = 0.1 s; the line
+/// case varies σmax from there. Not validated (see validate()).
+ControllerSettings paperSettings(ControllerKind kind, double speed_mps, double lookahead_m);
+
 /// Every run of a case (the paper's grid; see REPORT.md for the parameters).
 std::vector<PaperRun> paperRuns(PaperCase which);
 /// One run of a case (not lookahead) with the case's reference, start and

@@ -1,6 +1,6 @@
 #pragma once
-// Running the real `ccpilot` binary from a test: its exit code, stdout, stderr,
-// and scratch directories unique to the test process.
+// Running the real `ccpilot` binary from a test (app and sumo layers): its exit
+// code, stdout, stderr, and scratch directories unique to the test process.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -46,11 +46,13 @@ class ScratchDir {
 
 /// Runs `ccpilot <args>` (args shell-quoted where needed) from the source
 /// directory, as a user would, and collects exit code, stdout and stderr.
-inline ToolRun runCcpilot(const std::string& args) {
+/// `launcher` is a command to start it under, e.g. "env -u DISPLAY".
+inline ToolRun runCcpilot(const std::string& args, const std::string& launcher = "") {
   const ScratchDir io("_io");
   const auto out = io.path() / "stdout", err = io.path() / "stderr";
-  const std::string command = "cd '" CCPILOT_SOURCE_DIR "' && SUMO_HOME=/usr/share/sumo '" CCPILOT_BINARY "' " + args +
-                              " < /dev/null > '" + out.string() + "' 2> '" + err.string() + "'";
+  const std::string command = "cd '" CCPILOT_SOURCE_DIR "' && SUMO_HOME=/usr/share/sumo " + launcher +
+                              " '" CCPILOT_BINARY "' " + args + " < /dev/null > '" + out.string() + "' 2> '" +
+                              err.string() + "'";
   const int status = std::system(command.c_str());
   ToolRun run;
   run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
