@@ -38,6 +38,16 @@ double wrapNear(double angle) {
 constexpr double kRoundingSlack = 1e-12;
 // A plan must land on its goal this closely, or it is reported as an error.
 constexpr double kClosureTolerance = 1e-8;  // [m] and [rad]
+// A solution at a degenerate point of the core (a vanished turn, two parallel
+// lines, no line at all) may miss closure by this much, a tenth of the above:
+// the rest of an earlier plan, replanned from a point on it, lands there with
+// that plan's own miss (below 1e-10 m) and the rounding of its end pieces.
+constexpr double kDegenerateMiss = 1e-9;  // [m]
+// Turns of smaller deflection are no turn: the heading they would add is
+// far below kClosureTolerance, and a turn of rounding size (1e-16 rad) would
+// still be 2·sqrt(1e-16/σ) long (1e-5 m at σ = 1e-6), which no line absorbs
+// when the path has none.
+constexpr double kNegligibleDeflection = 1e-12;  // [rad]
 
 // ---------------------------------------------------------------- SCC turn
 // One turn of an SCC path (paper §2.2): clothoid 0 → ±k, arc ±k, clothoid ±k → 0.
@@ -86,7 +96,7 @@ struct TurnShape {
 Turn makeTurn(double deflection, const Vec& rotation, const TurnShape& shape) {
   Turn t;
   const double magnitude = std::abs(deflection);
-  if (magnitude == 0.0) return t;
+  if (magnitude <= kNegligibleDeflection) return t;
   const double sigma1 = shape.sigma1, sigma2 = shape.sigma2, kappa_max = shape.kappa_max;
   t.sign = deflection > 0.0 ? 1.0 : -1.0;
   t.sigma1 = sigma1;
@@ -206,9 +216,14 @@ double fixedLength(const End& e) {
   return (e.kind == EndKind::transition ? e.transition.length : 0.0) - e.skipped_length;
 }
 
+// Whether a clothoid that bends `sign`-wards up to |κ| = peak can be the one
+// a sitting end is on.
+bool reaches(const End& e, double sign, double peak) {
+  return sign == e.required_sign && peak >= e.required_peak * (1.0 - kRoundingSlack);
+}
+
 bool turnMeets(const Turn& t, const End& e) {
-  if (e.kind != EndKind::sitting) return true;
-  return t.sign == e.required_sign && t.peak >= e.required_peak * (1.0 - kRoundingSlack);
+  return e.kind != EndKind::sitting || reaches(e, t.sign, t.peak);
 }
 
 // ------------------------------------------------------------ the DCC core
@@ -222,6 +237,7 @@ struct Core {
       : start(s), goal(g), sigma(sharpness), max_length(length_limit),
         u_a(unit(s.core.theta)), u_b(unit(g.core.theta)),
         chord(position(g.core) - position(s.core)),
+        turning(wrapAngle(g.core.theta - s.core.theta)),
         shape_a(sharpness.a1, sharpness.a2, kappa_limit), shape_b(sharpness.b1, sharpness.b2, kappa_limit) {}
 
   const End& start;
@@ -230,26 +246,36 @@ struct Core {
   double max_length;  // longer solutions are degenerate (near-parallel lines), not paths
   Vec u_a, u_b;       // directions of lA and lB (the θA, θB of eq. 15–16)
   Vec chord;          // qB − qA
+  double turning;     // θB − θA, wrapped: the deflections of turns A and B add up to it
   TurnShape shape_a, shape_b;
 
   struct Eval {
     Turn a, b;
     Vec u_c;       // direction of lC
     Vec residual;  // R(θC) of eq. 17: what the lines lA, lC, lB must cover
+    // Both turns meet the sitting ends; with a vanished turn, whether the
+    // path does depends on its lines too (see endsMet).
     bool valid = false;
   };
 
-  Eval evaluate(double theta_c) const {
+  // The core at θC = θA + δA. Turn B's deflection is taken from the wrapped
+  // turning, so at δA = turning it vanishes exactly, as turn A does at δA = 0:
+  // the rest of an earlier plan is often just that (see endsMet).
+  Eval evaluate(double deflection_a) const {
+    const Vec rotation_a = unit(deflection_a);
+    const Vec u_c = rotate(u_a, rotation_a);
+    return evaluate(deflection_a, wrapNear(turning - deflection_a), rotation_a, u_c);
+  }
+
+  Eval evaluate(double deflection_a, double deflection_b, const Vec& rotation_a, const Vec& u_c) const {
     Eval e;
-    const double theta_a = start.core.theta, theta_b = goal.core.theta;
-    e.u_c = unit(theta_c);
-    // u(θC − θA) and u(θB − θC) from the unit vectors of the headings.
-    const Vec rotation_a(u_a.dot(e.u_c), cross(u_a, e.u_c));
-    const Vec rotation_b(e.u_c.dot(u_b), cross(e.u_c, u_b));
-    e.a = makeTurn(wrapNear(theta_c - theta_a), rotation_a, shape_a);
-    e.b = makeTurn(wrapNear(theta_b - theta_c), rotation_b, shape_b);
-    e.valid = turnMeets(e.a, start) && turnMeets(e.b, goal);
-    e.residual = chord - rotate(e.a.displacement, u_a) - rotate(e.b.displacement, e.u_c);
+    e.u_c = u_c;
+    // u(θB − θC) from the unit vectors of the headings.
+    const Vec rotation_b(u_c.dot(u_b), cross(u_c, u_b));
+    e.a = makeTurn(deflection_a, rotation_a, shape_a);
+    e.b = makeTurn(deflection_b, rotation_b, shape_b);
+    e.valid = e.a.sign == 0.0 || e.b.sign == 0.0 || (turnMeets(e.a, start) && turnMeets(e.b, goal));
+    e.residual = chord - rotate(e.a.displacement, u_a) - rotate(e.b.displacement, u_c);
     return e;
   }
 };
@@ -261,40 +287,100 @@ struct LineLengths {
   double a = 0.0, c = 0.0, b = 0.0;
 };
 
-// Solves R = l1 u(θ1) + l2 u(θ2); nullopt when singular or a length is negative.
+// Solves R = l1 u(θ1) + l2 u(θ2); nullopt when a length is negative or the
+// lines are parallel and R is not along them. Parallel lines in the same
+// direction either lie end to end (a vanished turn between them) or take
+// any split of one length, for the turns between them do not move with it.
+// Near-parallel lines amplify the rounding of R by 1/|det| (2e-6 m at
+// det = 3e-11 for a 0.6 m R): a solution that misses by more than
+// kDegenerateMiss (plus the rounding of R itself) is none.
 std::optional<std::array<double, 2>> solveTwoLines(const Vec& r, const Vec& u1, const Vec& u2) {
   const double det = cross(u1, u2);
-  if (std::abs(det) < 1e-12) return std::nullopt;
+  const double r_norm = r.norm();
+  const double allowed_miss = kDegenerateMiss + kRoundingSlack * r_norm;
+  if (std::abs(det) < 1e-12) {
+    const double along = u1.dot(r);
+    if (u1.dot(u2) < 0.0 || std::abs(cross(u1, r)) > allowed_miss || along < -kRoundingSlack * (1.0 + r_norm))
+      return std::nullopt;
+    return std::array<double, 2>{std::max(along, 0.0), 0.0};
+  }
   std::array<double, 2> l{cross(r, u2) / det, cross(u1, r) / det};
-  const double slack = kRoundingSlack * (1.0 + r.norm());
+  const double slack = kRoundingSlack * (1.0 + r_norm);
   for (double& v : l) {
     if (v < -slack) return std::nullopt;
     v = std::max(v, 0.0);
   }
+  if (!((r - l[0] * u1 - l[1] * u2).squaredNorm() <= allowed_miss * allowed_miss)) return std::nullopt;
   return l;
+}
+
+// Lines shorter than this next to a vanished turn count as none: they are
+// rounding left-overs (assemble drops pieces this short anyway).
+constexpr double kNegligibleLength = 1e-9;  // [m]
+
+// Whether the path keeps its sitting ends on a clothoid of the right sharpness
+// that reaches their curvature. With both turns present that is turn A's A1
+// and turn B's B2. Where a turn vanished, the clothoid next to a sitting end
+// is the next one along the path, if no line comes first: turn B's B1 (A's
+// A2), or past both turns the other end's transition. Lines it relies on being
+// absent are set to exactly zero.
+bool endsMet(const Core& core, const Core::Eval& e, LineLengths& l) {
+  const bool a_turns = e.a.sign != 0.0, b_turns = e.b.sign != 0.0;
+  if (a_turns && b_turns) return e.valid;
+  const End &s = core.start, &g = core.goal;
+  const Sharpness& sigma = core.sigma;
+  auto none = [](double& line) {
+    if (line > kNegligibleLength) return false;
+    line = 0.0;
+    return true;
+  };
+  if (s.kind == EndKind::sitting) {
+    // A1's sharpness walked the start back to qA.
+    bool met;
+    if (a_turns) met = turnMeets(e.a, s);
+    else if (!none(l.c)) met = false;
+    else if (b_turns) met = sigma.b1 == sigma.a1 && reaches(s, e.b.sign, e.b.peak);
+    else met = none(l.b) && g.kind == EndKind::transition && sigma.b1 == sigma.a1 &&
+               reaches(s, g.transition.sigma > 0.0 ? 1.0 : -1.0, std::abs(g.transition.sigma * g.transition.length));
+    if (!met) return false;
+  }
+  if (g.kind == EndKind::sitting) {
+    bool met;
+    if (b_turns) met = turnMeets(e.b, g);
+    else if (!none(l.c)) met = false;
+    else if (a_turns) met = sigma.a2 == sigma.b2 && reaches(g, e.a.sign, e.a.peak);
+    else met = none(l.a) && s.kind == EndKind::transition && sigma.a2 == sigma.b2 &&
+               reaches(g, s.transition.kappa > 0.0 ? 1.0 : -1.0, std::abs(s.transition.kappa));
+    if (!met) return false;
+  }
+  return true;
 }
 
 std::optional<LineLengths> lineLengths(const Core& core, const Core::Eval& e, ZeroLine zero) {
   if (!e.valid) return std::nullopt;
+  std::optional<std::array<double, 2>> l;
+  LineLengths lines;
   switch (zero) {
     case ZeroLine::b:
-      if (!core.start.line_allowed) return std::nullopt;
-      if (auto l = solveTwoLines(e.residual, core.u_a, e.u_c)) return LineLengths{(*l)[0], (*l)[1], 0.0};
-      return std::nullopt;
+      if (!core.start.line_allowed || !(l = solveTwoLines(e.residual, core.u_a, e.u_c))) return std::nullopt;
+      lines = {(*l)[0], (*l)[1], 0.0};
+      break;
     case ZeroLine::a:
-      if (!core.goal.line_allowed) return std::nullopt;
-      if (auto l = solveTwoLines(e.residual, e.u_c, core.u_b)) return LineLengths{0.0, (*l)[0], (*l)[1]};
-      return std::nullopt;
+      if (!core.goal.line_allowed || !(l = solveTwoLines(e.residual, e.u_c, core.u_b))) return std::nullopt;
+      lines = {0.0, (*l)[0], (*l)[1]};
+      break;
     case ZeroLine::c:
-      if (!core.start.line_allowed || !core.goal.line_allowed) return std::nullopt;
-      if (auto l = solveTwoLines(e.residual, core.u_a, core.u_b)) return LineLengths{(*l)[0], 0.0, (*l)[1]};
-      return std::nullopt;
+      if (!core.start.line_allowed || !core.goal.line_allowed ||
+          !(l = solveTwoLines(e.residual, core.u_a, core.u_b)))
+        return std::nullopt;
+      lines = {(*l)[0], 0.0, (*l)[1]};
+      break;
   }
-  return std::nullopt;
+  if (!endsMet(core, e, lines)) return std::nullopt;
+  return lines;
 }
 
 struct CoreSolution {
-  double theta_c = 0.0;
   LineLengths lines;
   Turn a, b;
   double length = kInf;  // total, including transitions, minus skipped parts
@@ -305,10 +391,9 @@ double totalLength(const Core& core, const Core::Eval& e, const LineLengths& l) 
          fixedLength(core.goal);
 }
 
-void keepIfShorter(CoreSolution& best, const Core& core, const Core::Eval& e,
-                   const LineLengths& l, double theta_c) {
+void keepIfShorter(CoreSolution& best, const Core& core, const Core::Eval& e, const LineLengths& l) {
   const double length = totalLength(core, e, l);
-  if (length < best.length && length <= core.max_length) best = {theta_c, l, e.a, e.b, length};
+  if (length < best.length && length <= core.max_length) best = {l, e.a, e.b, length};
 }
 
 constexpr int kUniformSamples = 32;     // θC over a full turn ...
@@ -333,7 +418,6 @@ constexpr double kBreakOffset = 1e-9;
 struct Scan {
   int size = 0;
   std::array<double, kMaxScanSamples> deflection;
-  std::array<double, kMaxScanSamples> theta;
   std::array<Core::Eval, kMaxScanSamples> eval;
   double b_wrap = kInf;  // δ where turn B wraps from −π to π
   // Whether the core is continuous from sample i to sample i + 1.
@@ -348,7 +432,7 @@ double sittingDeflection(const End& e, double sigma1, double sigma2) {
 }
 
 Scan scanCore(const Core& core) {
-  const double theta_a = core.start.core.theta, theta_b = core.goal.core.theta;
+  const double theta_a = core.start.core.theta;
   const double theta_chord = core.chord.squaredNorm() > 0 ? std::atan2(core.chord.y(), core.chord.x()) : theta_a;
   Scan scan;
   auto add = [&](double deflection) { scan.deflection[scan.size++] = deflection; };
@@ -361,24 +445,21 @@ Scan scanCore(const Core& core) {
   add(-kPi + kBreakOffset);
   add(kPi - kBreakOffset);
   // Turn B wraps at θC = θB − π; away from turn A's own wrap, sample both sides.
-  const double b_wrap = wrapNear(theta_b - kPi - theta_a);
+  const double b_wrap = wrapNear(core.turning - kPi);
   if (std::abs(b_wrap) < kPi - 2.0 * kBreakOffset) {
     scan.b_wrap = b_wrap;
     add(b_wrap - kBreakOffset);
     add(b_wrap + kBreakOffset);
   }
   add(0.0);
-  add(wrapNear(theta_b - theta_a));
+  add(core.turning);
   if (core.start.kind == EndKind::sitting) add(sittingDeflection(core.start, core.sigma.a1, core.sigma.a2));
   if (core.goal.kind == EndKind::sitting)
-    add(wrapNear(theta_b - theta_a - sittingDeflection(core.goal, core.sigma.b1, core.sigma.b2)));
+    add(wrapNear(core.turning - sittingDeflection(core.goal, core.sigma.b1, core.sigma.b2)));
   std::sort(scan.deflection.begin(), scan.deflection.begin() + scan.size);
   scan.size = int(std::unique(scan.deflection.begin(), scan.deflection.begin() + scan.size) -
                   scan.deflection.begin());
-  for (int i = 0; i < scan.size; ++i) {
-    scan.theta[i] = theta_a + scan.deflection[i];
-    scan.eval[i] = core.evaluate(scan.theta[i]);
-  }
+  for (int i = 0; i < scan.size; ++i) scan.eval[i] = core.evaluate(scan.deflection[i]);
   return scan;
 }
 
@@ -418,11 +499,11 @@ struct Bracket {
 void refine(const Core& core, const Bracket& bracket, CoreSolution& best) {
   GoldenBracket g{bracket.lo, bracket.mid, bracket.hi, kInf, bracket.length, kInf};
   for (int k = 0; k < kRefineEvaluations; ++k) {
-    const double theta_c = g.probe();
-    const Core::Eval e = core.evaluate(theta_c);
+    const double deflection_a = g.probe();
+    const Core::Eval e = core.evaluate(deflection_a);
     const auto l = lineLengths(core, e, bracket.zero);
-    if (l) keepIfShorter(best, core, e, *l, theta_c);
-    g.update(theta_c, l ? totalLength(core, e, *l) : kInf);
+    if (l) keepIfShorter(best, core, e, *l);
+    g.update(deflection_a, l ? totalLength(core, e, *l) : kInf);
   }
 }
 
@@ -434,13 +515,13 @@ void scanLength(const Core& core, const Scan& scan, ZeroLine zero, CoreSolution&
   for (int i = 0; i < scan.size; ++i) {
     const auto l = lineLengths(core, scan.eval[i], zero);
     length[i] = l ? totalLength(core, scan.eval[i], *l) : kInf;
-    if (l) keepIfShorter(best, core, scan.eval[i], *l, scan.theta[i]);
+    if (l) keepIfShorter(best, core, scan.eval[i], *l);
   }
   for (int i = 0; i < scan.size; ++i) {
     if (!std::isfinite(length[i])) continue;
     const int left = std::max(i - 1, 0), right = std::min(i + 1, scan.size - 1);
     if (length[i] > length[left] || length[i] > length[right]) continue;  // not a local minimum
-    brackets.push_back({zero, scan.theta[left], scan.theta[i], scan.theta[right], length[i]});
+    brackets.push_back({zero, scan.deflection[left], scan.deflection[i], scan.deflection[right], length[i]});
   }
 }
 
@@ -471,20 +552,20 @@ double misalignment(const Core& core, const Core::Eval& e, LineSlot slot) {
 void solveRoot(const Core& core, LineSlot slot, double lo, double g_lo, double hi, double g_hi,
                CoreSolution& best) {
   Core::Eval e;
-  double theta_c = lo, g = g_lo;
+  double deflection_a = lo, g = g_lo;
   int side = 0;  // Illinois modification: halve the value of an end kept twice
   for (int k = 0; k < 100; ++k) {
-    theta_c = g_hi == g_lo ? 0.5 * (lo + hi) : (lo * g_hi - hi * g_lo) / (g_hi - g_lo);
-    e = core.evaluate(theta_c);
+    deflection_a = g_hi == g_lo ? 0.5 * (lo + hi) : (lo * g_hi - hi * g_lo) / (g_hi - g_lo);
+    e = core.evaluate(deflection_a);
     if (!e.valid) return;
     g = misalignment(core, e, slot);
     if (std::abs(g) < 1e-13 * (1.0 + e.residual.norm()) || hi - lo < 1e-15) break;
     if (g * g_hi > 0.0) {
-      hi = theta_c; g_hi = g;
+      hi = deflection_a; g_hi = g;
       if (side == -1) g_lo *= 0.5;
       side = -1;
     } else {
-      lo = theta_c; g_lo = g;
+      lo = deflection_a; g_lo = g;
       if (side == 1) g_hi *= 0.5;
       side = 1;
     }
@@ -494,7 +575,7 @@ void solveRoot(const Core& core, LineSlot slot, double lo, double g_lo, double h
   if (length < -kRoundingSlack * (1.0 + e.residual.norm())) return;
   LineLengths lines;
   (slot == LineSlot::a ? lines.a : slot == LineSlot::c ? lines.c : lines.b) = std::max(length, 0.0);
-  keepIfShorter(best, core, e, lines, theta_c);
+  if (endsMet(core, e, lines)) keepIfShorter(best, core, e, lines);
 }
 
 // Whether the parabola through three points (x0 < x1 < x2, y1 > 0 the lowest)
@@ -511,29 +592,30 @@ void solveSingleLine(const Core& core, const Scan& scan, LineSlot slot, CoreSolu
   for (int i = 0; i < scan.size; ++i) g[i] = misalignment(core, scan.eval[i], slot);
   auto joined = [&](int i) { return scan.eval[i].valid && scan.eval[i + 1].valid && scan.continuous(i); };
   for (int i = 0; i + 1 < scan.size; ++i)
-    if (joined(i) && g[i] * g[i + 1] <= 0.0) solveRoot(core, slot, scan.theta[i], g[i], scan.theta[i + 1], g[i + 1], best);
+    if (joined(i) && g[i] * g[i + 1] <= 0.0)
+      solveRoot(core, slot, scan.deflection[i], g[i], scan.deflection[i + 1], g[i + 1], best);
   // Two roots between neighbouring samples leave no sign change, only a dip of
   // |g| toward zero: where a parabola through the dip crosses zero, search the
   // dip for a sign change by golden section and solve both roots.
   for (int i = 1; i + 1 < scan.size; ++i) {
     if (!joined(i - 1) || !joined(i) || g[i - 1] * g[i] <= 0.0 || g[i] * g[i + 1] <= 0.0) continue;
     const double sign = g[i] > 0.0 ? 1.0 : -1.0;
-    GoldenBracket dip{scan.theta[i - 1], scan.theta[i], scan.theta[i + 1],
-                      sign * g[i - 1],   sign * g[i],   sign * g[i + 1]};
+    GoldenBracket dip{scan.deflection[i - 1], scan.deflection[i], scan.deflection[i + 1],
+                      sign * g[i - 1],        sign * g[i],        sign * g[i + 1]};
     if (dip.f_mid > dip.f_lo || dip.f_mid > dip.f_hi ||
         !parabolaDipsBelowZero(dip.lo, dip.f_lo, dip.mid, dip.f_mid, dip.hi, dip.f_hi))
       continue;
     for (int k = 0; k < kDipEvaluations; ++k) {
-      const double theta_c = dip.probe();
-      const Core::Eval e = core.evaluate(theta_c);
+      const double deflection_a = dip.probe();
+      const Core::Eval e = core.evaluate(deflection_a);
       if (!e.valid) break;
       const double value = sign * misalignment(core, e, slot);
       if (value <= 0.0) {
-        solveRoot(core, slot, dip.lo, sign * dip.f_lo, theta_c, sign * value, best);
-        solveRoot(core, slot, theta_c, sign * value, dip.hi, sign * dip.f_hi, best);
+        solveRoot(core, slot, dip.lo, sign * dip.f_lo, deflection_a, sign * value, best);
+        solveRoot(core, slot, deflection_a, sign * value, dip.hi, sign * dip.f_hi, best);
         break;
       }
-      dip.update(theta_c, value);
+      dip.update(deflection_a, value);
     }
   }
 }
@@ -541,6 +623,15 @@ void solveSingleLine(const Core& core, const Scan& scan, LineSlot slot, CoreSolu
 CoreSolution solveCore(const Core& core) {
   const Scan scan = scanCore(core);
   CoreSolution best;
+  // A path without lines: the core closes by its turns alone, as the rest of
+  // a plan whose lines are behind the start does (at the samples where a turn
+  // vanishes, such as δA = turning for a start on turn B).
+  for (int i = 0; i < scan.size; ++i) {
+    LineLengths none;
+    if (scan.eval[i].valid && scan.eval[i].residual.norm() <= kDegenerateMiss &&
+        endsMet(core, scan.eval[i], none))
+      keepIfShorter(best, core, scan.eval[i], none);
+  }
   for (LineSlot slot : {LineSlot::a, LineSlot::c, LineSlot::b})
     if (slotAllowed(core, slot)) solveSingleLine(core, scan, slot, best);
   std::vector<Bracket> brackets;
@@ -577,9 +668,8 @@ std::vector<Segment> assemble(const Configuration& start, const End& s, const En
     Segment& last = segments.back();
     last.length = std::max(0.0, last.length - g.skipped_length);
   }
-  // Pieces shorter than this are rounding left-overs of a vanishing turn; their
-  // curvature change (≤ σmax·1e-9) is far below any tolerance.
-  constexpr double kNegligibleLength = 1e-9;  // [m]
+  // Pieces of kNegligibleLength and less are rounding left-overs of a
+  // vanishing turn; their curvature change (≤ σmax·1e-9) is far below any tolerance.
   std::erase_if(segments, [](const Segment& seg) { return seg.length <= kNegligibleLength; });
   return segments;
 }
@@ -760,14 +850,20 @@ Draft smoothDccFromOrigin(const Configuration& start, const Configuration& goal,
   for (EndKind sk : endKinds(start.kappa)) {
     for (EndKind gk : endKinds(goal.kappa)) {
       // Residual of eq. 17 with every line at zero, as a function of (ln σ, θC).
+      // Newton stays above a quarter of σmin: far below it the clothoids grow
+      // as κ/σ without limit and evaluating them costs as much. Above σmax it
+      // may go on, so that the message can say which sharpness the goal needs.
+      const double log_sigma_low = std::log(bounds.sigma_min / 4.0);
       auto residual = [&](double log_sigma, double theta_c, Candidate& c) {
+        if (!(log_sigma >= log_sigma_low)) return Vec(kInf, kInf);
         const double sigma = std::exp(log_sigma);
         c.sigma = sigma;
         c.s = makeStartEnd(sk, start, sigma, sigma);
         c.g = makeGoalEnd(gk, goal, sigma, sigma);
         const Core core{c.s, c.g, {sigma, sigma, sigma, sigma}, bounds.kappa_max, kInf};
-        const Core::Eval e = core.evaluate(theta_c);
-        c.sol = {theta_c, {}, e.a, e.b, e.valid ? totalLength(core, e, {}) : kInf};
+        const Core::Eval e = core.evaluate(wrapNear(theta_c - c.s.core.theta));
+        LineLengths none;
+        c.sol = {none, e.a, e.b, e.valid && endsMet(core, e, none) ? totalLength(core, e, none) : kInf};
         return e.residual;
       };
       // Damped Newton from (σ0, θC0); the converged candidate or nothing.
