@@ -305,9 +305,10 @@ std::optional<std::array<double, 2>> solveTwoLines(const Vec& r, const Vec& u1, 
     return std::array<double, 2>{std::max(along, 0.0), 0.0};
   }
   std::array<double, 2> l{cross(r, u2) / det, cross(u1, r) / det};
-  const double slack = kRoundingSlack * (1.0 + r_norm);
+  // A line that comes out slightly negative is none (its rounding, or the
+  // miss of the plan the goal came from); the miss check below bounds it.
   for (double& v : l) {
-    if (v < -slack) return std::nullopt;
+    if (v < -allowed_miss) return std::nullopt;
     v = std::max(v, 0.0);
   }
   if (!((r - l[0] * u1 - l[1] * u2).squaredNorm() <= allowed_miss * allowed_miss)) return std::nullopt;
@@ -403,8 +404,6 @@ constexpr int kMaxScanSamples = kUniformSamples + kChordSamples + kBreakSamples;
 constexpr int kRefineEvaluations = 24;  // golden-section probes per bracket ...
 constexpr double kRefineFactor = 1.25;  // ... for brackets within this factor of the best
 constexpr int kDipEvaluations = 16;     // probes for a sign change in a dip (solveSingleLine)
-// The two sides of a discontinuity are sampled this far from it [rad].
-constexpr double kBreakOffset = 1e-9;
 
 // The scan of θC, by the deflection δ of turn A in (−π, π], ascending and
 // without duplicates: uniform (away from ±π and 0); at ±π/2, ±π/4, … ±π/2¹⁶
@@ -412,16 +411,20 @@ constexpr double kBreakOffset = 1e-9;
 // (1e-4 rad and less) are bracketed at every scale; and at the breaks of the
 // core, where the feasible intervals of θC often end and the shortest path
 // lies: both sides of the wraps of turn A (δ = ±π) and of turn B, where R(θC)
-// jumps (a half turn to one side becomes one to the other side), the vanishing
-// of either turn, where R(θC) has a cusp, and where a turn first reaches the
-// curvature of a sitting end.
+// jumps (a half turn to one side becomes one to the other side), exactly at
+// the half turns, the vanishing of either turn, where R(θC) has a cusp, and
+// where a turn first reaches the curvature of a sitting end.
 struct Scan {
   int size = 0;
   std::array<double, kMaxScanSamples> deflection;
+  // At turn B's wrap, the side the sample belongs to: −1 for turn B = −π (the
+  // limit from below), +1 for +π; 0 elsewhere.
+  std::array<int, kMaxScanSamples> side;
   std::array<Core::Eval, kMaxScanSamples> eval;
   double b_wrap = kInf;  // δ where turn B wraps from −π to π
+  bool belowWrap(int i) const { return deflection[i] < b_wrap || (deflection[i] == b_wrap && side[i] < 0); }
   // Whether the core is continuous from sample i to sample i + 1.
-  bool continuous(int i) const { return (deflection[i] < b_wrap) == (deflection[i + 1] < b_wrap); }
+  bool continuous(int i) const { return belowWrap(i) == belowWrap(i + 1); }
 };
 
 // Smallest |deflection| of a turn that reaches the curvature of a sitting end:
@@ -435,31 +438,41 @@ Scan scanCore(const Core& core) {
   const double theta_a = core.start.core.theta;
   const double theta_chord = core.chord.squaredNorm() > 0 ? std::atan2(core.chord.y(), core.chord.x()) : theta_a;
   Scan scan;
-  auto add = [&](double deflection) { scan.deflection[scan.size++] = deflection; };
+  std::array<std::pair<double, int>, kMaxScanSamples> samples;  // (δ, side at turn B's wrap)
+  auto add = [&](double deflection, int side = 0) { samples[scan.size++] = {deflection, side}; };
   for (int i = 0; i < kUniformSamples; ++i) add(-kPi + (i + 0.5) * (2.0 * kPi / kUniformSamples));
   for (int k = 0; k < kChordSamples / 2; ++k) {
     const double offset = std::ldexp(kPi, -(k + 1));
     add(wrapNear(theta_chord + offset - theta_a));
     add(wrapNear(theta_chord - offset - theta_a));
   }
-  add(-kPi + kBreakOffset);
-  add(kPi - kBreakOffset);
-  // Turn B wraps at θC = θB − π; away from turn A's own wrap, sample both sides.
+  add(-kPi);  // a right half turn, the limit from above of turn A's wrap
+  add(kPi);
+  // Turn B wraps at θC = θB − π; away from turn A's own wrap, both of its half turns.
   const double b_wrap = wrapNear(core.turning - kPi);
-  if (std::abs(b_wrap) < kPi - 2.0 * kBreakOffset) {
+  if (std::abs(b_wrap) < kPi) {
     scan.b_wrap = b_wrap;
-    add(b_wrap - kBreakOffset);
-    add(b_wrap + kBreakOffset);
+    add(b_wrap, -1);
+    add(b_wrap, 1);
   }
   add(0.0);
   add(core.turning);
   if (core.start.kind == EndKind::sitting) add(sittingDeflection(core.start, core.sigma.a1, core.sigma.a2));
   if (core.goal.kind == EndKind::sitting)
     add(wrapNear(core.turning - sittingDeflection(core.goal, core.sigma.b1, core.sigma.b2)));
-  std::sort(scan.deflection.begin(), scan.deflection.begin() + scan.size);
-  scan.size = int(std::unique(scan.deflection.begin(), scan.deflection.begin() + scan.size) -
-                  scan.deflection.begin());
-  for (int i = 0; i < scan.size; ++i) scan.eval[i] = core.evaluate(scan.deflection[i]);
+  std::sort(samples.begin(), samples.begin() + scan.size);
+  scan.size = int(std::unique(samples.begin(), samples.begin() + scan.size) - samples.begin());
+  for (int i = 0; i < scan.size; ++i) {
+    const auto [deflection, side] = samples[i];
+    scan.deflection[i] = deflection;
+    scan.side[i] = side;
+    if (side == 0) {
+      scan.eval[i] = core.evaluate(deflection);
+    } else {
+      const Vec rotation_a = unit(deflection);
+      scan.eval[i] = core.evaluate(deflection, side * kPi, rotation_a, rotate(core.u_a, rotation_a));
+    }
+  }
   return scan;
 }
 
@@ -547,8 +560,20 @@ double misalignment(const Core& core, const Core::Eval& e, LineSlot slot) {
   return cross(lineDirection(core, e, slot), e.residual);
 }
 
-// Regula falsi (Illinois) for a root of the misalignment in [lo, hi], whose
-// values g_lo, g_hi differ in sign; keeps the single-line path it gives.
+// The single-line path where the misalignment is within `tolerance` of zero.
+void keepSingleLine(const Core& core, const Core::Eval& e, LineSlot slot, double tolerance, CoreSolution& best) {
+  if (!e.valid || !(std::abs(misalignment(core, e, slot)) <= tolerance)) return;
+  const double length = lineDirection(core, e, slot).dot(e.residual);
+  if (length < -(kDegenerateMiss + kRoundingSlack * e.residual.norm())) return;
+  LineLengths lines;
+  (slot == LineSlot::a ? lines.a : slot == LineSlot::c ? lines.c : lines.b) = std::max(length, 0.0);
+  if (endsMet(core, e, lines)) keepIfShorter(best, core, e, lines);
+}
+
+// Regula falsi (Illinois) for a root of the misalignment inside (lo, hi), whose
+// values g_lo, g_hi differ in sign; keeps the single-line path it gives. The
+// ends themselves are not evaluated again: one may be the limit of a wrap
+// from this side (see Scan), which evaluate() would put on the other side.
 void solveRoot(const Core& core, LineSlot slot, double lo, double g_lo, double hi, double g_hi,
                CoreSolution& best) {
   Core::Eval e;
@@ -556,6 +581,8 @@ void solveRoot(const Core& core, LineSlot slot, double lo, double g_lo, double h
   int side = 0;  // Illinois modification: halve the value of an end kept twice
   for (int k = 0; k < 100; ++k) {
     deflection_a = g_hi == g_lo ? 0.5 * (lo + hi) : (lo * g_hi - hi * g_lo) / (g_hi - g_lo);
+    if (!(deflection_a > lo && deflection_a < hi)) deflection_a = 0.5 * (lo + hi);
+    if (!(deflection_a > lo && deflection_a < hi)) break;
     e = core.evaluate(deflection_a);
     if (!e.valid) return;
     g = misalignment(core, e, slot);
@@ -570,12 +597,8 @@ void solveRoot(const Core& core, LineSlot slot, double lo, double g_lo, double h
       side = 1;
     }
   }
-  if (std::abs(g) > kClosureTolerance) return;  // a jump, not a root
-  const double length = lineDirection(core, e, slot).dot(e.residual);
-  if (length < -kRoundingSlack * (1.0 + e.residual.norm())) return;
-  LineLengths lines;
-  (slot == LineSlot::a ? lines.a : slot == LineSlot::c ? lines.c : lines.b) = std::max(length, 0.0);
-  if (endsMet(core, e, lines)) keepIfShorter(best, core, e, lines);
+  // A jump, not a root, if the misalignment stays above kClosureTolerance.
+  if (deflection_a > lo && deflection_a < hi) keepSingleLine(core, e, slot, kClosureTolerance, best);
 }
 
 // Whether the parabola through three points (x0 < x1 < x2, y1 > 0 the lowest)
@@ -591,6 +614,10 @@ void solveSingleLine(const Core& core, const Scan& scan, LineSlot slot, CoreSolu
   std::array<double, kMaxScanSamples> g;
   for (int i = 0; i < scan.size; ++i) g[i] = misalignment(core, scan.eval[i], slot);
   auto joined = [&](int i) { return scan.eval[i].valid && scan.eval[i + 1].valid && scan.continuous(i); };
+  // Roots at the samples themselves: the degenerate points of the core (a
+  // vanished turn, a half turn) are sampled exactly.
+  for (int i = 0; i < scan.size; ++i)
+    if (std::abs(g[i]) <= kDegenerateMiss) keepSingleLine(core, scan.eval[i], slot, kDegenerateMiss, best);
   for (int i = 0; i + 1 < scan.size; ++i)
     if (joined(i) && g[i] * g[i + 1] <= 0.0)
       solveRoot(core, slot, scan.deflection[i], g[i], scan.deflection[i + 1], g[i + 1], best);
