@@ -20,7 +20,17 @@ constexpr double kOnLaneTolerance = 1e-4;         // [m]
 constexpr double kOnLaneHeadingTolerance = 1e-5;  // [rad]
 constexpr double kOnLaneCurvatureTolerance = 1e-6;  // [1/m]
 
+// Relative increase of the peak sharpness over the current plan's that counts
+// as a sharper replan (the same path replanned differs by rounding only).
+constexpr double kSharperPlanTolerance = 1e-6;
+
 Eigen::Vector2d xy(const Configuration& q) { return {q.x, q.y}; }
+
+double peakSharpness(const Path& path) {
+  double peak = 0.0;
+  for (const geometry::Segment& segment : path.segments()) peak = std::max(peak, std::abs(segment.sigma));
+  return peak;
+}
 
 bool overlapsLaterally(double lateral_a, double width_a, double lateral_b, double width_b) {
   return std::abs(lateral_a - lateral_b) < 0.5 * (width_a + width_b);
@@ -59,11 +69,11 @@ geometry::CurvatureBounds HighwayController::boundsFor(double kappa_a, double ka
   return b;
 }
 
-double HighwayController::laneChangeLength(double lateral_distance) const {
+double HighwayController::laneChangeLength(double lateral_distance, double speed) const {
   // Line-free four-clothoid profile: L ≈ (32 d / σ)^(1/3) (dcc-method.md), with
   // σ a fraction of σmax(v) so the exact solution stays inside the bound.
   const double sigma = params_.lane_change_sharpness_fraction *
-                       speedAwareBounds(std::max(speed_, 1.0), params_.comfort).sigma_max;
+                       speedAwareBounds(std::max(speed, 1.0), params_.comfort).sigma_max;
   return 1.05 * std::cbrt(32.0 * std::abs(lateral_distance) / sigma);
 }
 
@@ -89,43 +99,75 @@ std::optional<Path> HighwayController::planTo(const Configuration& target, doubl
   return r.path;
 }
 
-bool HighwayController::laneChangeSafe(std::size_t lane, double s, double duration,
-                                       const std::vector<TrafficVehicle>& traffic) const {
+namespace {
+
+/// The ego's predicted longitudinal motion over a lane change: held at its
+/// speed for `delay` (behind a slower leader in its own lane until it has moved
+/// clear of it), then gaining at `acceleration` up to `top_speed`.
+struct PredictedEgoMotion {
+  double speed = 0.0, acceleration = 0.0, top_speed = 0.0, delay = 0.0;
+
+  double speedAt(double t) const {
+    return std::max(speed, std::min(top_speed, speed + acceleration * std::max(t - delay, 0.0)));
+  }
+  double distanceAt(double t) const {
+    const double gaining = std::max(t - delay, 0.0);
+    const double ramp = std::clamp((top_speed - speed) / acceleration, 0.0, gaining);
+    return speed * t + acceleration * ramp * (gaining - 0.5 * ramp);
+  }
+  /// When the ego reaches `other_speed`, or nullopt if it never does.
+  std::optional<double> timeToReach(double other_speed) const {
+    if (other_speed <= speed) return 0.0;
+    if (other_speed > top_speed) return std::nullopt;
+    return delay + (other_speed - speed) / acceleration;
+  }
+};
+
+}  // namespace
+
+std::optional<double> HighwayController::laneChangeSpeed(std::size_t lane, double s, double duration,
+                                                        const std::vector<TrafficVehicle>& traffic) const {
   const LaneModel& l = road_.lanes[lane];
-  // The ego is assumed to gain speed toward the target lane's traffic at its
-  // maximum acceleration, up to its desired speed: the gap to a vehicle
-  // changes by Δv·t ± a t²/2 over the manoeuvre, and its minimum must stay
-  // above min_gap (SUMO's vehicles only react once the ego's bumper crosses).
-  const double a = params_.max_acceleration;
-  const double desired = std::min(params_.max_speed, l.speed_limit > 0 ? l.speed_limit : params_.max_speed);
-  auto minimumGap = [&](double gap, double closing_speed, double ego_gains) {
-    // gap(t) = gap − closing_speed·t + ego_gains·(a t²/2), t ∈ [0, duration], ego speed capped.
-    const double t_cap = std::clamp((desired - speed_) / a, 0.0, duration);
-    double worst = gap;
-    for (double t : {0.25 * duration, 0.5 * duration, 0.75 * duration, duration, t_cap}) {
-      const double accelerating = std::min(t, t_cap);
-      const double gained = a * accelerating * (t - 0.5 * accelerating);
-      worst = std::min(worst, gap - closing_speed * t + ego_gains * gained);
-    }
-    return worst;
-  };
+  const LaneModel& own = road_.lanes[manoeuvre_.to];
+  // SUMO's vehicles only react once the ego's bumper crosses, so the gaps are
+  // judged on constant speeds for them and, for the ego, on what the
+  // longitudinal law will do: a slower leader close ahead in its own lane
+  // holds it at its speed until it has moved clear (about half the change).
+  const double top_speed =
+      std::max(speed_, std::min(params_.max_speed, l.speed_limit > 0 ? l.speed_limit : params_.max_speed));
+  bool held = false;
+  for (const TrafficVehicle& v : traffic) {
+    const double gap = v.s - v.length - s;
+    held = held || (gap > 0 && overlapsLaterally(v.lateral, v.width, own.offset, own.width) && v.speed < top_speed &&
+                    gap < 2.0 * (params_.standstill_gap + params_.time_headway * speed_));
+  }
+  const PredictedEgoMotion lagging{speed_, params_.max_acceleration, top_speed, held ? 0.5 * duration : 0.0};
+  const PredictedEgoMotion leading{speed_, params_.max_acceleration, top_speed, 0.0};  // toward a lead: at once
   for (const TrafficVehicle& v : traffic) {
     if (!overlapsLaterally(v.lateral, v.width, l.offset, l.width)) continue;
     if (v.s - v.length >= s) {  // lead vehicle in the target lane
       const double gap = v.s - v.length - s;
-      if (gap < params_.min_gap + params_.safe_time_gap * speed_) return false;
-      if (minimumGap(gap, speed_ - v.speed, -1.0) < params_.min_gap) return false;
-      if (speed_ > v.speed && gap / (speed_ - v.speed) < params_.min_ttc) return false;
+      if (gap < params_.min_gap + params_.safe_time_gap * speed_) return std::nullopt;
+      if (speed_ > v.speed && gap / (speed_ - v.speed) < params_.min_ttc) return std::nullopt;
+      // gap(t) = gap + v t − ego(t) is concave: its minimum is at an end.
+      if (gap + v.speed * duration - leading.distanceAt(duration) < params_.min_gap) return std::nullopt;
     } else if (v.s <= s - params_.ego_length) {  // lag vehicle
       const double gap = s - params_.ego_length - v.s;
-      if (gap < params_.min_gap + params_.safe_time_gap * v.speed) return false;
-      if (minimumGap(gap, v.speed - speed_, 1.0) < params_.min_gap) return false;
-      if (v.speed > speed_ && gap / (v.speed - speed_) < params_.min_ttc) return false;
+      if (gap < params_.min_gap + params_.safe_time_gap * v.speed) return std::nullopt;
+      // gap(t) = gap + ego(t) − v t is convex: its minimum is where the speeds
+      // match, or at the manoeuvre's end if the ego is still slower then.
+      const double t_match = lagging.timeToReach(v.speed).value_or(duration);
+      const double t_worst = std::max(t_match, 0.0);
+      if (gap + lagging.distanceAt(t_worst) - v.speed * t_worst < params_.min_gap) return std::nullopt;
+      const double closing_at_end = v.speed - lagging.speedAt(duration);
+      const double gap_at_end = gap + lagging.distanceAt(duration) - v.speed * duration;
+      if (closing_at_end > 0 && gap_at_end / closing_at_end < params_.min_ttc) return std::nullopt;
+      if (v.speed > speed_ && gap / (v.speed - speed_) < params_.min_ttc) return std::nullopt;
     } else {
-      return false;  // alongside
+      return std::nullopt;  // alongside
     }
   }
-  return true;
+  return lagging.speedAt(duration);
 }
 
 double HighwayController::longitudinalAcceleration(double s, double lateral, double dt,
@@ -173,12 +215,12 @@ double HighwayController::longitudinalAcceleration(double s, double lateral, dou
   return std::clamp(idm, acceleration_ - jerk_step, acceleration_ + jerk_step);
 }
 
-bool HighwayController::startChange(std::size_t to, bool overtake,
+bool HighwayController::startChange(std::size_t to, double design_speed, bool overtake,
                                     bool return_after_overtake, const std::string& overtaken) {
   const LaneModel& lane = road_.lanes[to];
   const double lateral_distance = lane.offset - road_.reference().project(xy(q_)).lateral;
   for (double stretch : {1.0, 1.2, 1.5}) {
-    const double length = stretch * laneChangeLength(lateral_distance);
+    const double length = stretch * laneChangeLength(lateral_distance, design_speed);
     const double target_s = lane.centre.project(xy(q_)).s + length;
     if (target_s > lane.centre.length() - 1.0) return false;
     const Configuration target = lane.centre.at(target_s);
@@ -205,16 +247,16 @@ bool HighwayController::startChange(std::size_t to, bool overtake,
 
 void HighwayController::decide(double t, double s, double lateral,
                                const std::vector<TrafficVehicle>& traffic) {
-  const double duration = laneChangeLength(3.5) / std::max(speed_, 1.0);
+  const double duration = laneChangeLength(3.5, speed_) / std::max(speed_, 1.0);
   const std::size_t here = manoeuvre_.to;
   if (manoeuvre_.kind == Manoeuvre::Kind::change) {
     // Abort if the target lane stops being safe while most of the change is ahead.
     const double remaining = manoeuvre_.plan.length();
     const bool early = road_.laneAt(lateral).value_or(manoeuvre_.from) == manoeuvre_.from;
-    if (early && remaining > 0.3 * laneChangeLength(3.5) &&
-        !laneChangeSafe(manoeuvre_.to, s, remaining / std::max(speed_, 1.0), traffic)) {
+    if (early && remaining > 0.3 * laneChangeLength(3.5, speed_) &&
+        !laneChangeSpeed(manoeuvre_.to, s, remaining / std::max(speed_, 1.0), traffic)) {
       const std::size_t back = manoeuvre_.from;
-      if (startChange(back, false, false, "")) {
+      if (startChange(back, speed_, false, false, "")) {
         manoeuvre_.kind = Manoeuvre::Kind::abort;
         --counts_.lane_changes_started;  // an abort is not a new lane change
         ++counts_.lane_changes_aborted;
@@ -229,8 +271,8 @@ void HighwayController::decide(double t, double s, double lateral,
     const auto to = std::ptrdiff_t(here) + direction;
     if (to < 0 || to >= std::ptrdiff_t(road_.lanes.size())) {
       commands_.erase(commands_.begin());  // no such lane: dropped, and the log says so
-    } else if (laneChangeSafe(std::size_t(to), s, duration, traffic) &&
-               startChange(std::size_t(to), false, false, "")) {
+    } else if (const auto speed = laneChangeSpeed(std::size_t(to), s, duration, traffic);
+               speed && startChange(std::size_t(to), *speed, false, false, "")) {
       commands_.erase(commands_.begin());
     }
     return;
@@ -246,9 +288,11 @@ void HighwayController::decide(double t, double s, double lateral,
   }
   const double desired = std::min(params_.max_speed, road_.lanes[here].speed_limit);
   if (leader && leader->speed < desired - 1.0 && leader->s - leader->length - s < std::max(80.0, 5.0 * speed_) &&
-      here + 1 < road_.lanes.size() && laneChangeSafe(here + 1, s, duration, traffic)) {
-    startChange(here + 1, true, false, leader->id);
-    return;
+      here + 1 < road_.lanes.size()) {
+    if (const auto speed = laneChangeSpeed(here + 1, s, duration, traffic)) {
+      startChange(here + 1, *speed, true, false, leader->id);
+      return;
+    }
   }
   // Keep right: return once the overtaken vehicle is safely behind and the
   // right lane has no slower leader close ahead.
@@ -259,9 +303,9 @@ void HighwayController::decide(double t, double s, double lateral,
       const double gap = v.s - v.length - s;
       if (gap > -params_.ego_length && gap < std::max(100.0, 6.0 * speed_) && v.speed < desired - 1.0) return;
     }
-    if (laneChangeSafe(here - 1, s, duration, traffic)) {
+    if (const auto speed = laneChangeSpeed(here - 1, s, duration, traffic)) {
       const bool was_overtake = !overtaken_.empty();
-      if (startChange(here - 1, false, was_overtake, overtaken_)) overtaken_.clear();
+      if (startChange(here - 1, *speed, false, was_overtake, overtaken_)) overtaken_.clear();
     }
   }
 }
@@ -320,6 +364,11 @@ ControlStep HighwayController::step(double t, double dt, const std::vector<Traff
     } else if (manoeuvre_.kind != Manoeuvre::Kind::keep || manoeuvre_.target_s - lane_s >= ds) {
       // A fixed end point: if nothing disturbed the ego, the replan is the rest of the plan.
       planned = planTo(manoeuvre_.target, manoeuvre_.sigma_hint, status, manoeuvre_.sharpness_factor);
+      // The ego is still on the previous plan (it moves along it); a replan
+      // sharper than that one would only lower the speed j_max allows.
+      if (planned && !manoeuvre_.plan.empty() &&
+          peakSharpness(*planned) > peakSharpness(manoeuvre_.plan) * (1.0 + kSharperPlanTolerance))
+        planned.reset();
     }
     if (!planned && manoeuvre_.kind == Manoeuvre::Kind::keep) {
       // Back onto the lane: the nearest end point on it the bounds reach. A lane

@@ -26,6 +26,9 @@ using nlohmann::json;
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+// Within this of its road's end [m] the ego driven by ccpilot has reached it
+// (lane centres are clamped there, so it would otherwise stand still).
+constexpr double kRoadEndMarginM = 0.5;
 
 // The run loop is a template over the SUMO API: libsumo in-process, or Gui
 // (gui_api.hpp), the same calls through libtraci to a sumo-gui window.
@@ -354,6 +357,12 @@ RunResult runWith(const Scenario& scenario, const RunOptions& options) {
       }
       writeEgoRow(ego_csv, row);
       last_ego_xy = {row.x, row.y};
+      // ccpilot drives only on the ego's road: at its end the run is over, as
+      // when SUMO removes a vehicle it drives there.
+      if (ccpilot_drives && road.reference().project(last_ego_xy).s >= road.reference().length() - kRoadEndMarginM) {
+        summary["note"] = "ego reached the end of its road at t = " + fixed(row.t, 1) + " s";
+        break;
+      }
       if (options.progress) {
         const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
         if (wall - last_progress > 1.0) {

@@ -119,15 +119,18 @@ class HighwayController {
 
   double longitudinalAcceleration(double s, double lateral, double dt,
                                   const std::vector<TrafficVehicle>& traffic) const;
-  bool laneChangeSafe(std::size_t lane, double s, double duration,
-                      const std::vector<TrafficVehicle>& traffic) const;
+  /// nullopt unless a change to `lane` starting at s is safe over `duration`;
+  /// else the speed the ego is predicted to reach by its end, to design it for.
+  std::optional<double> laneChangeSpeed(std::size_t lane, double s, double duration,
+                                        const std::vector<TrafficVehicle>& traffic) const;
   void decide(double t, double s, double lateral, const std::vector<TrafficVehicle>& traffic);
-  bool startChange(std::size_t to, bool overtake, bool return_after_overtake,
+  bool startChange(std::size_t to, double design_speed, bool overtake, bool return_after_overtake,
                    const std::string& overtaken);
   std::optional<geometry::Path> planTo(const geometry::Configuration& target, double sigma_hint,
                                        std::string& status, double sharpness_factor = 1.0) const;
   geometry::CurvatureBounds boundsFor(double kappa_a, double kappa_b) const;
-  double laneChangeLength(double lateral_distance) const;
+  /// Length of a lane change over `lateral_distance` whose sharpness suits `speed`.
+  double laneChangeLength(double lateral_distance, double speed) const;
 
   RoadModel road_;
   HighwayParams params_;
