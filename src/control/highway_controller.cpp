@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 
+#include "ccpilot/geometry/lane_change.hpp"
 #include "ccpilot/geometry/planner.hpp"
 
 namespace ccpilot::control {
@@ -63,9 +64,12 @@ void HighwayController::reset(const Configuration& q, double speed) {
 
 geometry::CurvatureBounds HighwayController::boundsFor(double kappa_a, double kappa_b) const {
   geometry::CurvatureBounds b = speedAwareBounds(std::max(speed_, 1.0), params_.comfort);
-  // A lane curving more than a_max/v² allows is still followed (the speed law
-  // slows down for it); the excess shows in the measured lateral acceleration.
-  b.kappa_max = std::max({b.kappa_max, std::abs(kappa_a) * (1 + 1e-9), std::abs(kappa_b) * (1 + 1e-9)});
+  // a_max bounds what a manoeuvre adds to the lane's own curvature (UN R79
+  // counts a lane change's added lateral acceleration); the speed law keeps
+  // the lane's own v²κ within a_max. A lane curving more than the steering
+  // limit is still followed; the excess shows in the measured figures.
+  const double lane = std::max(std::abs(kappa_a), std::abs(kappa_b));
+  b.kappa_max = std::max(std::min(params_.comfort.curvature_max, b.kappa_max + lane), lane * (1 + 1e-9));
   return b;
 }
 
@@ -77,14 +81,16 @@ double HighwayController::laneChangeLength(double lateral_distance, double speed
   return 1.05 * std::cbrt(32.0 * std::abs(lateral_distance) / sigma);
 }
 
-std::optional<Path> HighwayController::planTo(const Configuration& target, double sigma_hint,
+std::optional<Path> HighwayController::planTo(const Configuration& target, double base_kappa, double sigma_hint,
                                               std::string& status, double sharpness_factor) const {
   geometry::CurvatureBounds bounds = boundsFor(q_.kappa, target.kappa);
   bounds.sigma_max *= sharpness_factor;
-  // The line-free profile (bang-bang lateral jerk, the smallest sharpness
-  // that reaches the end point) first; the shortest DCC at σmax cuts corners
-  // at κmax and is only the fallback.
-  geometry::PlanResult r = geometry::planSmoothDcc(q_, target, bounds, sigma_hint);
+  // The line-free profile about the lane's curvature (bang-bang lateral jerk,
+  // the smallest sharpness that reaches the end point) first; the DCC forms
+  // after it, whose turns meet at κ = 0 even inside a curve: line-free, then
+  // the shortest at σmax, which cuts corners at κmax.
+  geometry::PlanResult r = geometry::planLaneChange(q_, target, bounds, base_kappa, sigma_hint);
+  if (!r.ok()) r = geometry::planSmoothDcc(q_, target, bounds, sigma_hint);
   if (!r.ok()) r = geometry::planDcc(q_, target, bounds, {1.0, 1.0, 1.0, 1.0});
   status = std::string(geometry::toString(r.status));
   if (!r.ok()) return std::nullopt;
@@ -224,14 +230,16 @@ bool HighwayController::startChange(std::size_t to, double design_speed, bool ov
     const double target_s = lane.centre.project(xy(q_)).s + length;
     if (target_s > lane.centre.length() - 1.0) return false;
     const Configuration target = lane.centre.at(target_s);
+    const double base_kappa = lane.centre.at(target_s - 0.5 * length).kappa;
     std::string status;
-    if (auto plan = planTo(target, 0.0, status)) {
+    if (auto plan = planTo(target, base_kappa, 0.0, status)) {
       Manoeuvre m;
       m.kind = Manoeuvre::Kind::change;
       m.from = manoeuvre_.to;
       m.to = to;
       m.target_s = target_s;
       m.target = target;
+      m.base_kappa = base_kappa;
       m.plan = *plan;
       m.sigma_hint = plan->segments().empty() ? 0.0 : std::abs(plan->segments().front().sigma);
       m.overtake = overtake;
@@ -363,7 +371,8 @@ ControlStep HighwayController::step(double t, double dt, const std::vector<Traff
       status = "lane";
     } else if (manoeuvre_.kind != Manoeuvre::Kind::keep || manoeuvre_.target_s - lane_s >= ds) {
       // A fixed end point: if nothing disturbed the ego, the replan is the rest of the plan.
-      planned = planTo(manoeuvre_.target, manoeuvre_.sigma_hint, status, manoeuvre_.sharpness_factor);
+      planned = planTo(manoeuvre_.target, manoeuvre_.base_kappa, manoeuvre_.sigma_hint, status,
+                       manoeuvre_.sharpness_factor);
       // The ego is still on the previous plan (it moves along it); a replan
       // sharper than that one would only lower the speed j_max allows.
       if (planned && !manoeuvre_.plan.empty() &&
@@ -379,9 +388,11 @@ ControlStep HighwayController::step(double t, double dt, const std::vector<Traff
       for (double sharpness_factor : {1.0, 2.0, 4.0, 8.0}) {
         for (double stretch : {1.0, 1.5, 2.0}) {
           const double target_s = lane_s + stretch * base;
-          if ((planned = planTo(target_lane.centre.at(target_s), 0.0, status, sharpness_factor))) {
+          const double base_kappa = target_lane.centre.at(lane_s + 0.5 * stretch * base).kappa;
+          if ((planned = planTo(target_lane.centre.at(target_s), base_kappa, 0.0, status, sharpness_factor))) {
             manoeuvre_.target_s = target_s;
             manoeuvre_.target = target_lane.centre.at(target_s);
+            manoeuvre_.base_kappa = base_kappa;
             manoeuvre_.sharpness_factor = sharpness_factor;
             break;
           }

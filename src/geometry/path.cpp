@@ -39,12 +39,12 @@ Complex unitDisplacement(double a, double b) {
       for (int m = 0; m < 40; ++m) {
         const Complex term = b_power / double(2 * n + m + 1);
         inner += term;
-        if (std::abs(term) < 1e-18) break;
+        if (std::norm(term) < 1e-36) break;  // |term| < 1e-18, without a square root
         b_power *= Complex(0.0, b) / double(m + 1);
       }
       const Complex contribution = a_power * inner;
       sum += contribution;
-      if (std::abs(contribution) < 1e-18) break;
+      if (std::norm(contribution) < 1e-36) break;
       a_power *= Complex(0.0, 0.5 * a) / double(n + 1);
     }
     return sum;

@@ -110,6 +110,7 @@ class HighwayController {
     std::size_t from = 0, to = 0;  // lanes (positions in road_.lanes)
     double target_s = 0.0;         // fixed end point along the reference [m]
     geometry::Configuration target;
+    double base_kappa = 0.0;        // lane curvature the line-free profile is planned about [1/m]
     double sigma_hint = 0.0;
     double sharpness_factor = 1.0;  // > 1 where lane keeping had to relax σmax(v)
     geometry::Path plan;
@@ -126,7 +127,7 @@ class HighwayController {
   void decide(double t, double s, double lateral, const std::vector<TrafficVehicle>& traffic);
   bool startChange(std::size_t to, double design_speed, bool overtake, bool return_after_overtake,
                    const std::string& overtaken);
-  std::optional<geometry::Path> planTo(const geometry::Configuration& target, double sigma_hint,
+  std::optional<geometry::Path> planTo(const geometry::Configuration& target, double base_kappa, double sigma_hint,
                                        std::string& status, double sharpness_factor = 1.0) const;
   geometry::CurvatureBounds boundsFor(double kappa_a, double kappa_b) const;
   /// Length of a lane change over `lateral_distance` whose sharpness suits `speed`.

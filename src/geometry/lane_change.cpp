@@ -1,0 +1,250 @@
+#include "ccpilot/geometry/lane_change.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <optional>
+#include <sstream>
+#include <vector>
+
+#include <Eigen/Dense>
+
+namespace ccpilot::geometry {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+// Newton works on ln σ within this factor of the bounds: far outside them the
+// clothoids grow as κ/σ and say nothing about an admissible answer.
+constexpr double kSharpnessSearchFactor = 4.0;
+// Lengths down to this count as zero (a replan exactly at a clothoid's end).
+constexpr double kLengthRounding = 1e-9;  // [m]
+constexpr double kBoundsSlack = 1e-9;     // relative
+// The rest of an earlier plan comes back at its σ to about the solver's
+// tolerance over the sensitivity of the end pose to σ (≈ 1e-9 relative).
+constexpr double kSameSharpness = 1e-6;   // relative
+// Newton converges in a handful of steps from the guesses below (quadratically
+// where the residual can vanish); a solve still short of it after this many
+// has no zero to find.
+constexpr int kMaxIterations = 12;
+constexpr double kRefinement = 1e-3;
+constexpr double kMinStepFraction = 1.0 / 64.0;
+
+// Where the start lies in the profile, i.e. which clothoids are still ahead:
+// all four, the middle pair (one clothoid of one slope through κb) and the
+// last, or only the last.
+enum class Phase { first, middle, last };
+
+// The unknowns of a phase: ln σ, then the free lengths.
+using Unknowns = Eigen::VectorXd;
+
+int unknownCount(Phase phase) { return phase == Phase::first ? 3 : phase == Phase::middle ? 2 : 1; }
+
+struct Ends {
+  double kappa_start, kappa_base, kappa_goal;
+};
+
+// The clothoids still ahead (a fixed array: the solver evaluates thousands).
+struct Profile {
+  std::array<Segment, 4> segments;
+  int count = 0;
+  std::vector<Segment> toVector() const { return {segments.begin(), segments.begin() + count}; }
+  Configuration end(Configuration q) const {
+    for (int i = 0; i < count; ++i) {
+      q.kappa = segments[i].kappa;
+      q = advance(q, segments[i].sigma, segments[i].length);
+    }
+    return q;
+  }
+};
+
+// The profile's segments for a phase: the lengths not among the unknowns
+// follow from κ reaching κb at the junction and κ1 at the goal.
+Profile profile(Phase phase, int side, const Unknowns& u, const Ends& k) {
+  const double slope = side * std::exp(u[0]);
+  switch (phase) {
+    case Phase::first: {
+      const double l1 = u[1], l3 = u[2];
+      const double peak1 = k.kappa_start + slope * l1;
+      const double l2 = (peak1 - k.kappa_base) / slope;
+      const double peak2 = k.kappa_base - slope * l3;
+      const double l4 = (k.kappa_goal - peak2) / slope;
+      return {{{{l1, k.kappa_start, slope}, {l2, peak1, -slope}, {l3, k.kappa_base, -slope}, {l4, peak2, slope}}}, 4};
+    }
+    case Phase::middle: {
+      const double l23 = u[1];
+      const double peak2 = k.kappa_start - slope * l23;
+      return {{{{l23, k.kappa_start, -slope}, {(k.kappa_goal - peak2) / slope, peak2, slope}}}, 2};
+    }
+    case Phase::last:
+      return {{{{(k.kappa_goal - k.kappa_start) / slope, k.kappa_start, slope}}}, 1};
+  }
+  return {};
+}
+
+struct Solved {
+  double sigma = kInf;
+  std::vector<Segment> segments;
+};
+
+// Gauss–Newton on the end pose (x, y and heading scaled to a length): square
+// for the first phase, over-determined for the later ones, where only the
+// rest of an earlier plan makes the residual vanish.
+std::optional<Solved> solve(Phase phase, int side, Unknowns u, const Configuration& start, const Configuration& goal,
+                            const Ends& k, const CurvatureBounds& bounds) {
+  const double distance = std::hypot(goal.x - start.x, goal.y - start.y);
+  const double heading_scale = 0.25 * distance + 1e-3;  // [m/rad]
+  const double log_low = std::log(bounds.sigma_min / kSharpnessSearchFactor);
+  const double log_high = std::log(bounds.sigma_max * kSharpnessSearchFactor);
+  auto residual = [&](const Unknowns& x) -> Eigen::Vector3d {
+    if (!(x[0] >= log_low && x[0] <= log_high)) return Eigen::Vector3d::Constant(kInf);
+    const Configuration end = profile(phase, side, x, k).end(start);
+    return {end.x - goal.x, end.y - goal.y, heading_scale * wrapAngle(end.theta - goal.theta)};
+  };
+  const double tolerance = 1e-10 * (1.0 + distance);
+  Eigen::Vector3d r = residual(u);
+  const double initial = r.norm();
+  const int n = int(u.size());
+  // Iterate well past the acceptance tolerance: a replan from this plan's end
+  // region must find a residual below its own, smaller, tolerance.
+  for (int iteration = 0; iteration < kMaxIterations && r.norm() > kRefinement * tolerance; ++iteration) {
+    // Over-determined phases have a zero only on an earlier plan, which
+    // Gauss–Newton closes in on at once; no progress means there is none.
+    if (n < 3 && iteration >= 3 && r.norm() > 0.1 * initial) break;
+    Eigen::MatrixXd jacobian(3, n);
+    for (int j = 0; j < n; ++j) {
+      Unknowns probe = u;
+      const double h = j == 0 ? 1e-7 : 1e-7 * (1.0 + std::abs(u[j]));
+      probe[j] += h;
+      jacobian.col(j) = (residual(probe) - r) / h;
+    }
+    if (!jacobian.allFinite()) return std::nullopt;
+    Unknowns step = jacobian.colPivHouseholderQr().solve(-r);
+    // Keep each step local: at most a factor e in σ and half the distance in length.
+    double limit = std::abs(step[0]);
+    for (int j = 1; j < n; ++j) limit = std::max(limit, std::abs(step[j]) / (0.5 * distance + 1e-3));
+    if (limit > 1.0) step /= limit;
+    double lambda = 1.0;
+    Eigen::Vector3d trial = residual(u + step);
+    while (!(trial.norm() < r.norm()) && lambda > kMinStepFraction) {
+      lambda *= 0.5;
+      trial = residual(u + lambda * step);
+    }
+    if (!(trial.norm() < r.norm())) break;
+    u += lambda * step;
+    r = trial;
+  }
+  if (!(r.norm() <= tolerance)) return std::nullopt;
+  std::vector<Segment> segments = profile(phase, side, u, k).toVector();
+  for (const Segment& s : segments)
+    if (!(s.length >= -kLengthRounding)) return std::nullopt;
+  return Solved{std::exp(u[0]), std::move(segments)};
+}
+
+std::optional<std::string> checkInput(const Configuration& start, const Configuration& goal,
+                                      const CurvatureBounds& bounds, double base_kappa, double sigma_hint) {
+  std::ostringstream msg;
+  const std::array<std::pair<const char*, double>, 11> values{{{"start.x", start.x},
+                                                               {"start.y", start.y},
+                                                               {"start.theta", start.theta},
+                                                               {"start.kappa", start.kappa},
+                                                               {"goal.x", goal.x},
+                                                               {"goal.y", goal.y},
+                                                               {"goal.theta", goal.theta},
+                                                               {"goal.kappa", goal.kappa},
+                                                               {"base_kappa", base_kappa},
+                                                               {"sigma_hint", sigma_hint},
+                                                               {"kappa_max", bounds.kappa_max}}};
+  for (const auto& [name, value] : values)
+    if (!std::isfinite(value)) {
+      msg << name << " must be finite (got " << value << ")";
+      return msg.str();
+    }
+  if (!(bounds.kappa_max > 0.0)) msg << "kappa_max must be > 0 (got " << bounds.kappa_max << ")";
+  else if (!(bounds.sigma_min > 0.0 && std::isfinite(bounds.sigma_min)))
+    msg << "sigma_min must be finite and > 0 (got " << bounds.sigma_min << ")";
+  else if (!(bounds.sigma_max >= bounds.sigma_min && std::isfinite(bounds.sigma_max)))
+    msg << "sigma_max must be finite and >= sigma_min (got " << bounds.sigma_max << ")";
+  else if (sigma_hint < 0.0) msg << "sigma_hint must be >= 0 (got " << sigma_hint << ")";
+  else if (std::abs(start.kappa) > bounds.kappa_max) msg << "|start.kappa| exceeds kappa_max (got " << start.kappa << ")";
+  else if (std::abs(goal.kappa) > bounds.kappa_max) msg << "|goal.kappa| exceeds kappa_max (got " << goal.kappa << ")";
+  else if (std::abs(base_kappa) > bounds.kappa_max) msg << "|base_kappa| exceeds kappa_max (got " << base_kappa << ")";
+  else return std::nullopt;
+  return msg.str();
+}
+
+}  // namespace
+
+PlanResult planLaneChange(const Configuration& start, const Configuration& goal, const CurvatureBounds& bounds,
+                          double base_kappa, double sigma_hint) {
+  if (auto e = checkInput(start, goal, bounds, base_kappa, sigma_hint)) return {PlanStatus::error, *e, {}};
+  // Solved with the start at the origin, where positions keep all their digits.
+  const Configuration origin{0.0, 0.0, start.theta, start.kappa};
+  const Configuration relative_goal{goal.x - start.x, goal.y - start.y, goal.theta, goal.kappa};
+  const Ends k{start.kappa, base_kappa, goal.kappa};
+  // Small-angle guesses along the base arc: ahead X, offset d from that arc.
+  const double c = std::cos(start.theta), s = std::sin(start.theta);
+  const double ahead = c * relative_goal.x + s * relative_goal.y;
+  const double offset = -s * relative_goal.x + c * relative_goal.y - 0.5 * base_kappa * ahead * ahead;
+  if (!(ahead > 0.0)) return {PlanStatus::no_solution, "the goal is not ahead of the start", {}};
+  std::vector<double> sigma_guesses;
+  if (sigma_hint > 0.0) sigma_guesses.push_back(sigma_hint);
+  sigma_guesses.push_back(std::clamp(32.0 * std::abs(offset) / (ahead * ahead * ahead), bounds.sigma_min,
+                                     bounds.sigma_max));
+  // A replan of the same manoeuvre (hint > 0) may start anywhere in the
+  // profile; a new one starts it. The rest of an earlier plan, found again at
+  // the hinted σ, ends the search.
+  std::vector<Phase> phases{Phase::first};
+  if (sigma_hint > 0.0) phases.insert(phases.begin(), {Phase::last, Phase::middle});  // cheapest first
+  const int toward = offset >= 0.0 ? +1 : -1;
+  Solved best;
+  for (int side : {toward, -toward}) {
+    for (Phase phase : phases) {
+      for (double sigma0 : sigma_guesses) {
+        const double slope = side * sigma0;
+        Unknowns u(unknownCount(phase));
+        u[0] = std::log(sigma0);
+        if (phase == Phase::first) {
+          const double l = std::max(0.25 * (ahead - (start.kappa + goal.kappa - 2.0 * base_kappa) / slope), 0.125 * ahead);
+          u[1] = u[2] = l;
+        } else if (phase == Phase::middle) {
+          u[1] = std::max(0.5 * (ahead - (goal.kappa - start.kappa) / slope), 0.25 * ahead);
+        }
+        const auto solved = solve(phase, side, u, origin, relative_goal, k, bounds);
+        if (!solved) continue;
+        if (solved->sigma < best.sigma) best = *solved;
+        if (std::abs(solved->sigma - sigma_hint) <= kSameSharpness * sigma_hint) goto found;
+        break;  // the next guess would find the same profile
+      }
+    }
+    if (std::isfinite(best.sigma)) break;  // away from the goal only if toward it fails
+  }
+found:
+  if (!std::isfinite(best.sigma)) {
+    std::ostringstream msg;
+    msg << "no line-free lane change with sharpness in [" << bounds.sigma_min / kSharpnessSearchFactor << ", "
+        << bounds.sigma_max * kSharpnessSearchFactor << "] 1/m^2 reaches the goal";
+    return {PlanStatus::no_solution, msg.str(), {}};
+  }
+  const double sigma_slack = kBoundsSlack * bounds.sigma_max;
+  if (best.sigma > bounds.sigma_max + sigma_slack || best.sigma < bounds.sigma_min - sigma_slack) {
+    std::ostringstream msg;
+    msg << "the lane change needs sharpness " << best.sigma << " 1/m^2, outside [" << bounds.sigma_min << ", "
+        << bounds.sigma_max << "]";
+    return {PlanStatus::no_solution, msg.str(), {}};
+  }
+  for (Segment& segment : best.segments) {
+    segment.length = std::max(segment.length, 0.0);
+    const double kappa_end = segment.kappa + segment.sigma * segment.length;
+    if (std::max(std::abs(segment.kappa), std::abs(kappa_end)) > bounds.kappa_max * (1.0 + kBoundsSlack)) {
+      std::ostringstream msg;
+      msg << "the lane change needs curvature " << std::max(std::abs(segment.kappa), std::abs(kappa_end))
+          << " 1/m, above kappa_max " << bounds.kappa_max;
+      return {PlanStatus::no_solution, msg.str(), {}};
+    }
+  }
+  std::erase_if(best.segments, [](const Segment& segment) { return segment.length == 0.0; });
+  return {PlanStatus::ok, "", Path(start, std::move(best.segments))};
+}
+
+}  // namespace ccpilot::geometry
