@@ -178,29 +178,35 @@ std::optional<double> HighwayController::laneChangeSpeed(std::size_t lane, doubl
 
 double HighwayController::longitudinalAcceleration(double s, double lateral, double dt,
                                                    const std::vector<TrafficVehicle>& traffic) const {
-  // Desired speed: lane limit, own limit, and the curvature ahead (a_lat ≤ a_max).
+  // Desired speed: lane limit, own limit, and the curvature ahead (the lane's
+  // own v²κ ≤ 0.95 a_max), approached on a braking curve at half the
+  // comfortable deceleration so a curve is entered slowed down, not braked for.
   double limit = params_.max_speed;
-  double kappa_ahead = 0.0;
-  const double horizon = std::max(100.0, speed_ * speed_ / params_.comfortable_deceleration + 8.0 * speed_);
+  const double braking = 0.5 * params_.comfortable_deceleration;
+  const double horizon = std::max(100.0, speed_ * speed_ / (2.0 * braking) + 8.0 * speed_);
   for (const LaneModel& lane : road_.lanes) {
     limit = std::min(limit, lane.speed_limit > 0 ? lane.speed_limit : limit);
-    for (double ds = 0.0; ds <= horizon; ds += 10.0)
-      kappa_ahead = std::max(kappa_ahead, std::abs(lane.centre.at(s + ds).kappa));
+    for (double ds = 0.0; ds <= horizon; ds += 10.0) {
+      const double kappa = std::abs(lane.centre.at(s + ds).kappa);
+      if (kappa == 0.0) continue;
+      const double curve_speed = std::sqrt(0.95 * params_.comfort.lateral_acceleration_max / kappa);
+      limit = std::min(limit, std::sqrt(curve_speed * curve_speed + 2.0 * braking * ds));
+    }
   }
-  if (kappa_ahead > 0.0)
-    limit = std::min(limit, std::sqrt(0.95 * params_.comfort.lateral_acceleration_max / kappa_ahead));
   // A plan made at a lower speed keeps its sharpness: j = v³σ stays ≤ j_max
   // only if the ego does not speed up past (j_max/σ)^(1/3) while following it.
   if (manoeuvre_.kind != Manoeuvre::Kind::keep && manoeuvre_.sigma_hint > 0.0)
     limit = std::min(limit, std::cbrt(params_.comfort.lateral_jerk_max / manoeuvre_.sigma_hint));
   // Leader: the nearest vehicle ahead overlapping the ego's lane(s) — its own
-  // and, during a manoeuvre, the target lane.
+  // and, during a manoeuvre, the target lane; a vehicle in the lane being
+  // left only until the ego's plan will have taken it clear of it.
   double gap = kInf, leader_speed = 0.0;
   const LaneModel& target = road_.lanes[manoeuvre_.to];
+  const bool manoeuvring = manoeuvre_.kind != Manoeuvre::Kind::keep;
   for (const TrafficVehicle& v : traffic) {
-    const bool in_path = overlapsLaterally(v.lateral, v.width, lateral, params_.ego_width) ||
-                         (manoeuvre_.kind != Manoeuvre::Kind::keep &&
-                          overlapsLaterally(v.lateral, v.width, target.offset, target.width));
+    const bool in_target = manoeuvring && overlapsLaterally(v.lateral, v.width, target.offset, target.width);
+    const bool in_path = in_target || (overlapsLaterally(v.lateral, v.width, lateral, params_.ego_width) &&
+                                       !(manoeuvring && movesClearBeforeReaching(v)));
     const double g = v.s - v.length - s;
     if (in_path && g > -0.5 * v.length && g < gap) {
       gap = g;
@@ -215,10 +221,31 @@ double HighwayController::longitudinalAcceleration(double s, double lateral, dou
     idm -= a * std::pow(std::max(desired_gap, 0.0) / std::max(gap, 0.1), 2);
   }
   idm = std::max(idm, -params_.emergency_deceleration);
-  // Jerk-limited, except when braking harder than comfortable is needed.
+  // Jerk-limited, except where stopping short of the leader at constant
+  // deceleration takes more than the comfortable one (IDM itself brakes
+  // harder than that early on, with time to spare).
   const double jerk_step = params_.longitudinal_jerk_max * dt;
-  if (idm < -b) return std::max(idm, acceleration_ - 4.0 * jerk_step);
+  const double closing = speed_ - leader_speed;
+  const bool urgent = std::isfinite(gap) && closing > 0.0 &&
+                      closing * closing > 2.0 * b * std::max(gap - params_.standstill_gap, 0.0);
+  if (urgent) return std::max(idm, acceleration_ - 4.0 * jerk_step);
   return std::clamp(idm, acceleration_ - jerk_step, acceleration_ + jerk_step);
+}
+
+bool HighwayController::movesClearBeforeReaching(const TrafficVehicle& v) const {
+  // Along the plan: the first point laterally clear of v, and whether the ego
+  // gets there with min_gap to spare at both vehicles' present speeds.
+  constexpr int kSamples = 16;
+  const Path& plan = manoeuvre_.plan;
+  const double half_widths = 0.5 * (params_.ego_width + v.width);
+  for (int i = 1; i <= kSamples; ++i) {
+    const double along = plan.length() * i / kSamples;
+    const CurveProjection p = road_.reference().project(xy(plan.at(along)));
+    if (std::abs(p.lateral - v.lateral) < half_widths) continue;
+    const double time = along / std::max(speed_, 1.0);
+    return p.s + params_.min_gap < v.s - v.length + v.speed * time;
+  }
+  return false;
 }
 
 bool HighwayController::startChange(std::size_t to, double design_speed, bool overtake,

@@ -68,7 +68,14 @@ std::vector<LaneChange> detectLaneChanges(const std::vector<double>& t, const st
       c.from_lane = *last_lane;
       c.to_lane = *lane;
       for (std::size_t k = begin; k <= i; ++k) c.peak_abs_jerk = std::max(c.peak_abs_jerk, std::abs(jerk[k]));
-      c.jerk_floor = 32.0 * std::abs(c.lateral_m) / std::pow(c.duration_s, 3);
+      auto moving = [&](std::size_t k) {  // between samples k and k + 1
+        return std::abs(offset[k + 1] - offset[k]) > options.rest_speed_mps * (t[k + 1] - t[k]);
+      };
+      std::size_t first = begin, last = i;
+      while (first > 0 && moving(first - 1)) --first;
+      while (last + 1 < offset.size() && moving(last)) ++last;
+      c.motion_s = t[last] - t[first];
+      c.jerk_floor = 32.0 * std::abs(offset[last] - offset[first]) / std::pow(c.motion_s, 3);
       changes.push_back(c);
     }
     last_settled = i;

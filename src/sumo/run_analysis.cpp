@@ -50,7 +50,7 @@ json executedManoeuvres(const FcdData& fcd, const std::string& ego, const contro
     lane_changes.push_back({{"start_t", c.start_t}, {"end_t", c.end_t}, {"duration_s", c.duration_s},
                             {"lateral_m", c.lateral_m}, {"from_lane", road.lanes[c.from_lane].sumo_index},
                             {"to_lane", road.lanes[c.to_lane].sumo_index}, {"peak_abs_j_lat", c.peak_abs_jerk},
-                            {"jerk_floor", c.jerk_floor}, {"peak_over_floor", c.peakOverFloor()}});
+                            {"motion_s", c.motion_s}, {"jerk_floor", c.jerk_floor}, {"peak_over_floor", c.peakOverFloor()}});
   json overtakes = json::array();
   for (const auto& o : control::detectOvertakes(ego_track, changes, others, lanes))
     overtakes.push_back({{"vehicles", o.vehicles}, {"start_t", o.start_t}, {"end_t", o.end_t},

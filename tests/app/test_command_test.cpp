@@ -27,23 +27,24 @@ fs::path copyScenario(const std::string& name, const fs::path& parent, const std
   return dir;
 }
 
-// curved_highway and dense_traffic hold the target expectations that the DCC
-// controller does not meet yet (README, known limits); these two it meets.
+// Without a scenario argument: every scenario under sumo_scenarios/.
 TEST(TestCommand, ShippedScenariosPass) {
   const ScratchDir dir;
   const fs::path junit = dir.path() / "junit.xml";
-  const auto r = runCcpilot("test sumo_scenarios/highway_overtake sumo_scenarios/lane_change --jobs 2 --out '" +
-                            (dir.path() / "runs").string() + "' --junit '" + junit.string() + "'");
+  const auto r = runCcpilot("test --jobs 2 --out '" + (dir.path() / "runs").string() + "' --junit '" +
+                            junit.string() + "'");
   EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
-  EXPECT_NE(r.out.find("PASS highway_overtake (dcc, 12 checks"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("PASS lane_change (dcc, 9 checks"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("2 passed, 0 failed"), std::string::npos) << r.out;
+  for (const char* line : {"PASS curved_highway (dcc, 9 checks", "PASS dense_traffic (dcc, 8 checks",
+                           "PASS highway_overtake (dcc, 12 checks", "PASS lane_change (dcc, 9 checks",
+                           "4 passed, 0 failed"})
+    EXPECT_NE(r.out.find(line), std::string::npos) << line << "\n" << r.out;
   pugi::xml_document doc;
   ASSERT_TRUE(doc.load_file(junit.c_str())) << junit;
   const auto suite = doc.child("testsuites").child("testsuite");
-  EXPECT_EQ(suite.attribute("tests").as_int(), 2);
+  EXPECT_EQ(suite.attribute("tests").as_int(), 4);
   EXPECT_EQ(suite.attribute("failures").as_int(), 0);
-  EXPECT_TRUE(fs::exists(dir.path() / "runs" / "highway_overtake" / "summary.json"));
+  for (const char* scenario : {"curved_highway", "dense_traffic", "highway_overtake", "lane_change"})
+    EXPECT_TRUE(fs::exists(dir.path() / "runs" / scenario / "summary.json")) << scenario;
 }
 
 TEST(TestCommand, ImpossibleExpectationFailsWithTheMeasuredValue) {

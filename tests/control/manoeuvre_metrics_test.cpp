@@ -52,7 +52,9 @@ TEST(LaneChangeDetection, SmoothChangeRunsFromLeavingOneCentreToReachingTheNext)
   EXPECT_EQ(c.from_lane, 0u);
   EXPECT_EQ(c.to_lane, 1u);
   EXPECT_NEAR(c.lateral_m, offset[76] - offset[24], kLengthTol);
-  EXPECT_NEAR(c.jerk_floor, 32.0 * c.lateral_m / std::pow(5.2, 3), 1e-12);
+  // The floor is for the whole motion, rest to rest: the blend's 6 s.
+  EXPECT_NEAR(c.motion_s, kDuration, kTimeTol);
+  EXPECT_NEAR(c.jerk_floor, 32.0 * kLaneWidth / std::pow(kDuration, 3), 1e-12);
 }
 
 TEST(LaneChangeDetection, OneStepJumpIsAChangeOfOneStep) {
@@ -71,6 +73,7 @@ TEST(LaneChangeDetection, OneStepJumpIsAChangeOfOneStep) {
   EXPECT_EQ(changes[0].from_lane, 1u);
   EXPECT_EQ(changes[0].to_lane, 2u);
   EXPECT_EQ(changes[0].peak_abs_jerk, 1750.0);
+  EXPECT_NEAR(changes[0].motion_s, kStep, kTimeTol);
   EXPECT_NEAR(changes[0].jerk_floor, 32.0 * kLaneWidth / std::pow(kStep, 3), 1e-6);
 }
 

@@ -120,6 +120,8 @@ class HighwayController {
 
   double longitudinalAcceleration(double s, double lateral, double dt,
                                   const std::vector<TrafficVehicle>& traffic) const;
+  /// Whether the current plan takes the ego laterally clear of v before it reaches v.
+  bool movesClearBeforeReaching(const TrafficVehicle& v) const;
   /// nullopt unless a change to `lane` starting at s is safe over `duration`;
   /// else the speed the ego is predicted to reach by its end, to design it for.
   std::optional<double> laneChangeSpeed(std::size_t lane, double s, double duration,

@@ -26,6 +26,9 @@ struct LaneChangeDetection {
   /// A sample is settled on a lane when within this of its centre [m]; a lane
   /// change runs from the last settled sample on one lane to the first on another.
   double centre_tolerance_m = 0.05;
+  /// Around a change, the lateral motion runs between the nearest steps slower
+  /// than this [m/s] (the jerk floor holds only from rest to rest).
+  double rest_speed_mps = 0.002;
 };
 
 struct LaneChange {
@@ -34,8 +37,11 @@ struct LaneChange {
   double lateral_m = 0.0;       ///< offset at the end minus offset at the start [m]
   std::size_t from_lane = 0, to_lane = 0;  ///< positions in the lane list
   double peak_abs_jerk = 0.0;   ///< peak |lateral jerk| over [start_t, end_t] [m/s³]
-  /// Least possible peak jerk for moving lateral_m in duration_s (bang-bang
-  /// jerk, 32·|d|/T³); T is at least one sampling step, so it is finite.
+  /// The whole lateral motion holding the change, from rest to rest (at least
+  /// duration_s: the centre tolerance cuts the slow ends off) [s].
+  double motion_s = 0.0;
+  /// Least possible peak jerk for that motion (bang-bang jerk, 32·|d|/T³ with
+  /// its displacement d and duration T, at least one sampling step).
   double jerk_floor = 0.0;
   double peakOverFloor() const { return jerk_floor > 0.0 ? peak_abs_jerk / jerk_floor : 0.0; }
 };

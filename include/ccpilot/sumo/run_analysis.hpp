@@ -22,7 +22,7 @@ using VehicleSizes = std::map<std::string, std::pair<double, double>>;
 
 /// Summary entries, to merge into summary.json:
 ///   "lane_changes": [{start_t, end_t, duration_s, lateral_m, from_lane, to_lane
-///                     (SUMO lane indices), peak_abs_j_lat, jerk_floor, peak_over_floor}],
+///                     (SUMO lane indices), peak_abs_j_lat, motion_s, jerk_floor, peak_over_floor}],
 ///   "fcd": {"overtakes": [{vehicles, start_t, end_t, duration_s}], "overtakes_completed",
 ///           "min_gap_m", "min_ttc_s" (null when never applicable), "end_lane" (SUMO
 ///           index of the lane under the ego's last sample, null off the lanes)}.
