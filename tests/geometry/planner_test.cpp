@@ -177,19 +177,18 @@ TEST(SmoothDcc, LaneChangeIsFourEqualClothoidsAtTheBangBangSharpness) {
 
 TEST(SmoothDcc, ReplanningFromAnyPointOfThePlanGivesItsRest) {
   // The controller's premise: replanned from where the plan put the ego, to the
-  // same end point, the plan is the rest of the old one (same σ, same length).
-  // Checked up to the second turn's last clothoid: there both turns vanish and
-  // the line-free problem degenerates (the SUMO controller then keeps the
-  // previous plan's remainder, which starts exactly at the ego).
+  // same end point, with the plan's sharpness as the hint, the plan is the
+  // rest of the old one (same σ, same length), up to its last clothoid, where
+  // one turn or none is left (replan_test.cpp checks this on seeded families).
   const Configuration start{0, 0, 0.01, 2e-4}, goal{270, 3.5, 0.0, 1.0 / 1200};
   const PlanResult whole = planSmoothDcc(start, goal, kRoadBounds);
   ASSERT_TRUE(whole.ok()) << whole.message;
   EXPECT_EQ(pathDefects(whole.path, start, goal, kRoadBounds), "");
   const double sigma = std::abs(whole.path.segments()[1].sigma);
-  for (double fraction : {0.1, 0.3, 0.45, 0.5, 0.62}) {
+  for (double fraction : {0.1, 0.3, 0.45, 0.5, 0.62, 0.8, 0.95}) {
     const double s = fraction * whole.path.length();
     const Configuration here = whole.path.at(s);
-    const PlanResult rest = planSmoothDcc(here, goal, kRoadBounds);
+    const PlanResult rest = planSmoothDcc(here, goal, kRoadBounds, sigma);
     ASSERT_TRUE(rest.ok()) << fraction << ": " << rest.message;
     EXPECT_NEAR(rest.path.length(), whole.path.length() - s, 1e-6) << fraction;
     EXPECT_NEAR(std::abs(rest.path.segments().front().sigma), sigma, 1e-6 * sigma) << fraction;

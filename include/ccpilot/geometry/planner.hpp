@@ -49,14 +49,20 @@ PlanResult planScc(const Configuration& start, const Configuration& goal,
 /// admissible curvature: starts exactly at start.kappa, ends exactly at goal.kappa.
 /// Solutions longer than 10 × (distance + 4 circles at kappa_max + 4 clothoids
 /// 0 → kappa_max at sigma_min) are near-singular and reported as no_solution.
+/// Replanned from a point of its own plan (Path::at) to the same goal with the
+/// same bounds and one α for all four clothoids, it returns ok and a path no
+/// longer than the plan's rest (up to rounding): the receding-horizon premise.
 PlanResult planDcc(const Configuration& start, const Configuration& goal,
                    const CurvatureBounds& bounds, const ClothoidAlphas& alphas = {});
 
 /// Line-free DCC for lane changes: four clothoids (plus arcs where |κ| reaches
 /// kappa_max) of one common sharpness, solved for that sharpness and θC so the
 /// path ends exactly at goal. Picks the smallest sharpness that works; ok only
-/// if it lies in [sigma_min, sigma_max]. `sigma_hint` (> 0) is a first guess
-/// of the sharpness, e.g. the previous plan's when replanning a manoeuvre.
+/// if it lies in [sigma_min, sigma_max]. `sigma_hint` (> 0) is the previous
+/// plan's sharpness when replanning a manoeuvre: a path at that sharpness
+/// comes first, so replanned from a point of its own plan (Path::at) to the
+/// same goal with the same bounds and that hint, it returns the plan's rest
+/// (same sharpness, same length up to rounding), to its last clothoid.
 PlanResult planSmoothDcc(const Configuration& start, const Configuration& goal,
                          const CurvatureBounds& bounds, double sigma_hint = 0.0);
 
