@@ -15,6 +15,11 @@ SmoothCurve::SmoothCurve(std::vector<Eigen::Vector2d> points) {
   const std::size_t n = points_.size();
   t_.assign(n, 0.0);
   for (std::size_t i = 1; i < n; ++i) t_[i] = t_[i - 1] + (points_[i] - points_[i - 1]).norm();
+  for (std::size_t first = 0; first + 1 < n; first += kSegmentsPerChunk) {
+    Chunk chunk{{}, first, std::min(first + kSegmentsPerChunk, n - 1)};
+    for (std::size_t i = chunk.first; i <= chunk.last; ++i) chunk.box.extend(points_[i]);
+    chunks_.push_back(chunk);
+  }
   // Natural spline (zero second derivative at both ends): tridiagonal system
   // h[i-1] M[i-1] + 2 (h[i-1] + h[i]) M[i] + h[i] M[i+1] = 6 (Δ[i] − Δ[i-1]), Thomas algorithm.
   moments_.assign(n, Eigen::Vector2d::Zero());
@@ -59,15 +64,24 @@ geometry::Configuration SmoothCurve::at(double s) const {
 }
 
 CurveProjection SmoothCurve::project(const Eigen::Vector2d& p) const {
-  // Closest polyline segment first, then Newton on (r(s) − p)·r'(s) = 0.
+  // Closest polyline segment first, then Newton on (r(s) − p)·r'(s) = 0. The
+  // segments are searched chunk by chunk, nearest bounding box first, and a
+  // chunk whose box is farther than the best segment so far holds no better one.
+  std::vector<std::pair<double, const Chunk*>> order;
+  order.reserve(chunks_.size());
+  for (const Chunk& chunk : chunks_) order.emplace_back(chunk.box.squaredExteriorDistance(p), &chunk);
+  std::sort(order.begin(), order.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   double best_distance = std::numeric_limits<double>::infinity(), s = 0.0;
-  for (std::size_t i = 0; i + 1 < points_.size(); ++i) {
-    const Eigen::Vector2d seg = points_[i + 1] - points_[i];
-    const double u = std::clamp((p - points_[i]).dot(seg) / seg.squaredNorm(), 0.0, 1.0);
-    const double distance = (points_[i] + u * seg - p).squaredNorm();
-    if (distance < best_distance) {
-      best_distance = distance;
-      s = t_[i] + u * (t_[i + 1] - t_[i]);
+  for (const auto& [box_distance, chunk] : order) {
+    if (box_distance > best_distance) break;
+    for (std::size_t i = chunk->first; i < chunk->last; ++i) {
+      const Eigen::Vector2d seg = points_[i + 1] - points_[i];
+      const double u = std::clamp((p - points_[i]).dot(seg) / seg.squaredNorm(), 0.0, 1.0);
+      const double distance = (points_[i] + u * seg - p).squaredNorm();
+      if (distance < best_distance) {
+        best_distance = distance;
+        s = t_[i] + u * (t_[i + 1] - t_[i]);
+      }
     }
   }
   for (int iteration = 0; iteration < 8; ++iteration) {

@@ -2,6 +2,7 @@
 #include <vector>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include "ccpilot/geometry/configuration.hpp"
 
@@ -34,9 +35,17 @@ class SmoothCurve {
   };
   Derivatives evaluate(double s) const;
 
+  // Bounding boxes of runs of polyline segments, so project() skips the far ones.
+  static constexpr std::size_t kSegmentsPerChunk = 16;
+  struct Chunk {
+    Eigen::AlignedBox2d box;
+    std::size_t first = 0, last = 0;  // points first..last, segments first..last−1
+  };
+
   std::vector<Eigen::Vector2d> points_;
   std::vector<double> t_;                 // knots: cumulative chord length
   std::vector<Eigen::Vector2d> moments_;  // second derivatives at the knots
+  std::vector<Chunk> chunks_;
 };
 
 }  // namespace ccpilot::control
