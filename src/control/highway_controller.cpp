@@ -81,15 +81,16 @@ double HighwayController::laneChangeLength(double lateral_distance, double speed
   return 1.05 * std::cbrt(32.0 * std::abs(lateral_distance) / sigma);
 }
 
-std::optional<Path> HighwayController::planTo(const Configuration& target, double base_kappa, double sigma_hint,
-                                              std::string& status, double sharpness_factor) const {
+std::optional<Path> HighwayController::planTo(const Configuration& target, double base_kappa, const Path& previous,
+                                              double sigma_hint, std::string& status,
+                                              double sharpness_factor) const {
   geometry::CurvatureBounds bounds = boundsFor(q_.kappa, target.kappa);
   bounds.sigma_max *= sharpness_factor;
   // The line-free profile about the lane's curvature (bang-bang lateral jerk,
   // the smallest sharpness that reaches the end point) first; the DCC forms
   // after it, whose turns meet at κ = 0 even inside a curve: line-free, then
   // the shortest at σmax, which cuts corners at κmax.
-  geometry::PlanResult r = geometry::planLaneChange(q_, target, bounds, base_kappa, sigma_hint);
+  geometry::PlanResult r = geometry::planLaneChange(q_, target, bounds, base_kappa, previous);
   if (!r.ok()) r = geometry::planSmoothDcc(q_, target, bounds, sigma_hint);
   if (!r.ok()) r = geometry::planDcc(q_, target, bounds, {1.0, 1.0, 1.0, 1.0});
   status = std::string(geometry::toString(r.status));
@@ -259,7 +260,7 @@ bool HighwayController::startChange(std::size_t to, double design_speed, bool ov
     const Configuration target = lane.centre.at(target_s);
     const double base_kappa = lane.centre.at(target_s - 0.5 * length).kappa;
     std::string status;
-    if (auto plan = planTo(target, base_kappa, 0.0, status)) {
+    if (auto plan = planTo(target, base_kappa, Path(), 0.0, status)) {
       Manoeuvre m;
       m.kind = Manoeuvre::Kind::change;
       m.from = manoeuvre_.to;
@@ -398,7 +399,7 @@ ControlStep HighwayController::step(double t, double dt, const std::vector<Traff
       status = "lane";
     } else if (manoeuvre_.kind != Manoeuvre::Kind::keep || manoeuvre_.target_s - lane_s >= ds) {
       // A fixed end point: if nothing disturbed the ego, the replan is the rest of the plan.
-      planned = planTo(manoeuvre_.target, manoeuvre_.base_kappa, manoeuvre_.sigma_hint, status,
+      planned = planTo(manoeuvre_.target, manoeuvre_.base_kappa, manoeuvre_.plan, manoeuvre_.sigma_hint, status,
                        manoeuvre_.sharpness_factor);
       // The ego is still on the previous plan (it moves along it); a replan
       // sharper than that one would only lower the speed j_max allows.
@@ -416,7 +417,7 @@ ControlStep HighwayController::step(double t, double dt, const std::vector<Traff
         for (double stretch : {1.0, 1.5, 2.0}) {
           const double target_s = lane_s + stretch * base;
           const double base_kappa = target_lane.centre.at(lane_s + 0.5 * stretch * base).kappa;
-          if ((planned = planTo(target_lane.centre.at(target_s), base_kappa, 0.0, status, sharpness_factor))) {
+          if ((planned = planTo(target_lane.centre.at(target_s), base_kappa, Path(), 0.0, status, sharpness_factor))) {
             manoeuvre_.target_s = target_s;
             manoeuvre_.target = target_lane.centre.at(target_s);
             manoeuvre_.base_kappa = base_kappa;

@@ -141,10 +141,45 @@ std::optional<Solved> solve(Phase phase, int side, Unknowns u, const Configurati
   return Solved{std::exp(u[0]), std::move(segments)};
 }
 
+// The unknowns at which an earlier plan's rest (its clothoids grouped into
+// runs of one sharpness sign) solves its phase: a warm start that needs no
+// Newton step when the vehicle is still on that plan.
+struct WarmStart {
+  Phase phase;
+  int side;
+  Unknowns u;
+};
+
+std::optional<WarmStart> warmStart(const Path& previous, const Ends& k) {
+  std::vector<std::pair<int, double>> runs;  // (sign of σ, length)
+  double sigma = 0.0;
+  for (const Segment& segment : previous.segments()) {
+    if (segment.sigma == 0.0) return std::nullopt;  // not a line-free profile
+    const int sign = segment.sigma > 0.0 ? +1 : -1;
+    sigma = std::abs(segment.sigma);
+    if (!runs.empty() && runs.back().first == sign) runs.back().second += segment.length;
+    else runs.emplace_back(sign, segment.length);
+  }
+  if (runs.empty() || runs.size() > 3) return std::nullopt;
+  const Phase phase = runs.size() == 3 ? Phase::first : runs.size() == 2 ? Phase::middle : Phase::last;
+  const int side = phase == Phase::middle ? -runs.front().first : runs.front().first;
+  Unknowns u(unknownCount(phase));
+  u[0] = std::log(sigma);
+  if (phase == Phase::first) {
+    const double slope = side * sigma;
+    const double l2 = (k.kappa_start + slope * runs[0].second - k.kappa_base) / slope;
+    u[1] = runs[0].second;
+    u[2] = runs[1].second - l2;
+  } else if (phase == Phase::middle) {
+    u[1] = runs[0].second;
+  }
+  return WarmStart{phase, side, u};
+}
+
 std::optional<std::string> checkInput(const Configuration& start, const Configuration& goal,
-                                      const CurvatureBounds& bounds, double base_kappa, double sigma_hint) {
+                                      const CurvatureBounds& bounds, double base_kappa) {
   std::ostringstream msg;
-  const std::array<std::pair<const char*, double>, 11> values{{{"start.x", start.x},
+  const std::array<std::pair<const char*, double>, 10> values{{{"start.x", start.x},
                                                                {"start.y", start.y},
                                                                {"start.theta", start.theta},
                                                                {"start.kappa", start.kappa},
@@ -153,7 +188,6 @@ std::optional<std::string> checkInput(const Configuration& start, const Configur
                                                                {"goal.theta", goal.theta},
                                                                {"goal.kappa", goal.kappa},
                                                                {"base_kappa", base_kappa},
-                                                               {"sigma_hint", sigma_hint},
                                                                {"kappa_max", bounds.kappa_max}}};
   for (const auto& [name, value] : values)
     if (!std::isfinite(value)) {
@@ -165,7 +199,6 @@ std::optional<std::string> checkInput(const Configuration& start, const Configur
     msg << "sigma_min must be finite and > 0 (got " << bounds.sigma_min << ")";
   else if (!(bounds.sigma_max >= bounds.sigma_min && std::isfinite(bounds.sigma_max)))
     msg << "sigma_max must be finite and >= sigma_min (got " << bounds.sigma_max << ")";
-  else if (sigma_hint < 0.0) msg << "sigma_hint must be >= 0 (got " << sigma_hint << ")";
   else if (std::abs(start.kappa) > bounds.kappa_max) msg << "|start.kappa| exceeds kappa_max (got " << start.kappa << ")";
   else if (std::abs(goal.kappa) > bounds.kappa_max) msg << "|goal.kappa| exceeds kappa_max (got " << goal.kappa << ")";
   else if (std::abs(base_kappa) > bounds.kappa_max) msg << "|base_kappa| exceeds kappa_max (got " << base_kappa << ")";
@@ -173,27 +206,16 @@ std::optional<std::string> checkInput(const Configuration& start, const Configur
   return msg.str();
 }
 
-}  // namespace
-
-PlanResult planLaneChange(const Configuration& start, const Configuration& goal, const CurvatureBounds& bounds,
-                          double base_kappa, double sigma_hint) {
-  if (auto e = checkInput(start, goal, bounds, base_kappa, sigma_hint)) return {PlanStatus::error, *e, {}};
-  // Solved with the start at the origin, where positions keep all their digits.
-  const Configuration origin{0.0, 0.0, start.theta, start.kappa};
-  const Configuration relative_goal{goal.x - start.x, goal.y - start.y, goal.theta, goal.kappa};
-  const Ends k{start.kappa, base_kappa, goal.kappa};
-  // Small-angle guesses along the base arc: ahead X, offset d from that arc.
-  const double c = std::cos(start.theta), s = std::sin(start.theta);
-  const double ahead = c * relative_goal.x + s * relative_goal.y;
-  const double offset = -s * relative_goal.x + c * relative_goal.y - 0.5 * base_kappa * ahead * ahead;
-  if (!(ahead > 0.0)) return {PlanStatus::no_solution, "the goal is not ahead of the start", {}};
+// Every phase and side from small-angle guesses: along the base arc the goal
+// lies `ahead` and `offset` to the side. A replan (hint > 0) may start anywhere
+// in the profile, a new plan starts it; the rest of an earlier plan, found
+// again at the hinted σ, ends the search.
+Solved searchProfiles(const Configuration& origin, const Configuration& goal, const Ends& k,
+                      const CurvatureBounds& bounds, double ahead, double offset, double sigma_hint) {
   std::vector<double> sigma_guesses;
   if (sigma_hint > 0.0) sigma_guesses.push_back(sigma_hint);
-  sigma_guesses.push_back(std::clamp(32.0 * std::abs(offset) / (ahead * ahead * ahead), bounds.sigma_min,
-                                     bounds.sigma_max));
-  // A replan of the same manoeuvre (hint > 0) may start anywhere in the
-  // profile; a new one starts it. The rest of an earlier plan, found again at
-  // the hinted σ, ends the search.
+  sigma_guesses.push_back(
+      std::clamp(32.0 * std::abs(offset) / (ahead * ahead * ahead), bounds.sigma_min, bounds.sigma_max));
   std::vector<Phase> phases{Phase::first};
   if (sigma_hint > 0.0) phases.insert(phases.begin(), {Phase::last, Phase::middle});  // cheapest first
   const int toward = offset >= 0.0 ? +1 : -1;
@@ -205,21 +227,45 @@ PlanResult planLaneChange(const Configuration& start, const Configuration& goal,
         Unknowns u(unknownCount(phase));
         u[0] = std::log(sigma0);
         if (phase == Phase::first) {
-          const double l = std::max(0.25 * (ahead - (start.kappa + goal.kappa - 2.0 * base_kappa) / slope), 0.125 * ahead);
+          const double l = std::max(0.25 * (ahead - (k.kappa_start + k.kappa_goal - 2.0 * k.kappa_base) / slope),
+                                    0.125 * ahead);
           u[1] = u[2] = l;
         } else if (phase == Phase::middle) {
-          u[1] = std::max(0.5 * (ahead - (goal.kappa - start.kappa) / slope), 0.25 * ahead);
+          u[1] = std::max(0.5 * (ahead - (k.kappa_goal - k.kappa_start) / slope), 0.25 * ahead);
         }
-        const auto solved = solve(phase, side, u, origin, relative_goal, k, bounds);
+        const auto solved = solve(phase, side, u, origin, goal, k, bounds);
         if (!solved) continue;
+        if (std::abs(solved->sigma - sigma_hint) <= kSameSharpness * sigma_hint) return *solved;
         if (solved->sigma < best.sigma) best = *solved;
-        if (std::abs(solved->sigma - sigma_hint) <= kSameSharpness * sigma_hint) goto found;
         break;  // the next guess would find the same profile
       }
     }
     if (std::isfinite(best.sigma)) break;  // away from the goal only if toward it fails
   }
-found:
+  return best;
+}
+
+}  // namespace
+
+PlanResult planLaneChange(const Configuration& start, const Configuration& goal, const CurvatureBounds& bounds,
+                          double base_kappa, const Path& previous) {
+  if (auto e = checkInput(start, goal, bounds, base_kappa)) return {PlanStatus::error, *e, {}};
+  // Solved with the start at the origin, where positions keep all their digits.
+  const Configuration origin{0.0, 0.0, start.theta, start.kappa};
+  const Configuration relative_goal{goal.x - start.x, goal.y - start.y, goal.theta, goal.kappa};
+  const Ends k{start.kappa, base_kappa, goal.kappa};
+  // Small-angle guesses along the base arc: ahead X, offset d from that arc.
+  const double c = std::cos(start.theta), s = std::sin(start.theta);
+  const double ahead = c * relative_goal.x + s * relative_goal.y;
+  const double offset = -s * relative_goal.x + c * relative_goal.y - 0.5 * base_kappa * ahead * ahead;
+  if (!(ahead > 0.0)) return {PlanStatus::no_solution, "the goal is not ahead of the start", {}};
+  Solved best;
+  if (const auto warm = warmStart(previous, k))
+    if (auto solved = solve(warm->phase, warm->side, warm->u, origin, relative_goal, k, bounds)) best = *solved;
+  if (!std::isfinite(best.sigma)) {
+    const double sigma_hint = previous.empty() ? 0.0 : std::abs(previous.segments().front().sigma);
+    best = searchProfiles(origin, relative_goal, k, bounds, ahead, offset, sigma_hint);
+  }
   if (!std::isfinite(best.sigma)) {
     std::ostringstream msg;
     msg << "no line-free lane change with sharpness in [" << bounds.sigma_min / kSharpnessSearchFactor << ", "

@@ -109,7 +109,12 @@ TEST(LaneChange, ReplansFromPointsOfItsOwnPlanGiveItsRest) {
     const double sigma = std::abs(r.path.segments().front().sigma);
     for (double fraction : {0.01, 0.05, 0.2, 0.25, 0.4, 0.5, 0.6, 0.75, 0.9, 0.99}) {
       const double s = fraction * r.path.length();
-      const PlanResult again = planLaneChange(r.path.at(s), goal, bounds, kappa, sigma);
+      // Warm from the rest of the plan, and cold with only its σ as a hint.
+      const PlanResult again = planLaneChange(r.path.at(s), goal, bounds, kappa, r.path.tail(s));
+      const Path sharpness_only(r.path.at(s), {{1.0, r.path.at(s).kappa, r.path.sigmaAt(s)}, {1.0, 0.0, 0.0}});
+      const PlanResult cold = planLaneChange(r.path.at(s), goal, bounds, kappa, sharpness_only);
+      ASSERT_TRUE(cold.ok()) << cold.message;
+      EXPECT_NEAR(cold.path.length(), r.path.length() - s, 1e-6);
       SCOPED_TRACE("fraction " + std::to_string(fraction));
       ASSERT_TRUE(again.ok()) << again.message;
       EXPECT_EQ(pathDefects(again.path, r.path.at(s), goal, bounds), "");
@@ -153,7 +158,6 @@ TEST(LaneChange, BadInputIsAnErrorNamingTheField) {
       {planLaneChange({nan, 0, 0, 0}, goal, bounds, 0.0), "start.x"},
       {planLaneChange(start, {150, 3.5, nan, 0}, bounds, 0.0), "goal.theta"},
       {planLaneChange(start, goal, bounds, nan), "base_kappa"},
-      {planLaneChange(start, goal, bounds, 0.0, -1.0), "sigma_hint"},
       {planLaneChange(start, goal, {0.0, 1e-6, 1e-5}, 0.0), "kappa_max"},
       {planLaneChange(start, goal, {1.0, 0.0, 1e-5}, 0.0), "sigma_min"},
       {planLaneChange(start, goal, {1.0, 1e-5, 1e-6}, 0.0), "sigma_max"},

@@ -129,8 +129,11 @@ class HighwayController {
   void decide(double t, double s, double lateral, const std::vector<TrafficVehicle>& traffic);
   bool startChange(std::size_t to, double design_speed, bool overtake, bool return_after_overtake,
                    const std::string& overtaken);
-  std::optional<geometry::Path> planTo(const geometry::Configuration& target, double base_kappa, double sigma_hint,
-                                       std::string& status, double sharpness_factor = 1.0) const;
+  /// Plans from the ego to target; `previous` (the rest of the plan being
+  /// followed, or empty) and `sigma_hint` seed the replan of a manoeuvre.
+  std::optional<geometry::Path> planTo(const geometry::Configuration& target, double base_kappa,
+                                       const geometry::Path& previous, double sigma_hint, std::string& status,
+                                       double sharpness_factor = 1.0) const;
   geometry::CurvatureBounds boundsFor(double kappa_a, double kappa_b) const;
   /// Length of a lane change over `lateral_distance` whose sharpness suits `speed`.
   double laneChangeLength(double lateral_distance, double speed) const;

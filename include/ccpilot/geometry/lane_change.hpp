@@ -13,12 +13,14 @@ namespace ccpilot::geometry {
 /// σ, the first and the third clothoid's lengths are solved so the path ends
 /// exactly at goal (the other two follow from the curvature at the junction
 /// and at the goal), first toward the goal's side of the base arc, the other
-/// way only if that fails; the smallest σ found is kept. From a point
-/// past the first clothoid (a replan of the same manoeuvre, same goal and κb)
-/// the rest of the profile is found again. ok only if σ lies in
-/// [sigma_min, sigma_max] and |κ| ≤ kappa_max; `sigma_hint` (> 0) is a first
-/// guess of σ, e.g. the previous plan's. Bad input is an error naming the field.
+/// way only if that fails. ok only if σ lies in [sigma_min, sigma_max] and
+/// |κ| ≤ kappa_max. Bad input is an error naming the field.
+///
+/// Replanning the same manoeuvre (same goal and κb) from anywhere in the
+/// profile finds the rest of it again. `previous` is then the rest of the last
+/// plan from about `start`: its unknowns are the first guess (no Newton step
+/// when the vehicle is still on it) and its σ the first sharpness tried.
 PlanResult planLaneChange(const Configuration& start, const Configuration& goal, const CurvatureBounds& bounds,
-                          double base_kappa, double sigma_hint = 0.0);
+                          double base_kappa, const Path& previous = Path());
 
 }  // namespace ccpilot::geometry
