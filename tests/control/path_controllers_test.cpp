@@ -126,19 +126,24 @@ TEST(DccController, PlansToTheLookaheadTargetFromTheVehicle) {
 }
 
 TEST(DccController, FallsBackWithoutACurvatureJumpWhenThereIsNoPath) {
-  // Targets straight behind with the vehicle's own heading: no DCC (two turns
-  // joined by forward lines) can reach them, at LA or at 2·LA.
-  const ReferencePath line = ReferencePath::polyline({{-20, 0}, {20, 0}});
+  // A reference running the other way: the targets at LA and 2·LA lie on the
+  // vehicle's own line, facing it. The planner finds no DCC to such a target
+  // (checked first, so that this test says so if it ever does).
+  const ReferencePath line = ReferencePath::polyline({{20, 0}, {-20, 0}});
   const ControllerSettings s = paperSettings(ControllerKind::dcc, 1.0, 5.0);
   const Configuration q{10.0, 0.0, 0.0, 0.0};
-  const Command unwound = dccCommand(q, line, 0.0, s);
+  for (double distance : {5.0, 10.0})
+    ASSERT_EQ(geometry::planDcc(q, lookaheadTarget(line, 10.0, distance, s.bounds.kappa_max), s.bounds, s.alphas).status,
+              geometry::PlanStatus::no_solution)
+        << distance;
+  const Command unwound = dccCommand(q, line, 10.0, s);
   EXPECT_EQ(unwound.source, CommandSource::unwind);
   EXPECT_NE(unwound.note.find("no DCC path to the target at 5 m"), std::string::npos) << unwound.note;
   EXPECT_NE(unwound.note.find("at 10 m"), std::string::npos) << unwound.note;
   EXPECT_EQ(unwound.path.start().kappa, q.kappa);
   // With a plan left over from the last period, its rest is driven instead.
   const geometry::Path rest(q, {{3.0, 0.0, 0.5}});
-  const Command kept = dccCommand(q, line, 0.0, s, rest);
+  const Command kept = dccCommand(q, line, 10.0, s, rest);
   EXPECT_EQ(kept.source, CommandSource::previous_plan);
   EXPECT_EQ(kept.path.segments().size(), 1u);
   EXPECT_EQ(kept.path.segments().front().sigma, 0.5);
