@@ -20,6 +20,8 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kOnLaneTolerance = 1e-4;         // [m]
 constexpr double kOnLaneHeadingTolerance = 1e-5;  // [rad]
 constexpr double kOnLaneCurvatureTolerance = 1e-6;  // [1/m]
+// Lane curvature is sampled this often for the speed law's look-ahead.
+constexpr double kCurvatureSampleM = 10.0;
 
 // Relative increase of the peak sharpness over the current plan's that counts
 // as a sharper replan (the same path replanned differs by rounding only).
@@ -51,6 +53,11 @@ HighwayController::HighwayController(RoadModel road, HighwayParams params,
   if (road_.lanes.empty()) throw std::invalid_argument("the road has no drivable lane for the ego");
   std::sort(commands_.begin(), commands_.end(),
             [](const CommandedChange& a, const CommandedChange& b) { return a.time < b.time; });
+  for (const LaneModel& lane : road_.lanes) {
+    std::vector<double>& samples = curvature_ahead_.emplace_back();
+    for (double s = 0.0; s <= lane.centre.length() + kCurvatureSampleM; s += kCurvatureSampleM)
+      samples.push_back(std::abs(lane.centre.at(s).kappa));
+  }
 }
 
 void HighwayController::reset(const Configuration& q, double speed) {
@@ -185,12 +192,17 @@ double HighwayController::longitudinalAcceleration(double s, double lateral, dou
   double limit = params_.max_speed;
   const double braking = 0.5 * params_.comfortable_deceleration;
   const double horizon = std::max(100.0, speed_ * speed_ / (2.0 * braking) + 8.0 * speed_);
-  for (const LaneModel& lane : road_.lanes) {
-    limit = std::min(limit, lane.speed_limit > 0 ? lane.speed_limit : limit);
-    for (double ds = 0.0; ds <= horizon; ds += 10.0) {
-      const double kappa = std::abs(lane.centre.at(s + ds).kappa);
-      if (kappa == 0.0) continue;
-      const double curve_speed = std::sqrt(0.95 * params_.comfort.lateral_acceleration_max / kappa);
+  for (const LaneModel& lane : road_.lanes) limit = std::min(limit, lane.speed_limit > 0 ? lane.speed_limit : limit);
+  // The curvature ahead on the lanes the ego is on and heading for.
+  const std::size_t lanes_ahead[] = {manoeuvre_.from, manoeuvre_.to};
+  for (std::size_t k = 0; k < (manoeuvre_.from == manoeuvre_.to ? 1u : 2u); ++k) {
+    const std::vector<double>& samples = curvature_ahead_[lanes_ahead[k]];
+    const auto first = std::size_t(std::max(s, 0.0) / kCurvatureSampleM);
+    const auto last = std::min(samples.size(), std::size_t((std::max(s, 0.0) + horizon) / kCurvatureSampleM) + 2);
+    for (std::size_t i = first; i < last; ++i) {
+      if (samples[i] == 0.0) continue;
+      const double ds = std::max(double(i) * kCurvatureSampleM - s, 0.0);
+      const double curve_speed = std::sqrt(0.95 * params_.comfort.lateral_acceleration_max / samples[i]);
       limit = std::min(limit, std::sqrt(curve_speed * curve_speed + 2.0 * braking * ds));
     }
   }

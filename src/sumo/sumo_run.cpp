@@ -4,6 +4,7 @@
 #include <pugixml.hpp>
 
 #include <algorithm>
+#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -107,6 +108,45 @@ void writeEgoRow(std::ostream& out, const EgoRow& r) {
       << ',' << r.sigma << ',' << r.v << ',' << r.a_long << ',' << r.a_lat << ',' << r.j_lat << ','
       << r.lane << ',' << r.lateral_offset << ',' << r.manoeuvre << ',' << r.planner_status << ','
       << r.plan_time_us << ',' << r.min_gap << ',' << r.min_ttc << '\n';
+}
+
+// One plans.jsonl line, {"manoeuvre", "segments": [[length, kappa, sigma]…],
+// "start": {kappa, theta, x, y}, "t"}, with keys in the order nlohmann::json
+// writes them and numbers in shortest round-trip form: written directly, as
+// it runs every step (building the json objects cost 3 µs a line).
+void writePlanLine(std::ostream& out, double t, const geometry::Path& plan, const std::string& manoeuvre) {
+  char buffer[32];
+  auto number = [&](double value) {
+    if (!std::isfinite(value)) {
+      out << "null";
+      return;
+    }
+    out.write(buffer, std::to_chars(buffer, buffer + sizeof buffer, value).ptr - buffer);
+  };
+  out << "{\"manoeuvre\":" << json(manoeuvre).dump() << ",\"segments\":[";
+  const char* separator = "";
+  for (const geometry::Segment& seg : plan.segments()) {
+    out << separator << '[';
+    number(seg.length);
+    out << ',';
+    number(seg.kappa);
+    out << ',';
+    number(seg.sigma);
+    out << ']';
+    separator = ",";
+  }
+  const geometry::Configuration& p0 = plan.start();
+  out << "],\"start\":{\"kappa\":";
+  number(p0.kappa);
+  out << ",\"theta\":";
+  number(p0.theta);
+  out << ",\"x\":";
+  number(p0.x);
+  out << ",\"y\":";
+  number(p0.y);
+  out << "},\"t\":";
+  number(t);
+  out << "}\n";
 }
 
 double median(std::vector<double> v) {
@@ -327,11 +367,7 @@ RunResult runWith(const Scenario& scenario, const RunOptions& options) {
                v * v * step.q.kappa, v * v * v * step.sigma + 2.0 * v * step.acceleration * step.q.kappa,
                step.lane, step.lateral_offset, step.manoeuvre, step.planner_status, step.plan_time_us,
                step.min_gap, step.min_ttc};
-        json segments = json::array();
-        for (const auto& seg : step.plan.segments()) segments.push_back({seg.length, seg.kappa, seg.sigma});
-        const auto& p0 = step.plan.start();
-        plans_log << json{{"t", sim_time}, {"start", {{"x", p0.x}, {"y", p0.y}, {"theta", p0.theta}, {"kappa", p0.kappa}}},
-                          {"segments", segments}, {"manoeuvre", step.manoeuvre}}.dump() << "\n";
+        writePlanLine(plans_log, sim_time, step.plan, step.manoeuvre);
         min_gap = std::min(min_gap, step.min_gap);
         min_ttc = std::min(min_ttc, step.min_ttc);
       } else if (!sumo_commands.empty() && sim_time >= sumo_commands.front().time) {

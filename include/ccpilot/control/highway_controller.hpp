@@ -139,6 +139,7 @@ class HighwayController {
   double laneChangeLength(double lateral_distance, double speed) const;
 
   RoadModel road_;
+  std::vector<std::vector<double>> curvature_ahead_;  // per lane: |κ| every kCurvatureSampleM along it
   HighwayParams params_;
   std::vector<CommandedChange> commands_;
   geometry::Configuration q_;
