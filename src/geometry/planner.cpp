@@ -401,8 +401,7 @@ constexpr int kUniformSamples = 32;     // θC over a full turn ...
 constexpr int kChordSamples = 32;       // ... at ±π/2^k about the chord, for small turns ...
 constexpr int kBreakSamples = 8;        // ... and at the breaks of the core (see scanCore)
 constexpr int kMaxScanSamples = kUniformSamples + kChordSamples + kBreakSamples;
-constexpr int kRefineEvaluations = 24;  // golden-section probes per bracket, at most ...
-constexpr double kRefineConvergence = 1e-9;  // [rad] ... until a parabola's vertex moves less
+constexpr int kRefineEvaluations = 24;  // golden-section probes per bracket ...
 constexpr double kRefineFactor = 1.25;  // ... for brackets within this factor of the best
 constexpr int kDipEvaluations = 16;     // probes for a sign change in a dip (solveSingleLine)
 
@@ -488,17 +487,6 @@ struct GoldenBracket {
     const double golden = 0.5 * (3.0 - std::sqrt(5.0));
     return hi - mid > mid - lo ? mid + golden * (hi - mid) : mid - golden * (mid - lo);
   }
-  // The vertex of the parabola through the three points, if all are finite
-  // and it lies well inside the bracket (a tenth of either side from its ends).
-  std::optional<double> vertex() const {
-    if (!(lo < mid && mid < hi) || !std::isfinite(f_lo) || !std::isfinite(f_hi)) return std::nullopt;
-    const double left = (mid - lo) * (f_mid - f_hi), right = (mid - hi) * (f_mid - f_lo);
-    const double denominator = left - right;
-    if (!(denominator != 0.0)) return std::nullopt;
-    const double x = mid - 0.5 * ((mid - lo) * left - (mid - hi) * right) / denominator;
-    if (!(x > lo + 0.1 * (mid - lo) && x < hi - 0.1 * (hi - mid))) return std::nullopt;
-    return x;
-  }
   void update(double x, double f) {
     const bool right = x > mid;
     if (f < f_mid) {
@@ -518,23 +506,13 @@ struct GoldenBracket {
 struct Bracket {
   ZeroLine zero;
   double lo, mid, hi, length;
-  double length_lo, length_hi;  // at lo and hi, ∞ across a break of the core
 };
 
 // Minimises the length over θC for one choice of zero line (eq. 18) in a bracket.
-// Golden section with a parabolic step every other probe (the minimum of
-// the length is smooth inside a bracket), until a vertex lands within
-// kRefineConvergence of the lowest point.
 void refine(const Core& core, const Bracket& bracket, CoreSolution& best) {
-  GoldenBracket g{bracket.lo, bracket.mid, bracket.hi, bracket.length_lo, bracket.length, bracket.length_hi};
+  GoldenBracket g{bracket.lo, bracket.mid, bracket.hi, kInf, bracket.length, kInf};
   for (int k = 0; k < kRefineEvaluations; ++k) {
-    double deflection_a = g.probe();
-    if (k % 2 == 0) {
-      if (const auto x = g.vertex()) {
-        if (std::abs(*x - g.mid) < kRefineConvergence) break;
-        deflection_a = *x;
-      }
-    }
+    const double deflection_a = g.probe();
     const Core::Eval e = core.evaluate(deflection_a);
     const auto l = lineLengths(core, e, bracket.zero);
     if (l) keepIfShorter(best, core, e, *l);
@@ -556,9 +534,7 @@ void scanLength(const Core& core, const Scan& scan, ZeroLine zero, CoreSolution&
     if (!std::isfinite(length[i])) continue;
     const int left = std::max(i - 1, 0), right = std::min(i + 1, scan.size - 1);
     if (length[i] > length[left] || length[i] > length[right]) continue;  // not a local minimum
-    brackets.push_back({zero, scan.deflection[left], scan.deflection[i], scan.deflection[right], length[i],
-                        left < i && scan.continuous(left) ? length[left] : kInf,
-                        right > i && scan.continuous(i) ? length[right] : kInf});
+    brackets.push_back({zero, scan.deflection[left], scan.deflection[i], scan.deflection[right], length[i]});
   }
 }
 
@@ -605,7 +581,8 @@ void solveRoot(const Core& core, LineSlot slot, double lo, double g_lo, double h
   int side = 0;  // Illinois modification: halve the value of an end kept twice
   for (int k = 0; k < 100; ++k) {
     deflection_a = g_hi == g_lo ? 0.5 * (lo + hi) : (lo * g_hi - hi * g_lo) / (g_hi - g_lo);
-    if (!(deflection_a > lo && deflection_a < hi)) break;  // converged onto an end
+    if (!(deflection_a > lo && deflection_a < hi)) deflection_a = 0.5 * (lo + hi);
+    if (!(deflection_a > lo && deflection_a < hi)) break;
     e = core.evaluate(deflection_a);
     if (!e.valid) return;
     g = misalignment(core, e, slot);
@@ -670,9 +647,7 @@ void solveSingleLine(const Core& core, const Scan& scan, LineSlot slot, CoreSolu
   }
 }
 
-// `shortest_so_far` is the length of the best path of the other end
-// treatments already solved (∞ for the first).
-CoreSolution solveCore(const Core& core, double shortest_so_far) {
+CoreSolution solveCore(const Core& core) {
   const Scan scan = scanCore(core);
   CoreSolution best;
   // A path without lines: the core closes by its turns alone, as the rest of
@@ -689,17 +664,11 @@ CoreSolution solveCore(const Core& core, double shortest_so_far) {
   std::vector<Bracket> brackets;
   for (ZeroLine zero : {ZeroLine::b, ZeroLine::a, ZeroLine::c}) scanLength(core, scan, zero, best, brackets);
   // Refine from the lowest bracket up, while a bracket is within kRefineFactor
-  // of the best length found so far, over all end treatments: refinement
-  // rarely lowers a sample by more.
+  // of the best length found so far: refinement rarely lowers a sample by more.
   std::sort(brackets.begin(), brackets.end(),
             [](const Bracket& x, const Bracket& y) { return x.length < y.length; });
   for (const Bracket& bracket : brackets) {
-    if (bracket.length > kRefineFactor * std::min(best.length, shortest_so_far)) break;
-    // Next to an infeasible sample the length falls toward the end of the
-    // feasible interval, where a line vanishes: a single-line root, solved
-    // exactly above (the other ends, half turns and sitting thresholds, are
-    // sampled).
-    if (!std::isfinite(bracket.length_lo) || !std::isfinite(bracket.length_hi)) continue;
+    if (bracket.length > kRefineFactor * best.length) break;
     refine(core, bracket, best);
   }
   return best;
@@ -888,8 +857,7 @@ Draft dccFromOrigin(const Configuration& start, const Configuration& goal,
       // The core's path is at least as long as its chord: a shorter path
       // found already rules it out.
       if ((position(g.core) - position(s.core)).norm() + fixedLength(s) + fixedLength(g) >= best.length) continue;
-      const CoreSolution sol =
-          solveCore(Core{s, g, sigma, bounds.kappa_max, maxLength(start, goal, bounds)}, best.length);
+      const CoreSolution sol = solveCore(Core{s, g, sigma, bounds.kappa_max, maxLength(start, goal, bounds)});
       if (sol.length < best.length) {
         best = sol;
         best_start = s;
