@@ -1,6 +1,9 @@
 // `ccpilot run`: parse the options, run the scenario, say where the outputs went.
+#include <cmath>
 #include <cstdlib>
+#include <iomanip>
 #include <iostream>
+#include <sstream>
 
 #include "ccpilot/app/cli.hpp"
 #include "ccpilot/app/commands.hpp"
@@ -110,16 +113,24 @@ void addRunCommand(CLI::App& parent, CommandAction& run) {
         return kExitFailure;
       }
       const auto& s = r.summary;
-      std::cout << "ccpilot run " << scenario.name << " (" << s["controller"].get<std::string>() << "): "
-                << r.message << "\n"
+      const auto figure = [&](const char* frame, const char* key) { return s[frame][key].get<double>(); };
+      std::ostringstream durations;
+      durations << std::setprecision(3);
+      for (const auto& lc : s["lane_changes"])
+        durations << (durations.tellp() > 0 ? ", " : " (") << lc["duration_s"].get<double>() << " s";
+      if (durations.tellp() > 0) durations << ")";
+      std::cout << std::setprecision(3) << "ccpilot run " << scenario.name << " ("
+                << s["controller"].get<std::string>() << "): " << r.message << "\n"
                 << "  lane changes " << s.value("lane_changes_completed", 0) << "/" << s.value("lane_changes_started", 0)
-                << " completed, overtakes " << s.value("overtakes_completed", 0) << ", collisions "
-                << s["collisions"] << ", footprint overlaps " << s["footprint_overlaps"] << "\n"
-                << "  from SUMO's fcd: peak |a_lat| " << s["road_frame"]["peak_abs_a_lat"] << " m/s^2, peak |j_lat| "
-                << s["road_frame"]["peak_abs_j_lat"] << " m/s^3, peak 0.5 s avg |j_lat| "
-                << s["road_frame"]["peak_avg_j_lat_0_5s"] << " m/s^3 (road frame)\n"
-                << "  wall time " << s["wall_time_s"] << " s, real-time factor " << s["real_time_factor"] << "\n"
-                << "outputs: " << r.out_dir.string() << "/ (fcd.xml, collisions.xml, ego.csv, summary.json, lanes.json)\n";
+                << " completed" << durations.str() << ", overtakes " << s.value("overtakes_completed", 0)
+                << ", collisions " << s["collisions"] << ", footprint overlaps " << s["footprint_overlaps"] << "\n"
+                << "  from SUMO's fcd: peak |a_lat| " << figure("road_frame", "peak_abs_a_lat")
+                << " m/s^2 (road frame), peak 0.5 s avg |j_lat| " << figure("vehicle_frame", "peak_avg_j_lat_0_5s")
+                << " m/s^3, peak |j_lat| " << figure("vehicle_frame", "peak_abs_j_lat") << " m/s^3 (vehicle frame)\n"
+                << "  wall time " << s["wall_time_s"].get<double>() << " s, real-time factor "
+                << std::lround(s["real_time_factor"].get<double>()) << "\n"
+                << "outputs: " << r.out_dir.string()
+                << "/ (fcd.xml, collisions.xml, ego.csv, summary.json, lanes.json, plans.jsonl, series.csv)\n";
       if (!a->no_plots) {
         try {  // a plot that fails is a warning: the run itself succeeded
           for (const auto& png : sumo::plotRun(r.out_dir, std::filesystem::path(CCPILOT_SOURCE_DIR) / "scripts"))
