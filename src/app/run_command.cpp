@@ -63,7 +63,9 @@ void addRunCommand(CLI::App& parent, CommandAction& run) {
   cmd->add_option("--lane-change", a->lane_changes, "commanded lane change TIME:left|right (repeatable)");
   cmd->add_option("--j-lat-max", a->j_lat, "lateral jerk bound [m/s^3] (sigma_max = j/v^3)")
       ->check(CLI::PositiveNumber)->capture_default_str();
-  cmd->add_option("--a-lat-max", a->a_lat, "lateral acceleration bound [m/s^2] (kappa_max = a/v^2)")
+  cmd->add_option("--a-lat-max", a->a_lat,
+                  "lateral acceleration a manoeuvre may add to the lane's own [m/s^2] (kappa_max = a/v^2 + lane "
+                  "curvature; the speed law keeps the lane's own v^2 kappa <= 0.95 a)")
       ->check(CLI::PositiveNumber)->capture_default_str();
   cmd->add_flag("--no-overtaking", a->no_overtaking, "never overtake on the controller's own initiative");
   cmd->add_flag("--no-keep-right", a->no_keep_right, "do not return to the right after overtaking");
