@@ -4,6 +4,7 @@
 // "ok" counter is the fraction of the set that has a path.
 #include <benchmark/benchmark.h>
 
+#include <cmath>
 #include <cstddef>
 #include <functional>
 #include <random>
@@ -141,6 +142,62 @@ void BM_SmoothDcc_LaneChangeRoad(benchmark::State& state) {
   });
 }
 
+// Replans of a manoeuvre, as the highway controller makes them every period:
+// from a point of the plan (5–95 % of its length) to its end point, same
+// bounds; planSmoothDcc gets the plan's sharpness as its hint.
+struct Replan {
+  Configuration start, goal;
+  double sigma_hint;
+};
+
+template <typename Planner>
+std::vector<Replan> makeReplans(const std::vector<Query>& queries, Planner plan) {
+  std::vector<Replan> replans;
+  for (std::size_t i = 0; replans.size() < kQueryCount; ++i) {
+    const Query& q = queries[i % queries.size()];
+    const PlanResult whole = plan(q.start, q.goal, 0.0);
+    if (!whole.ok()) continue;
+    const double fraction = 0.05 + 0.9 * double(i % 19) / 18.0;
+    double sigma = 0.0;
+    for (const auto& segment : whole.path.segments())
+      if (segment.sigma != 0.0 && sigma == 0.0) sigma = std::abs(segment.sigma);
+    replans.push_back({whole.path.at(fraction * whole.path.length()), q.goal, sigma});
+  }
+  return replans;
+}
+
+template <typename Planner>
+void runReplans(benchmark::State& state, const std::vector<Replan>& replans, Planner plan) {
+  std::size_t ok = 0;
+  for (const Replan& r : replans) ok += plan(r.start, r.goal, r.sigma_hint).ok() ? 1 : 0;
+  std::size_t i = 0;
+  for (auto _ : state) {
+    PlanResult r = plan(replans[i].start, replans[i].goal, replans[i].sigma_hint);
+    benchmark::DoNotOptimize(r);
+    i = (i + 1) & (replans.size() - 1);
+  }
+  state.SetItemsProcessed(state.iterations());
+  state.counters["ok"] = double(ok) / double(replans.size());
+}
+
+PlanResult planRoadDcc(const Configuration& start, const Configuration& goal, double) {
+  return ccpilot::geometry::planDcc(start, goal, roadBounds(), {1.0, 1.0, 1.0, 1.0});
+}
+
+PlanResult planRoadSmoothDcc(const Configuration& start, const Configuration& goal, double sigma_hint) {
+  return ccpilot::geometry::planSmoothDcc(start, goal, roadBounds(), sigma_hint);
+}
+
+void BM_DCC_ReplanRoad(benchmark::State& state) {
+  static const std::vector<Replan> replans = makeReplans(makeQueries(105, roadLaneChange), planRoadDcc);
+  runReplans(state, replans, planRoadDcc);
+}
+
+void BM_SmoothDcc_ReplanRoad(benchmark::State& state) {
+  static const std::vector<Replan> replans = makeReplans(makeQueries(105, roadLaneChange), planRoadSmoothDcc);
+  runReplans(state, replans, planRoadSmoothDcc);
+}
+
 }  // namespace
 
 BENCHMARK(BM_SCC);
@@ -149,3 +206,5 @@ BENCHMARK(BM_DCC_General);
 BENCHMARK(BM_DCC_CurvedEnds);
 BENCHMARK(BM_DCC_LaneChangeRoad);
 BENCHMARK(BM_SmoothDcc_LaneChangeRoad);
+BENCHMARK(BM_DCC_ReplanRoad);
+BENCHMARK(BM_SmoothDcc_ReplanRoad);

@@ -942,6 +942,13 @@ class LineFree {
     return converged(f, c, tolerance_);
   }
 
+  // The path at σ with a turn vanished, if it closes (as in solveSharpness):
+  // the rest of a plan from a point past its first turn's peak, at once.
+  std::optional<Candidate> closesVanished(double sigma, Vanished vanished) const {
+    Candidate c;
+    return converged(residual(std::log(sigma), 0.0, vanished, c), c, tolerance_ + kDegenerateMiss);
+  }
+
   // Gauss–Newton in ln σ alone from σ0, with a turn pinned to vanish: R is
   // then two equations in one unknown, met only by the rest of a plan of that
   // shape (which the hint of its sharpness starts at), and only as closely as
@@ -1131,18 +1138,23 @@ Draft smoothDccFromOrigin(const Configuration& start, const Configuration& goal,
   std::vector<LineFree> problems;
   for (EndKind sk : endKinds(start.kappa))
     for (EndKind gk : endKinds(goal.kappa)) problems.emplace_back(sk, gk, start, goal, bounds);
-  // The rest of a plan at the hint: θC at σ = hint, or with one turn or none
-  // left, σ with that turn pinned.
+  // The rest of a plan at the hint: with one turn or none left, it closes at
+  // once; with both, θC at σ = hint; then σ with a turn pinned.
   if (hinted) {
     auto done = [&] { return at_hint(best.sigma); };
     for (const LineFree& p : problems) {
+      if (!done()) consider(p.closesVanished(sigma_hint, Vanished::a));
+      if (!done()) consider(p.closesVanished(sigma_hint, Vanished::b));
+      if (!done()) consider(p.solveEmptyCore());
+    }
+    for (const LineFree& p : problems)
       for (double theta_c0 : p.thetaGuesses(sigma_hint))
         if (!done()) consider(p.solveTurn(sigma_hint, theta_c0));
+    for (const LineFree& p : problems) {
       for (bool of_a : {true, false})
         if (!done()) consider(p.solveTurn(sigma_hint, of_a, 0.0));
       if (!done()) consider(p.solveSharpness(sigma_hint, Vanished::a));
       if (!done()) consider(p.solveSharpness(sigma_hint, Vanished::b));
-      if (!done()) consider(p.solveEmptyCore());
     }
     // From the chord's guesses θC may settle elsewhere: then from the deepest
     // minima of |R| over θC.
