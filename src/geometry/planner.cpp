@@ -1113,11 +1113,12 @@ class LineFree {
 
 Draft smoothDccFromOrigin(const Configuration& start, const Configuration& goal,
                           const CurvatureBounds& bounds, double sigma_hint) {
-  const bool hinted = sigma_hint > 0.0 && std::isfinite(sigma_hint);
   const double slack = kRoundingSlack * bounds.sigma_max;
   auto in_bounds = [&](double sigma) {
     return sigma <= bounds.sigma_max + slack && sigma >= bounds.sigma_min - slack;
   };
+  // A hint outside the bounds (the plan of another speed) is no rest to keep.
+  const bool hinted = sigma_hint > 0.0 && std::isfinite(sigma_hint) && in_bounds(sigma_hint);
   // A path at the hint's sharpness is the rest of the plan the hint came from:
   // it comes first, so that replanning a manoeuvre keeps its sharpness
   // profile; otherwise the smallest sharpness within the bounds, and outside
