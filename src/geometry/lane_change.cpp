@@ -27,8 +27,8 @@ constexpr double kSameSharpness = 1e-6;   // relative
 // where the residual can vanish); a solve still short of it after this many
 // has no zero to find.
 constexpr int kMaxIterations = 12;
-constexpr double kRefinement = 1e-3;
-constexpr double kMinStepFraction = 1.0 / 64.0;
+constexpr double kRefinement = 1e-3;        // iterate down to this fraction of the tolerance
+constexpr double kMinStepFraction = 1.0 / 64.0;  // backtracking gives up below this step
 
 // Where the start lies in the profile, i.e. which clothoids are still ahead:
 // all four, the middle pair (one clothoid of one slope through κb) and the
