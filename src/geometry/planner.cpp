@@ -160,10 +160,17 @@ struct End {
   double required_peak = 0.0;     // ... and reach this |κ|
   double skipped_length = 0.0;    // sitting: part of A1 (B2) behind the start (past the goal)
   Segment transition;             // transition: the clothoid driven before qA (after qB)
+  double peak_limit = kInf;       // sitting on the arc of a turn capped there: its turn peaks at |κ|
 };
 
 // The start side: `q` is the start configuration; A1 has sharpness sigma_sit.
-End makeStartEnd(EndKind kind, const Configuration& q, double sigma_sit, double sigma_transition) {
+// A sitting end whose |κ| is this close to κmax (relative) sits on the arc of
+// a capped turn: its turn peaks at |κ| itself, so that the rest of a plan at
+// κmax is still one when the caller raises κmax to admit that curvature (as
+// the highway controller does by 1e-9).
+constexpr double kOnTheCap = 1e-6;
+
+End makeStartEnd(EndKind kind, const Configuration& q, double sigma_sit, double sigma_transition, double kappa_max) {
   End e;
   e.kind = kind;
   e.core = q;
@@ -176,6 +183,7 @@ End makeStartEnd(EndKind kind, const Configuration& q, double sigma_sit, double 
     e.line_allowed = false;
     e.required_sign = sign;
     e.required_peak = std::abs(q.kappa);
+    if (e.required_peak >= kappa_max * (1.0 - kOnTheCap)) e.peak_limit = e.required_peak;
   } else {
     e.transition = {std::abs(q.kappa) / sigma_transition, q.kappa, -sign * sigma_transition};
     e.core = advance(q, e.transition.sigma, e.transition.length);
@@ -185,7 +193,7 @@ End makeStartEnd(EndKind kind, const Configuration& q, double sigma_sit, double 
 }
 
 // The goal side: `q` is the goal configuration; B2 has sharpness sigma_sit.
-End makeGoalEnd(EndKind kind, const Configuration& q, double sigma_sit, double sigma_transition) {
+End makeGoalEnd(EndKind kind, const Configuration& q, double sigma_sit, double sigma_transition, double kappa_max) {
   End e;
   e.kind = kind;
   e.core = q;
@@ -198,6 +206,7 @@ End makeGoalEnd(EndKind kind, const Configuration& q, double sigma_sit, double s
     e.line_allowed = false;
     e.required_sign = sign;
     e.required_peak = std::abs(q.kappa);
+    if (e.required_peak >= kappa_max * (1.0 - kOnTheCap)) e.peak_limit = e.required_peak;
   } else {
     const double length = std::abs(q.kappa) / sigma_transition;
     e.transition = {length, 0.0, sign * sigma_transition};
@@ -238,7 +247,8 @@ struct Core {
         u_a(unit(s.core.theta)), u_b(unit(g.core.theta)),
         chord(position(g.core) - position(s.core)),
         turning(wrapAngle(g.core.theta - s.core.theta)),
-        shape_a(sharpness.a1, sharpness.a2, kappa_limit), shape_b(sharpness.b1, sharpness.b2, kappa_limit) {}
+        shape_a(sharpness.a1, sharpness.a2, std::min(kappa_limit, s.peak_limit)),
+        shape_b(sharpness.b1, sharpness.b2, std::min(kappa_limit, g.peak_limit)) {}
 
   const End& start;
   const End& goal;
@@ -851,9 +861,9 @@ Draft dccFromOrigin(const Configuration& start, const Configuration& goal,
   End best_start, best_goal;
   for (EndKind sk : endKinds(start.kappa)) {
     // A transition at the start plays the role of a previous turn's A2; at the goal, B1's.
-    const End s = makeStartEnd(sk, start, sigma.a1, sigma.a2);
+    const End s = makeStartEnd(sk, start, sigma.a1, sigma.a2, bounds.kappa_max);
     for (EndKind gk : endKinds(goal.kappa)) {
-      const End g = makeGoalEnd(gk, goal, sigma.b2, sigma.b1);
+      const End g = makeGoalEnd(gk, goal, sigma.b2, sigma.b1, bounds.kappa_max);
       // The core's path is at least as long as its chord: a shorter path
       // found already rules it out.
       if ((position(g.core) - position(s.core)).norm() + fixedLength(s) + fixedLength(g) >= best.length) continue;
@@ -908,8 +918,8 @@ class LineFree {
     if (!(log_sigma >= log_sigma_low_)) return Vec(kInf, kInf);
     const double sigma = std::exp(log_sigma);
     c.sigma = sigma;
-    c.s = makeStartEnd(sk_, start_, sigma, sigma);
-    c.g = makeGoalEnd(gk_, goal_, sigma, sigma);
+    c.s = makeStartEnd(sk_, start_, sigma, sigma, bounds_.kappa_max);
+    c.g = makeGoalEnd(gk_, goal_, sigma, sigma, bounds_.kappa_max);
     const Core core{c.s, c.g, {sigma, sigma, sigma, sigma}, bounds_.kappa_max, kInf};
     Core::Eval e;
     switch (vanished) {

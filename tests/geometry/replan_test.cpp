@@ -199,10 +199,17 @@ TEST(Replan, HighwayTurnAtTheCurvatureAndSharpnessBoundsGivesItsRest) {
   for (Planner planner : {Planner::dcc, Planner::smooth}) {
     EXPECT_EQ(replanDefects(planner, q, whole), "");
     for (double s = 0.0; s < whole.length(); s += q.speed * 0.1) {
-      const PlanResult r = plan(planner, q, whole.at(s), sigma);
-      ASSERT_TRUE(r.ok()) << "at s = " << s << ": " << r.message;
-      EXPECT_LE(r.path.length(), (whole.length() - s) * (1.0 + kRelativeSlack) + kAbsoluteSlack) << s;
-      EXPECT_EQ(pathDefects(r.path, whole.at(s), q.goal, q.bounds), "") << s;
+      // Also with κmax raised to admit the ego's curvature, as
+      // HighwayController::boundsFor does: 1e-9 above the arc while on it.
+      const Configuration here = whole.at(s);
+      Query raised = q;
+      raised.bounds.kappa_max = std::max(kappa, std::abs(here.kappa) * (1.0 + 1e-9));
+      for (const Query& query : {q, raised}) {
+        const PlanResult r = plan(planner, query, here, sigma);
+        ASSERT_TRUE(r.ok()) << "at s = " << s << ": " << r.message;
+        EXPECT_LE(r.path.length(), (whole.length() - s) * (1.0 + kRelativeSlack) + kAbsoluteSlack) << s;
+        EXPECT_EQ(pathDefects(r.path, here, query.goal, query.bounds), "") << s;
+      }
     }
   }
 }
