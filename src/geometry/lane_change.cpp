@@ -10,6 +10,8 @@
 
 #include <Eigen/Dense>
 
+#include "query_checks.hpp"
+
 namespace ccpilot::geometry {
 namespace {
 
@@ -178,31 +180,13 @@ std::optional<WarmStart> warmStart(const Path& previous, const Ends& k) {
 
 std::optional<std::string> checkInput(const Configuration& start, const Configuration& goal,
                                       const CurvatureBounds& bounds, double base_kappa) {
+  if (auto e = detail::checkBounds(bounds)) return e;
+  if (auto e = detail::checkConfiguration(start, "start", bounds.kappa_max)) return e;
+  if (auto e = detail::checkConfiguration(goal, "goal", bounds.kappa_max)) return e;
+  if (std::isfinite(base_kappa) && std::abs(base_kappa) <= bounds.kappa_max) return std::nullopt;
   std::ostringstream msg;
-  const std::array<std::pair<const char*, double>, 10> values{{{"start.x", start.x},
-                                                               {"start.y", start.y},
-                                                               {"start.theta", start.theta},
-                                                               {"start.kappa", start.kappa},
-                                                               {"goal.x", goal.x},
-                                                               {"goal.y", goal.y},
-                                                               {"goal.theta", goal.theta},
-                                                               {"goal.kappa", goal.kappa},
-                                                               {"base_kappa", base_kappa},
-                                                               {"kappa_max", bounds.kappa_max}}};
-  for (const auto& [name, value] : values)
-    if (!std::isfinite(value)) {
-      msg << name << " must be finite (got " << value << ")";
-      return msg.str();
-    }
-  if (!(bounds.kappa_max > 0.0)) msg << "kappa_max must be > 0 (got " << bounds.kappa_max << ")";
-  else if (!(bounds.sigma_min > 0.0 && std::isfinite(bounds.sigma_min)))
-    msg << "sigma_min must be finite and > 0 (got " << bounds.sigma_min << ")";
-  else if (!(bounds.sigma_max >= bounds.sigma_min && std::isfinite(bounds.sigma_max)))
-    msg << "sigma_max must be finite and >= sigma_min (got " << bounds.sigma_max << ")";
-  else if (std::abs(start.kappa) > bounds.kappa_max) msg << "|start.kappa| exceeds kappa_max (got " << start.kappa << ")";
-  else if (std::abs(goal.kappa) > bounds.kappa_max) msg << "|goal.kappa| exceeds kappa_max (got " << goal.kappa << ")";
-  else if (std::abs(base_kappa) > bounds.kappa_max) msg << "|base_kappa| exceeds kappa_max (got " << base_kappa << ")";
-  else return std::nullopt;
+  msg << "base_kappa must be finite with |base_kappa| <= kappa_max = " << bounds.kappa_max << " (got " << base_kappa
+      << ")";
   return msg.str();
 }
 

@@ -1,5 +1,7 @@
 #include "ccpilot/geometry/planner.hpp"
 
+#include "query_checks.hpp"
+
 #include <Eigen/Dense>
 #include <algorithm>
 #include <array>
@@ -712,50 +714,8 @@ std::vector<Segment> assemble(const Configuration& start, const End& s, const En
 }
 
 // ------------------------------------------------------------- validation
-// Positions farther out are a units or initialisation error, not a pose: a
-// double resolves them to 1e-7 m or worse, and their squares overflow from 1e154.
-constexpr double kMaxCoordinate = 1e9;  // [m]
-
-std::optional<std::string> checkConfiguration(const Configuration& q, const char* name,
-                                              double kappa_max) {
-  const std::array<std::pair<const char*, double>, 4> fields{
-      {{"x", q.x}, {"y", q.y}, {"theta", q.theta}, {"kappa", q.kappa}}};
-  for (const auto& [field, value] : fields) {
-    if (!std::isfinite(value)) {
-      std::ostringstream msg;
-      msg << name << "." << field << " must be finite (got " << value << ")";
-      return msg.str();
-    }
-  }
-  for (const auto& [field, value] : {std::pair{"x", q.x}, std::pair{"y", q.y}}) {
-    if (std::abs(value) > kMaxCoordinate) {
-      std::ostringstream msg;
-      msg.precision(12);
-      msg << name << "." << field << " must be within +-1e9 m (got " << value << ")";
-      return msg.str();
-    }
-  }
-  if (std::abs(q.kappa) > kappa_max) {
-    std::ostringstream msg;
-    msg << "|" << name << ".kappa| = " << std::abs(q.kappa) << " exceeds kappa_max = " << kappa_max;
-    return msg.str();
-  }
-  return std::nullopt;
-}
-
-std::optional<std::string> checkBounds(const CurvatureBounds& b) {
-  std::ostringstream msg;
-  if (!std::isfinite(b.kappa_max) || b.kappa_max <= 0.0)
-    msg << "kappa_max must be finite and > 0 (got " << b.kappa_max << ")";
-  else if (!std::isfinite(b.sigma_min) || b.sigma_min <= 0.0)
-    msg << "sigma_min must be finite and > 0 (got " << b.sigma_min << ")";
-  else if (!std::isfinite(b.sigma_max) || b.sigma_max < b.sigma_min)
-    msg << "sigma_max must be finite and >= sigma_min (got sigma_min = " << b.sigma_min
-        << ", sigma_max = " << b.sigma_max << ")";
-  else
-    return std::nullopt;
-  return msg.str();
-}
+using detail::checkBounds;
+using detail::checkConfiguration;
 
 std::optional<std::string> checkAlpha(double alpha, const char* name) {
   if (std::isfinite(alpha) && alpha >= 0.0 && alpha <= 1.0) return std::nullopt;
