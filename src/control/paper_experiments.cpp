@@ -744,7 +744,10 @@ std::string reportMarkdown(const fs::path& root, const std::vector<Outcome>& lin
      << metres(2 * extent)
      << " m. Below that, the shortest DCC path to the target is a loop the other way, outside the square, "
         "which the controller follows faithfully: κ stays continuous and within bounds, but the motion is not "
-        "over-damped. Pure pursuit has no such constraint: it saturates at κmax and cuts back to the edge "
+        "over-damped. At larger look-aheads the target can be reached without a loop, but the shortest DCC "
+        "from before the corner to a target on the next edge with that edge's heading swings outward first "
+        "(a short right turn, then the left turn), so DCC still leaves the square, by decimetres (the sweep's "
+        "table). Pure pursuit has no such constraint: it saturates at κmax and cuts back to the edge "
         "(largest square overshoot "
      << metres(pp_worst)
      << " m). The paper does not give its bounds for the square; a turn extent small compared with LA is "
