@@ -171,8 +171,7 @@ std::optional<double> HighwayController::laneChangeSpeed(std::size_t lane, doubl
       // gap(t) = gap + ego(t) − v t is convex: its minimum is where the speeds
       // match, or at the manoeuvre's end if the ego is still slower then.
       const double t_match = lagging.timeToReach(v.speed).value_or(duration);
-      const double t_worst = std::max(t_match, 0.0);
-      if (gap + lagging.distanceAt(t_worst) - v.speed * t_worst < params_.min_gap) return std::nullopt;
+      if (gap + lagging.distanceAt(t_match) - v.speed * t_match < params_.min_gap) return std::nullopt;
       const double closing_at_end = v.speed - lagging.speedAt(duration);
       const double gap_at_end = gap + lagging.distanceAt(duration) - v.speed * duration;
       if (closing_at_end > 0 && gap_at_end / closing_at_end < params_.min_ttc) return std::nullopt;

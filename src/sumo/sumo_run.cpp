@@ -346,6 +346,9 @@ RunResult runWith(const Scenario& scenario, const RunOptions& options) {
     // is "reached the end of its road" or "left early".
     const auto departure = Api::Vehicle::getPosition(ego);
     Eigen::Vector2d last_ego_xy(departure.x, departure.y);
+    const auto note_road_end = [&](double t) {
+      summary["note"] = "ego reached the end of its road at t = " + fixed(t, 1) + " s";
+    };
     while (Api::Simulation::getTime() < end_time - 0.5 * dt) {
       sim_time = Api::Simulation::getTime();
       std::vector<control::TrafficVehicle> traffic;
@@ -382,7 +385,7 @@ RunResult runWith(const Scenario& scenario, const RunOptions& options) {
         const auto proj = road.reference().project(last_ego_xy);
         if (proj.s < road.reference().length() - 50.0)
           throw std::runtime_error("ego '" + ego + "' left the simulation early at t = " + fixed(sim_time, 1) + " s");
-        summary["note"] = "ego reached the end of its road at t = " + fixed(sim_time, 1) + " s";
+        note_road_end(sim_time);
         break;
       }
       if (!ccpilot_drives) {
@@ -396,7 +399,7 @@ RunResult runWith(const Scenario& scenario, const RunOptions& options) {
       // ccpilot drives only on the ego's road: at its end the run is over, as
       // when SUMO removes a vehicle it drives there.
       if (ccpilot_drives && road.reference().project(last_ego_xy).s >= road.reference().length() - kRoadEndMarginM) {
-        summary["note"] = "ego reached the end of its road at t = " + fixed(row.t, 1) + " s";
+        note_road_end(row.t);
         break;
       }
       if (options.progress) {

@@ -111,7 +111,9 @@ TEST(LaneChange, ReplansFromPointsOfItsOwnPlanGiveItsRest) {
       const double s = fraction * r.path.length();
       // Warm from the rest of the plan, and cold with only its σ as a hint.
       const PlanResult again = planLaneChange(r.path.at(s), goal, bounds, kappa, r.path.tail(s));
-      const Path sharpness_only(r.path.at(s), {{1.0, r.path.at(s).kappa, r.path.sigmaAt(s)}, {1.0, 0.0, 0.0}});
+      // (a clothoid then an arc: not a line-free rest, so only its σ is used)
+      const Configuration q = r.path.at(s);
+      const Path sharpness_only(q, {{1.0, q.kappa, r.path.sigmaAt(s)}, {1.0, q.kappa + r.path.sigmaAt(s), 0.0}});
       const PlanResult cold = planLaneChange(r.path.at(s), goal, bounds, kappa, sharpness_only);
       ASSERT_TRUE(cold.ok()) << cold.message;
       EXPECT_NEAR(cold.path.length(), r.path.length() - s, 1e-6);
