@@ -409,26 +409,27 @@ void keepIfShorter(CoreSolution& best, const Core& core, const Core::Eval& e, co
   if (length < best.length && length <= core.max_length) best = {l, e.a, e.b, length};
 }
 
-constexpr int kUniformSamples = 32;     // θC over a full turn ...
-constexpr int kChordSamples = 32;       // ... at ±π/2^k about the chord, for small turns ...
-constexpr int kBreakSamples = 8;        // ... and at the breaks of the core (see scanCore)
+constexpr int kUniformSamples = 16;  // θC over a full turn ...
+constexpr int kChordSamples = 32;    // ... at ±π/2^k about the chord, for small turns ...
+constexpr double kChordSampleDepth = 0.25;  // ... down to this fraction of the smaller turn there ...
+constexpr int kBreakSamples = 8;     // ... and at the breaks of the core (see scanCore)
 constexpr int kMaxScanSamples = kUniformSamples + kChordSamples + kBreakSamples;
-constexpr int kRefineEvaluations = 24;  // golden-section probes per bracket ...
-constexpr double kRefineFactor = 1.25;  // ... for brackets within this factor of the best
-constexpr int kDipEvaluations = 16;     // probes for a sign change in a dip (solveSingleLine)
+constexpr int kDipEvaluations = 16;  // probes for a sign change in a dip (solveSingleLine)
 
 // The scan of θC, by the deflection δ of turn A in (−π, π], ascending and
-// without duplicates: uniform (away from ±π and 0); at ±π/2, ±π/4, … ±π/2¹⁶
-// about the chord direction qA → qB, so the small turns of road-scale queries
-// (1e-4 rad and less) are bracketed at every scale; and at the breaks of the
-// core, where the feasible intervals of θC often end and the shortest path
-// lies: both sides of the wraps of turn A (δ = ±π) and of turn B, where R(θC)
-// jumps (a half turn to one side becomes one to the other side), exactly at
-// the half turns, the vanishing of either turn, where R(θC) has a cusp, and
-// where a turn first reaches the curvature of a sitting end.
+// without duplicates: uniform (away from ±π and 0); at ±π/2, ±π/4, … about
+// the chord direction qA → qB, down to a quarter of the smaller turn there
+// (θC = θchord) and at most to ±π/2¹⁶, so the small turns of road-scale
+// queries (1e-4 rad and less) are bracketed at every scale; and at the breaks
+// of the core, where the feasible intervals of θC often end and the shortest
+// path lies: both sides of the wraps of turn A (δ = ±π) and of turn B, where
+// R(θC) jumps (a half turn to one side becomes one to the other side),
+// exactly at the half turns, the vanishing of either turn, where R(θC) has a
+// cusp, and where a turn first reaches the curvature of a sitting end.
 struct Scan {
   int size = 0;
   std::array<double, kMaxScanSamples> deflection;
+  std::array<bool, kMaxScanSamples> at_break;
   // At turn B's wrap, the side the sample belongs to: −1 for turn B = −π (the
   // limit from below), +1 for +π; 0 elsewhere.
   std::array<int, kMaxScanSamples> side;
@@ -450,13 +451,26 @@ Scan scanCore(const Core& core) {
   const double theta_a = core.start.core.theta;
   const double theta_chord = core.chord.squaredNorm() > 0 ? std::atan2(core.chord.y(), core.chord.x()) : theta_a;
   Scan scan;
-  std::array<std::pair<double, int>, kMaxScanSamples> samples;  // (δ, side at turn B's wrap)
-  auto add = [&](double deflection, int side = 0) { samples[scan.size++] = {deflection, side}; };
-  for (int i = 0; i < kUniformSamples; ++i) add(-kPi + (i + 0.5) * (2.0 * kPi / kUniformSamples));
+  struct Sample {
+    double deflection;
+    int side;  // at turn B's wrap
+    bool at_break;
+    bool operator<(const Sample& other) const {
+      return deflection < other.deflection || (deflection == other.deflection && side < other.side);
+    }
+    bool operator==(const Sample& other) const { return deflection == other.deflection && side == other.side; }
+  };
+  std::array<Sample, kMaxScanSamples> samples;
+  auto add = [&](double deflection, int side = 0) { samples[scan.size++] = {deflection, side, true}; };
+  auto add_between = [&](double deflection) { samples[scan.size++] = {deflection, 0, false}; };
+  for (int i = 0; i < kUniformSamples; ++i) add_between(-kPi + (i + 0.5) * (2.0 * kPi / kUniformSamples));
+  const double smaller_chord_turn = std::min(std::abs(wrapNear(theta_chord - theta_a)),
+                                             std::abs(wrapNear(core.goal.core.theta - theta_chord)));
   for (int k = 0; k < kChordSamples / 2; ++k) {
     const double offset = std::ldexp(kPi, -(k + 1));
-    add(wrapNear(theta_chord + offset - theta_a));
-    add(wrapNear(theta_chord - offset - theta_a));
+    if (offset < kChordSampleDepth * smaller_chord_turn) break;
+    add_between(wrapNear(theta_chord + offset - theta_a));
+    add_between(wrapNear(theta_chord - offset - theta_a));
   }
   add(-kPi);  // a right half turn, the limit from above of turn A's wrap
   add(kPi);
@@ -472,10 +486,14 @@ Scan scanCore(const Core& core) {
   if (core.start.kind == EndKind::sitting) add(sittingDeflection(core.start, core.sigma.a1, core.sigma.a2));
   if (core.goal.kind == EndKind::sitting)
     add(wrapNear(core.turning - sittingDeflection(core.goal, core.sigma.b1, core.sigma.b2)));
-  std::sort(samples.begin(), samples.begin() + scan.size);
+  // A sample that is both a break and between breaks is a break.
+  std::sort(samples.begin(), samples.begin() + scan.size, [](const Sample& x, const Sample& y) {
+    return x < y || (x == y && x.at_break && !y.at_break);
+  });
   scan.size = int(std::unique(samples.begin(), samples.begin() + scan.size) - samples.begin());
   for (int i = 0; i < scan.size; ++i) {
-    const auto [deflection, side] = samples[i];
+    const auto [deflection, side, at_break] = samples[i];
+    scan.at_break[i] = at_break;
     scan.deflection[i] = deflection;
     scan.side[i] = side;
     // Turn B at turn A's half turns, as the limit from inside (−π, π): for
@@ -513,41 +531,18 @@ struct GoldenBracket {
   }
 };
 
-// A local minimum of the scanned length for one choice of zero line: the
-// sample `mid` and its neighbours.
-struct Bracket {
-  ZeroLine zero;
-  double lo, mid, hi, length;
-};
-
-// Minimises the length over θC for one choice of zero line (eq. 18) in a bracket.
-void refine(const Core& core, const Bracket& bracket, CoreSolution& best) {
-  GoldenBracket g{bracket.lo, bracket.mid, bracket.hi, kInf, bracket.length, kInf};
-  for (int k = 0; k < kRefineEvaluations; ++k) {
-    const double deflection_a = g.probe();
-    const Core::Eval e = core.evaluate(deflection_a);
-    const auto l = lineLengths(core, e, bracket.zero);
-    if (l) keepIfShorter(best, core, e, *l);
-    g.update(deflection_a, l ? totalLength(core, e, *l) : kInf);
-  }
-}
-
-// Scans the length over θC for one choice of zero line (eq. 18), keeping the
-// best sample and the brackets of the local minima.
-void scanLength(const Core& core, const Scan& scan, ZeroLine zero, CoreSolution& best,
-                std::vector<Bracket>& brackets) {
-  std::array<double, kMaxScanSamples> length;
-  for (int i = 0; i < scan.size; ++i) {
-    const auto l = lineLengths(core, scan.eval[i], zero);
-    length[i] = l ? totalLength(core, scan.eval[i], *l) : kInf;
-    if (l) keepIfShorter(best, core, scan.eval[i], *l);
-  }
-  for (int i = 0; i < scan.size; ++i) {
-    if (!std::isfinite(length[i])) continue;
-    const int left = std::max(i - 1, 0), right = std::min(i + 1, scan.size - 1);
-    if (length[i] > length[left] || length[i] > length[right]) continue;  // not a local minimum
-    brackets.push_back({zero, scan.deflection[left], scan.deflection[i], scan.deflection[right], length[i]});
-  }
+// Two-line paths (one line forced to zero, eq. 15–16) at the breaks of the
+// scan, for one choice of zero line. Between the breaks they are never the
+// shortest: there both turns bend and both lines are positive, and moving θC
+// shortens the path until a line vanishes (a single-line path, solved exactly
+// by solveSingleLine) or a turn does (a break), as a Dubins path never has two
+// turns between lines. Measured: refining the two-line minima between the
+// samples (24 golden-section probes each) shortened none of 45000 seeded
+// queries of nine families by more than 4e-11 of its length.
+void keepTwoLinePaths(const Core& core, const Scan& scan, ZeroLine zero, CoreSolution& best) {
+  for (int i = 0; i < scan.size; ++i)
+    if (scan.at_break[i])
+      if (const auto l = lineLengths(core, scan.eval[i], zero)) keepIfShorter(best, core, scan.eval[i], *l);
 }
 
 // Where the shortest path has a single line, the minimum of eq. 18 sits on the
@@ -622,40 +617,75 @@ bool parabolaDipsBelowZero(double x0, double y0, double x1, double y1, double x2
   return curvature > 0.0 && y1 - slope * slope / (4.0 * curvature) < 0.0;
 }
 
-void solveSingleLine(const Core& core, const Scan& scan, LineSlot slot, CoreSolution& best) {
-  std::array<double, kMaxScanSamples> g;
+// Where the misalignment of a line slot has a root between scan samples: a
+// sign change from sample `first` to first + 1, or a dip of |g| toward zero
+// over first − 1 … first + 1 (two roots, no sign change).
+struct RootBracket {
+  LineSlot slot;
+  int first;
+  bool dip;
+  double length_bound;  // no path with θC in the bracket is shorter
+};
+
+// No path with θC between scan samples lo and hi is shorter than this: turn
+// lengths grow with |δ| and no turn vanishes strictly between samples (where
+// one does is a sample), and no core is shorter than its chord.
+double lengthBound(const Core& core, const Scan& scan, int lo, int hi) {
+  double turn_a = kInf, turn_b = kInf;
+  for (int i = lo; i <= hi; ++i) {
+    turn_a = std::min(turn_a, scan.eval[i].a.length());
+    turn_b = std::min(turn_b, scan.eval[i].b.length());
+  }
+  return std::max(turn_a + turn_b, core.chord.norm()) + fixedLength(core.start) + fixedLength(core.goal);
+}
+
+using Misalignments = std::array<double, kMaxScanSamples>;
+
+// The single-line paths at the samples themselves (the degenerate points of
+// the core, a vanished turn or a half turn, are sampled exactly), and the
+// brackets of the others.
+void findSingleLines(const Core& core, const Scan& scan, LineSlot slot, Misalignments& g, CoreSolution& best,
+                     std::vector<RootBracket>& brackets) {
   for (int i = 0; i < scan.size; ++i) g[i] = misalignment(core, scan.eval[i], slot);
   auto joined = [&](int i) { return scan.eval[i].valid && scan.eval[i + 1].valid && scan.continuous(i); };
-  // Roots at the samples themselves: the degenerate points of the core (a
-  // vanished turn, a half turn) are sampled exactly.
   for (int i = 0; i < scan.size; ++i)
     if (std::abs(g[i]) <= kDegenerateMiss) keepSingleLine(core, scan.eval[i], slot, kDegenerateMiss, best);
   for (int i = 0; i + 1 < scan.size; ++i)
-    if (joined(i) && g[i] * g[i + 1] <= 0.0)
-      solveRoot(core, slot, scan.deflection[i], g[i], scan.deflection[i + 1], g[i + 1], best);
-  // Two roots between neighbouring samples leave no sign change, only a dip of
-  // |g| toward zero: where a parabola through the dip crosses zero, search the
-  // dip for a sign change by golden section and solve both roots.
+    if (joined(i) && g[i] * g[i + 1] <= 0.0) brackets.push_back({slot, i, false, lengthBound(core, scan, i, i + 1)});
+  // Where a parabola through a dip crosses zero.
   for (int i = 1; i + 1 < scan.size; ++i) {
     if (!joined(i - 1) || !joined(i) || g[i - 1] * g[i] <= 0.0 || g[i] * g[i + 1] <= 0.0) continue;
     const double sign = g[i] > 0.0 ? 1.0 : -1.0;
-    GoldenBracket dip{scan.deflection[i - 1], scan.deflection[i], scan.deflection[i + 1],
-                      sign * g[i - 1],        sign * g[i],        sign * g[i + 1]};
-    if (dip.f_mid > dip.f_lo || dip.f_mid > dip.f_hi ||
-        !parabolaDipsBelowZero(dip.lo, dip.f_lo, dip.mid, dip.f_mid, dip.hi, dip.f_hi))
-      continue;
-    for (int k = 0; k < kDipEvaluations; ++k) {
-      const double deflection_a = dip.probe();
-      const Core::Eval e = core.evaluate(deflection_a);
-      if (!e.valid) break;
-      const double value = sign * misalignment(core, e, slot);
-      if (value <= 0.0) {
-        solveRoot(core, slot, dip.lo, sign * dip.f_lo, deflection_a, sign * value, best);
-        solveRoot(core, slot, deflection_a, sign * value, dip.hi, sign * dip.f_hi, best);
-        break;
-      }
-      dip.update(deflection_a, value);
+    const double lo = sign * g[i - 1], mid = sign * g[i], hi = sign * g[i + 1];
+    if (mid <= lo && mid <= hi &&
+        parabolaDipsBelowZero(scan.deflection[i - 1], lo, scan.deflection[i], mid, scan.deflection[i + 1], hi))
+      brackets.push_back({slot, i - 1, true, lengthBound(core, scan, i - 1, i + 1)});
+  }
+}
+
+// The single-line paths of a bracket. A dip is searched for a sign change by
+// golden section first, and both of its roots are solved.
+void solveBracket(const Core& core, const Scan& scan, const RootBracket& bracket, const Misalignments& g,
+                  CoreSolution& best) {
+  const int i = bracket.first;
+  if (!bracket.dip) {
+    solveRoot(core, bracket.slot, scan.deflection[i], g[i], scan.deflection[i + 1], g[i + 1], best);
+    return;
+  }
+  const double sign = g[i + 1] > 0.0 ? 1.0 : -1.0;
+  GoldenBracket dip{scan.deflection[i], scan.deflection[i + 1], scan.deflection[i + 2],
+                    sign * g[i],        sign * g[i + 1],        sign * g[i + 2]};
+  for (int k = 0; k < kDipEvaluations; ++k) {
+    const double deflection_a = dip.probe();
+    const Core::Eval e = core.evaluate(deflection_a);
+    if (!e.valid) return;
+    const double value = sign * misalignment(core, e, bracket.slot);
+    if (value <= 0.0) {
+      solveRoot(core, bracket.slot, dip.lo, sign * dip.f_lo, deflection_a, sign * value, best);
+      solveRoot(core, bracket.slot, deflection_a, sign * value, dip.hi, sign * dip.f_hi, best);
+      return;
     }
+    dip.update(deflection_a, value);
   }
 }
 
@@ -671,17 +701,18 @@ CoreSolution solveCore(const Core& core) {
         endsMet(core, scan.eval[i], none))
       keepIfShorter(best, core, scan.eval[i], none);
   }
+  for (ZeroLine zero : {ZeroLine::b, ZeroLine::a, ZeroLine::c}) keepTwoLinePaths(core, scan, zero, best);
+  // Single-line paths between the samples cost a root search each: from the
+  // bracket with the lowest bound up, while it could still beat the best.
+  std::array<Misalignments, 3> g;
+  std::vector<RootBracket> brackets;
   for (LineSlot slot : {LineSlot::a, LineSlot::c, LineSlot::b})
-    if (slotAllowed(core, slot)) solveSingleLine(core, scan, slot, best);
-  std::vector<Bracket> brackets;
-  for (ZeroLine zero : {ZeroLine::b, ZeroLine::a, ZeroLine::c}) scanLength(core, scan, zero, best, brackets);
-  // Refine from the lowest bracket up, while a bracket is within kRefineFactor
-  // of the best length found so far: refinement rarely lowers a sample by more.
+    if (slotAllowed(core, slot)) findSingleLines(core, scan, slot, g[int(slot)], best, brackets);
   std::sort(brackets.begin(), brackets.end(),
-            [](const Bracket& x, const Bracket& y) { return x.length < y.length; });
-  for (const Bracket& bracket : brackets) {
-    if (bracket.length > kRefineFactor * best.length) break;
-    refine(core, bracket, best);
+            [](const RootBracket& x, const RootBracket& y) { return x.length_bound < y.length_bound; });
+  for (const RootBracket& bracket : brackets) {
+    if (bracket.length_bound >= best.length) break;
+    solveBracket(core, scan, bracket, g[int(bracket.slot)], best);
   }
   return best;
 }
