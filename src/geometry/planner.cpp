@@ -447,30 +447,53 @@ double sittingDeflection(const End& e, double sigma1, double sigma2) {
   return e.required_sign * (exact * (1.0 + 4.0 * kRoundingSlack) + 1e-15);
 }
 
+// u(δ) of the uniform samples, and u(π/2^k) of the offsets about the chord:
+// the scan turns unit vectors by them rather than take sines of its angles.
+struct ScanRotations {
+  ScanRotations() {
+    for (int i = 0; i < kUniformSamples; ++i) uniform[i] = unit(uniformDeflection(i));
+    for (int k = 0; k < kChordSamples / 2; ++k) chord_offset[k] = unit(chordOffset(k));
+  }
+  static double uniformDeflection(int i) { return -kPi + (i + 0.5) * (2.0 * kPi / kUniformSamples); }
+  static double chordOffset(int k) { return std::ldexp(kPi, -(k + 1)); }
+  std::array<Vec, kUniformSamples> uniform;
+  std::array<Vec, kChordSamples / 2> chord_offset;
+};
+
 Scan scanCore(const Core& core) {
+  static const ScanRotations rotations;
   const double theta_a = core.start.core.theta;
-  const double theta_chord = core.chord.squaredNorm() > 0 ? std::atan2(core.chord.y(), core.chord.x()) : theta_a;
+  const double chord_length = core.chord.norm();
+  const double theta_chord = chord_length > 0 ? std::atan2(core.chord.y(), core.chord.x()) : theta_a;
+  // u(θchord − θA)
+  const Vec chord_rotation = chord_length > 0 ? Vec(core.u_a.dot(core.chord) / chord_length,
+                                                    cross(core.u_a, core.chord) / chord_length)
+                                              : Vec(1.0, 0.0);
   Scan scan;
   struct Sample {
     double deflection;
     int side;  // at turn B's wrap
     bool at_break;
+    Vec rotation;  // u(deflection)
     bool operator<(const Sample& other) const {
       return deflection < other.deflection || (deflection == other.deflection && side < other.side);
     }
     bool operator==(const Sample& other) const { return deflection == other.deflection && side == other.side; }
   };
   std::array<Sample, kMaxScanSamples> samples;
-  auto add = [&](double deflection, int side = 0) { samples[scan.size++] = {deflection, side, true}; };
-  auto add_between = [&](double deflection) { samples[scan.size++] = {deflection, 0, false}; };
-  for (int i = 0; i < kUniformSamples; ++i) add_between(-kPi + (i + 0.5) * (2.0 * kPi / kUniformSamples));
+  auto add = [&](double deflection, int side = 0) { samples[scan.size++] = {deflection, side, true, unit(deflection)}; };
+  auto add_between = [&](double deflection, const Vec& rotation) {
+    samples[scan.size++] = {deflection, 0, false, rotation};
+  };
+  for (int i = 0; i < kUniformSamples; ++i) add_between(ScanRotations::uniformDeflection(i), rotations.uniform[i]);
   const double smaller_chord_turn = std::min(std::abs(wrapNear(theta_chord - theta_a)),
                                              std::abs(wrapNear(core.goal.core.theta - theta_chord)));
   for (int k = 0; k < kChordSamples / 2; ++k) {
-    const double offset = std::ldexp(kPi, -(k + 1));
+    const double offset = ScanRotations::chordOffset(k);
     if (offset < kChordSampleDepth * smaller_chord_turn) break;
-    add_between(wrapNear(theta_chord + offset - theta_a));
-    add_between(wrapNear(theta_chord - offset - theta_a));
+    const Vec& u = rotations.chord_offset[k];
+    add_between(wrapNear(theta_chord + offset - theta_a), rotate(chord_rotation, u));
+    add_between(wrapNear(theta_chord - offset - theta_a), rotate(chord_rotation, Vec(u.x(), -u.y())));
   }
   add(-kPi);  // a right half turn, the limit from above of turn A's wrap
   add(kPi);
@@ -492,7 +515,7 @@ Scan scanCore(const Core& core) {
   });
   scan.size = int(std::unique(samples.begin(), samples.begin() + scan.size) - samples.begin());
   for (int i = 0; i < scan.size; ++i) {
-    const auto [deflection, side, at_break] = samples[i];
+    const auto [deflection, side, at_break, rotation_a] = samples[i];
     scan.at_break[i] = at_break;
     scan.deflection[i] = deflection;
     scan.side[i] = side;
@@ -500,7 +523,6 @@ Scan scanCore(const Core& core) {
     // turning 0 it is −π at δA = π, where wrapNear would give +π.
     double deflection_b = side * kPi;
     if (side == 0) deflection_b = deflection == kPi && core.turning == 0.0 ? -kPi : wrapNear(core.turning - deflection);
-    const Vec rotation_a = unit(deflection);
     scan.eval[i] = core.evaluate(deflection, deflection_b, rotation_a, rotate(core.u_a, rotation_a));
   }
   return scan;
