@@ -15,6 +15,8 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "polynomial.hpp"
+
 namespace ccpilot::geometry {
 namespace {
 
@@ -154,22 +156,6 @@ double horner(const std::array<double, N>& coefficients, double t) {
   return sum;
 }
 
-/// The same polynomial by Estrin's scheme: pairs of coefficients first, then
-/// pairs of pairs in t², …, so that the chain of dependent operations is
-/// log₂ N long rather than N (the series below x = 1, on every uncapped turn
-/// a planner evaluates, is bound by that chain).
-template <std::size_t N>
-double estrin(const std::array<double, N>& coefficients, double t) {
-  if constexpr (N == 1) {
-    return coefficients[0];
-  } else {
-    std::array<double, (N + 1) / 2> pairs;
-    for (std::size_t k = 0; k < N / 2; ++k) pairs[k] = coefficients[2 * k] + coefficients[2 * k + 1] * t;
-    if constexpr (N % 2 == 1) pairs[N / 2] = coefficients[N - 1];
-    return estrin(pairs, t * t);
-  }
-}
-
 /// t − 4·round(t/4), exact for every finite t: t/4 and 4·round(t/4) are exact, and the
 /// difference, at most 2 in magnitude, is a multiple of ulp(t).
 double remainderMod4(double t) { return t - 4.0 * std::rint(0.25 * t); }
@@ -232,7 +218,7 @@ FresnelCS fresnel(double x) {
   if (ax < kSeriesEnd) {
     const double x2 = ax * ax;
     const double x4 = x2 * x2;
-    result = {ax * estrin(kSeriesC, x4), ax * x2 * estrin(kSeriesS, x4)};
+    result = {ax * detail::estrin(kSeriesC, x4), ax * x2 * detail::estrin(kSeriesS, x4)};
   } else if (ax < kNegligibleAuxStart) {
     const Aux aux = auxiliary(ax);
     const SinCos phase = sinCosHalfPiSquare(ax);

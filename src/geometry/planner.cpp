@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "ccpilot/geometry/fresnel.hpp"
+#include "ccpilot/geometry/unit_vector.hpp"
 
 namespace ccpilot::geometry {
 namespace {
@@ -18,14 +19,14 @@ namespace {
 using Vec = Eigen::Vector2d;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-Vec unit(double theta) { return {std::cos(theta), std::sin(theta)}; }
+Vec unit(double theta) {
+  const UnitVector u = unitVector(theta);
+  return {u.cos, u.sin};
+}
 double cross(const Vec& a, const Vec& b) { return a.x() * b.y() - a.y() * b.x(); }
 // Rotation by the angle whose unit vector is u = (cos, sin).
 Vec rotate(const Vec& v, const Vec& u) { return {u.x() * v.x() - u.y() * v.y(), u.y() * v.x() + u.x() * v.y()}; }
-Vec rotate(const Vec& v, double theta) {
-  const double c = std::cos(theta), s = std::sin(theta);
-  return {c * v.x() - s * v.y(), s * v.x() + c * v.y()};
-}
+Vec rotate(const Vec& v, double theta) { return rotate(v, unit(theta)); }
 double sinc(double z) { return std::abs(z) < 1e-8 ? 1.0 - z * z / 6.0 : std::sin(z) / z; }
 Vec position(const Configuration& q) { return {q.x, q.y}; }
 // wrapAngle without std::remainder for angles within a turn of (−π, π], as
@@ -78,10 +79,15 @@ struct CappedTurn {
 // The sharpness of a turn's two clothoids and what follows from it alone.
 struct TurnShape {
   TurnShape(double s1, double s2, double kappa_limit)
-      : sigma1(s1), sigma2(s2), kappa_max(kappa_limit),
-        scale1(std::sqrt(kPi / s1)), scale2(std::sqrt(kPi / s2)) {}
+      : sigma1(s1), sigma2(s2), kappa_max(kappa_limit), sigma_peak(std::min(s1, s2)),
+        scale1(std::sqrt(kPi / s1)), scale2(std::sqrt(kPi / s2)),
+        inverse_sigma1(1.0 / s1), inverse_sigma2(1.0 / s2),
+        inverse_scale1(1.0 / std::sqrt(kPi * s1)), inverse_scale2(1.0 / std::sqrt(kPi * s2)) {}
   double sigma1, sigma2, kappa_max;
+  double sigma_peak;      // min(σ1, σ2): the peak curvature is √(σ_peak |δ|) (eq. 6–7)
   double scale1, scale2;  // √(π/σ) (eq. 10–11)
+  // 1/σ and 1/√(πσ), so that a turn costs multiplications, not divisions
+  double inverse_sigma1, inverse_sigma2, inverse_scale1, inverse_scale2;
   // Computed at the first capped turn: a shape used for one turn only (SCC,
   // each step of planSmoothDcc) need not pay for it.
   const CappedTurn& capped() const {
@@ -104,19 +110,19 @@ Turn makeTurn(double deflection, const Vec& rotation, const TurnShape& shape) {
   t.sigma1 = sigma1;
   t.sigma2 = sigma2;
   // Peak curvature (eq. 6–7) and clothoid deflections k²/(2σ) (eq. 12).
-  t.peak = std::min(std::sqrt(std::min(sigma1, sigma2) * magnitude), kappa_max);
-  t.length1 = t.peak / sigma1;
-  t.length2 = t.peak / sigma2;
-  const double turn1 = t.peak * t.peak / (2.0 * sigma1);
-  const double turn2 = t.peak * t.peak / (2.0 * sigma2);
+  t.peak = std::min(std::sqrt(shape.sigma_peak * magnitude), kappa_max);
+  t.length1 = t.peak * shape.inverse_sigma1;
+  t.length2 = t.peak * shape.inverse_sigma2;
+  const double turn1 = 0.5 * t.peak * t.length1;
+  const double turn2 = 0.5 * t.peak * t.length2;
   double arc_turn = magnitude - turn1 - turn2;
   if (arc_turn < kRoundingSlack * magnitude) arc_turn = 0.0;
-  t.arc_length = arc_turn / t.peak;
+  t.arc_length = arc_turn > 0.0 ? arc_turn / t.peak : 0.0;
   // Clothoid end points by Fresnel integrals (eq. 10–11); A2 is A1's mirror walked backwards.
   const CappedTurn* capped = t.peak == kappa_max ? &shape.capped() : nullptr;
-  const FresnelCS f1 = capped ? capped->fresnel1 : fresnel(t.peak / std::sqrt(kPi * sigma1));
+  const FresnelCS f1 = capped ? capped->fresnel1 : fresnel(t.peak * shape.inverse_scale1);
   const FresnelCS f2 = capped ? capped->fresnel2
-                       : sigma1 == sigma2 ? f1 : fresnel(t.peak / std::sqrt(kPi * sigma2));
+                       : sigma1 == sigma2 ? f1 : fresnel(t.peak * shape.inverse_scale2);
   const Vec first = shape.scale1 * Vec(f1.c, t.sign * f1.s);
   const Vec second = rotate(shape.scale2 * Vec(f2.c, -t.sign * f2.s), rotation);
   t.displacement = first + second;

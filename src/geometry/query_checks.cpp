@@ -42,16 +42,19 @@ std::optional<std::string> checkConfiguration(const Configuration& q, const char
 }
 
 std::optional<std::string> checkBounds(const CurvatureBounds& b) {
+  const bool kappa_max_bad = !std::isfinite(b.kappa_max) || b.kappa_max <= 0.0;
+  const bool sigma_min_bad = !std::isfinite(b.sigma_min) || b.sigma_min <= 0.0;
+  const bool sigma_max_bad = !std::isfinite(b.sigma_max) || b.sigma_max < b.sigma_min;
+  if (!kappa_max_bad && !sigma_min_bad && !sigma_max_bad) return std::nullopt;
+  // A stream only for the message: constructing one costs more than a plan's scan.
   std::ostringstream msg;
-  if (!std::isfinite(b.kappa_max) || b.kappa_max <= 0.0)
+  if (kappa_max_bad)
     msg << "kappa_max must be finite and > 0 (got " << b.kappa_max << ")";
-  else if (!std::isfinite(b.sigma_min) || b.sigma_min <= 0.0)
+  else if (sigma_min_bad)
     msg << "sigma_min must be finite and > 0 (got " << b.sigma_min << ")";
-  else if (!std::isfinite(b.sigma_max) || b.sigma_max < b.sigma_min)
+  else
     msg << "sigma_max must be finite and >= sigma_min (got sigma_min = " << b.sigma_min
         << ", sigma_max = " << b.sigma_max << ")";
-  else
-    return std::nullopt;
   return msg.str();
 }
 
