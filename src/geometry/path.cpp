@@ -5,6 +5,7 @@
 #include <complex>
 
 #include "ccpilot/geometry/fresnel.hpp"
+#include "ccpilot/geometry/unit_vector.hpp"
 
 namespace ccpilot::geometry {
 namespace {
@@ -18,6 +19,12 @@ constexpr double kSeriesSharpnessLimit = 1e-2;
 // the Fresnel arguments small, so every piece is accurate to rounding.
 constexpr double kMaxPieceTurn = 1.0;  // [rad]
 
+// r·e^{iθ}, as std::polar but by unitVector.
+Complex polar(double r, double theta) {
+  const UnitVector u = unitVector(theta);
+  return {r * u.cos, r * u.sin};
+}
+
 // sin(z)/z, exact at 0.
 double sinc(double z) { return std::abs(z) < 1e-8 ? 1.0 - z * z / 6.0 : std::sin(z) / z; }
 
@@ -26,7 +33,7 @@ double sinc(double z) { return std::abs(z) < 1e-8 ? 1.0 - z * z / 6.0 : std::sin
 Complex unitDisplacement(double a, double b) {
   if (a == 0.0) {
     // Arc or line: (e^{ib} − 1)/(ib) = e^{ib/2} sinc(b/2), free of cancellation.
-    return std::polar(sinc(0.5 * b), 0.5 * b);
+    return polar(sinc(0.5 * b), 0.5 * b);
   }
   if (std::abs(a) < kSeriesSharpnessLimit) {
     // Σₙ Σₘ (ia/2)ⁿ (ib)ᵐ / (n! m! (2n+m+1)): both series converge fast for
@@ -56,7 +63,7 @@ Complex unitDisplacement(double a, double b) {
   const double z1 = z0 + std::sqrt(a / kPi);
   const FresnelCS f0 = fresnel(z0);
   const FresnelCS f1 = fresnel(z1);
-  return scale * std::polar(1.0, -0.5 * b * b / a) * Complex(f1.c - f0.c, f1.s - f0.s);
+  return scale * polar(1.0, -0.5 * b * b / a) * Complex(f1.c - f0.c, f1.s - f0.s);
 }
 
 }  // namespace
@@ -71,7 +78,7 @@ Configuration advance(const Configuration& q, double sigma, double s) {
   for (int i = 0; i < pieces; ++i) {
     const double a = sigma * piece * piece;
     const double b = r.kappa * piece;
-    const Complex d = piece * std::polar(1.0, r.theta) * unitDisplacement(a, b);
+    const Complex d = piece * polar(1.0, r.theta) * unitDisplacement(a, b);
     r.x += d.real();
     r.y += d.imag();
     r.theta += b + 0.5 * a;
@@ -92,13 +99,7 @@ Path::Path(Configuration start, std::vector<Segment> segments)
     q = advance(q, seg.sigma, seg.length);
     length_ += seg.length;
   }
-}
-
-Configuration Path::end() const {
-  if (segments_.empty()) return start_;
-  const Segment& last = segments_.back();
-  Configuration q = segment_starts_.back();
-  return advance(q, last.sigma, last.length);
+  end_ = q;
 }
 
 std::size_t Path::locate(double s, double& segment_start) const {

@@ -1,6 +1,7 @@
 #include "ccpilot/geometry/planner.hpp"
 
 #include "query_checks.hpp"
+#include "vec2.hpp"
 
 #include <Eigen/Dense>
 #include <algorithm>
@@ -16,7 +17,7 @@
 namespace ccpilot::geometry {
 namespace {
 
-using Vec = Eigen::Vector2d;
+using Vec = detail::Vec2;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 Vec unit(double theta) {
@@ -960,10 +961,11 @@ class LineFree {
     for (int iteration = 0; iteration < kIterations && f.norm() > tolerance_; ++iteration) {
       Eigen::Matrix2d jacobian;
       Candidate probe;
-      jacobian.col(0) = (residual(x[0] + kStep, x[1], Vanished::none, probe) - f) / kStep;
-      jacobian.col(1) = (residual(x[0], x[1] + kStep, Vanished::none, probe) - f) / kStep;
+      const Vec slope_sigma = (residual(x[0] + kStep, x[1], Vanished::none, probe) - f) / kStep;
+      const Vec slope_theta = (residual(x[0], x[1] + kStep, Vanished::none, probe) - f) / kStep;
+      jacobian << slope_sigma.x(), slope_theta.x(), slope_sigma.y(), slope_theta.y();
       if (!(std::abs(jacobian.determinant()) > 1e-300)) break;
-      Eigen::Vector2d delta = -jacobian.partialPivLu().solve(f);
+      Eigen::Vector2d delta = -jacobian.partialPivLu().solve(Eigen::Vector2d(f.x(), f.y()));
       const double limit = std::max(std::abs(delta[0]) / 2.0, std::abs(delta[1]) / 0.3);
       if (limit > 1.0) delta /= limit;  // keep each Newton step local
       if (!descend(x, delta, f, c, Vanished::none)) break;

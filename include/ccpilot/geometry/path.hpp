@@ -36,7 +36,7 @@ class Path {
   const std::vector<Segment>& segments() const { return segments_; }
   bool empty() const { return segments_.empty(); }
   double length() const { return length_; }
-  Configuration end() const;
+  Configuration end() const { return end_; }
 
   /// Configuration at arc length s, clamped to [0, length()].
   Configuration at(double s) const;
@@ -57,7 +57,8 @@ class Path {
 
   Configuration start_;
   std::vector<Segment> segments_;
-  std::vector<Configuration> segment_starts_;  // derived cache: start of each segment
+  std::vector<Configuration> segment_starts_;  // derived cache: start of each segment ...
+  Configuration end_;                          // ... and the end
   double length_ = 0.0;
 };
 
