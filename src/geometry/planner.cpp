@@ -417,6 +417,7 @@ void keepIfShorter(CoreSolution& best, const Core& core, const Core::Eval& e, co
 }
 
 constexpr int kUniformSamples = 16;  // θC over a full turn ...
+constexpr double kUniformSpacing = 2.0 * kPi / kUniformSamples;
 constexpr int kChordSamples = 32;    // ... at ±π/2^k about the chord, for small turns ...
 constexpr double kChordSampleDepth = 0.25;  // ... down to this fraction of the smaller turn there ...
 constexpr int kBreakSamples = 8;     // ... and at the breaks of the core (see scanCore)
@@ -461,7 +462,7 @@ struct ScanRotations {
     for (int i = 0; i < kUniformSamples; ++i) uniform[i] = unit(uniformDeflection(i));
     for (int k = 0; k < kChordSamples / 2; ++k) chord_offset[k] = unit(chordOffset(k));
   }
-  static double uniformDeflection(int i) { return -kPi + (i + 0.5) * (2.0 * kPi / kUniformSamples); }
+  static double uniformDeflection(int i) { return -kPi + (i + 0.5) * kUniformSpacing; }
   static double chordOffset(int k) { return std::ldexp(kPi, -(k + 1)); }
   std::array<Vec, kUniformSamples> uniform;
   std::array<Vec, kChordSamples / 2> chord_offset;
@@ -497,6 +498,7 @@ Scan scanCore(const Core& core) {
                                              std::abs(wrapNear(core.goal.core.theta - theta_chord)));
   for (int k = 0; k < kChordSamples / 2; ++k) {
     const double offset = ScanRotations::chordOffset(k);
+    if (offset >= kUniformSpacing) continue;  // as coarse as the uniform samples: adds nothing
     if (offset < kChordSampleDepth * smaller_chord_turn) break;
     const Vec& u = rotations.chord_offset[k];
     add_between(wrapNear(theta_chord + offset - theta_a), rotate(chord_rotation, u));
