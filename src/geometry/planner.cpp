@@ -444,8 +444,9 @@ struct Scan {
   std::array<Core::Eval, kMaxScanSamples> eval;
   double b_wrap = kInf;  // δ where turn B wraps from −π to π
   bool belowWrap(int i) const { return deflection[i] < b_wrap || (deflection[i] == b_wrap && side[i] < 0); }
-  // Whether the core is continuous from sample i to sample i + 1.
-  bool continuous(int i) const { return belowWrap(i) == belowWrap(i + 1); }
+  // Whether samples i and i + 1 are valid and the core is continuous between
+  // them (no wrap of turn B), so that a root between them is one of the core.
+  std::array<bool, kMaxScanSamples> joined;
 };
 
 // Smallest |deflection| of a turn that reaches the curvature of a sitting end:
@@ -534,6 +535,8 @@ Scan scanCore(const Core& core) {
     if (side == 0) deflection_b = deflection == kPi && core.turning == 0.0 ? -kPi : wrapNear(core.turning - deflection);
     scan.eval[i] = core.evaluate(deflection, deflection_b, rotation_a, rotate(core.u_a, rotation_a));
   }
+  for (int i = 0; i + 1 < scan.size; ++i)
+    scan.joined[i] = scan.eval[i].valid && scan.eval[i + 1].valid && scan.belowWrap(i) == scan.belowWrap(i + 1);
   return scan;
 }
 
@@ -688,14 +691,14 @@ using Misalignments = std::array<double, kMaxScanSamples>;
 void findSingleLines(const Core& core, const Scan& scan, LineSlot slot, Misalignments& g, CoreSolution& best,
                      std::vector<RootBracket>& brackets) {
   for (int i = 0; i < scan.size; ++i) g[i] = misalignment(core, scan.eval[i], slot);
-  auto joined = [&](int i) { return scan.eval[i].valid && scan.eval[i + 1].valid && scan.continuous(i); };
+  const auto& joined = scan.joined;
   for (int i = 0; i < scan.size; ++i)
     if (std::abs(g[i]) <= kDegenerateMiss) keepSingleLine(core, scan.eval[i], slot, kDegenerateMiss, best);
   for (int i = 0; i + 1 < scan.size; ++i)
-    if (joined(i) && g[i] * g[i + 1] <= 0.0) brackets.push_back({slot, i, false, lengthBound(core, scan, i, i + 1)});
+    if (joined[i] && g[i] * g[i + 1] <= 0.0) brackets.push_back({slot, i, false, lengthBound(core, scan, i, i + 1)});
   // Where a parabola through a dip crosses zero.
   for (int i = 1; i + 1 < scan.size; ++i) {
-    if (!joined(i - 1) || !joined(i) || g[i - 1] * g[i] <= 0.0 || g[i] * g[i + 1] <= 0.0) continue;
+    if (!joined[i - 1] || !joined[i] || g[i - 1] * g[i] <= 0.0 || g[i] * g[i + 1] <= 0.0) continue;
     const double sign = g[i] > 0.0 ? 1.0 : -1.0;
     const double lo = sign * g[i - 1], mid = sign * g[i], hi = sign * g[i + 1];
     if (mid <= lo && mid <= hi &&
