@@ -422,7 +422,8 @@ constexpr int kChordSamples = 32;    // ... at ±π/2^k about the chord, for sma
 constexpr double kChordSampleDepth = 0.25;  // ... down to this fraction of the smaller turn there ...
 constexpr int kBreakSamples = 8;     // ... and at the breaks of the core (see scanCore)
 constexpr int kMaxScanSamples = kUniformSamples + kChordSamples + kBreakSamples;
-constexpr int kDipEvaluations = 16;  // probes for a sign change in a dip (solveSingleLine)
+constexpr int kDipEvaluations = 16;  // probes for a sign change in a dip (solveBracket) ...
+constexpr double kDipWidth = 1e-2;   // ... until its minimum is pinned to this fraction of its width
 
 // The scan of θC, by the deflection δ of turn A in (−π, π], ascending and
 // without duplicates: uniform (away from ±π and 0); at ±π/2, ±π/4, … about
@@ -540,39 +541,16 @@ Scan scanCore(const Core& core) {
   return scan;
 }
 
-// A bracket lo ≤ mid ≤ hi of a minimum, with the lowest value at mid, shrunk by
-// golden section: every probe keeps the lowest point in the middle, so a probe
-// that is infeasible (∞) or lands past a break only narrows the bracket.
-struct GoldenBracket {
-  double lo, mid, hi;
-  double f_lo, f_mid, f_hi;
-
-  double probe() const {
-    const double golden = 0.5 * (3.0 - std::sqrt(5.0));
-    return hi - mid > mid - lo ? mid + golden * (hi - mid) : mid - golden * (mid - lo);
-  }
-  void update(double x, double f) {
-    const bool right = x > mid;
-    if (f < f_mid) {
-      (right ? lo : hi) = mid;
-      (right ? f_lo : f_hi) = f_mid;
-      mid = x;
-      f_mid = f;
-    } else {
-      (right ? hi : lo) = x;
-      (right ? f_hi : f_lo) = f;
-    }
-  }
-};
-
 // Two-line paths (one line forced to zero, eq. 15–16) at the breaks of the
 // scan, for one choice of zero line. Between the breaks they are never the
 // shortest: there both turns bend and both lines are positive, and moving θC
-// shortens the path until a line vanishes (a single-line path, solved exactly
-// by solveSingleLine) or a turn does (a break), as a Dubins path never has two
-// turns between lines. Measured: refining the two-line minima between the
-// samples (24 golden-section probes each) shortened none of 45000 seeded
-// queries of nine families by more than 4e-11 of its length.
+// shortens the path until a line vanishes (a single-line path, a root of a
+// misalignment: findSingleLines) or a turn does (a break), as a Dubins path
+// never has two turns between lines. Measured: refining the two-line minima
+// between the samples (24 golden-section probes each) shortened none of
+// 45000 seeded queries of nine families by more than 4e-11 of its length;
+// tests/geometry/shortest_test.cpp checks the planner against a dense search
+// that refines them all.
 void keepTwoLinePaths(const Core& core, const Scan& scan, ZeroLine zero, CoreSolution& best) {
   for (int i = 0; i < scan.size; ++i)
     if (scan.at_break[i])
@@ -652,8 +630,8 @@ void solveRoot(const Core& core, LineSlot slot, double lo, double g_lo, double h
   if (deflection_a > lo && deflection_a < hi) keepSingleLine(core, e, slot, kClosureTolerance, best);
 }
 
-// Whether the parabola through three points (x0 < x1 < x2, y1 > 0 the lowest)
-// dips below zero.
+// Whether the parabola through three points (x0 < x1 < x2, all y > 0) has a
+// minimum below zero.
 bool parabolaDipsBelowZero(double x0, double y0, double x1, double y1, double x2, double y2) {
   const double slope_left = (y1 - y0) / (x1 - x0), slope_right = (y2 - y1) / (x2 - x1);
   const double curvature = (slope_right - slope_left) / (x2 - x0);  // half the second derivative
@@ -661,13 +639,13 @@ bool parabolaDipsBelowZero(double x0, double y0, double x1, double y1, double x2
   return curvature > 0.0 && y1 - slope * slope / (4.0 * curvature) < 0.0;
 }
 
-// Where the misalignment of a line slot has a root between scan samples: a
-// sign change from sample `first` to first + 1, or a dip of |g| toward zero
-// over first − 1 … first + 1 (two roots, no sign change).
+// Where the misalignment of a line slot may have a root between scan
+// samples: a sign change from sample lo to hi = lo + 1, or a dip of |g|
+// toward zero between lo and hi (two roots, no sign change).
 struct RootBracket {
   LineSlot slot;
-  int first;
-  bool dip;
+  int lo, hi;           // scan samples
+  int lowest = -1;      // a dip: the sample of least |g|, lo ≤ lowest ≤ hi; −1 for a sign change
   double length_bound;  // no path with θC in the bracket is shorter
 };
 
@@ -694,42 +672,111 @@ void findSingleLines(const Core& core, const Scan& scan, LineSlot slot, Misalign
   const auto& joined = scan.joined;
   for (int i = 0; i < scan.size; ++i)
     if (std::abs(g[i]) <= kDegenerateMiss) keepSingleLine(core, scan.eval[i], slot, kDegenerateMiss, best);
-  for (int i = 0; i + 1 < scan.size; ++i)
-    if (joined[i] && g[i] * g[i + 1] <= 0.0) brackets.push_back({slot, i, false, lengthBound(core, scan, i, i + 1)});
-  // Where a parabola through a dip crosses zero.
-  for (int i = 1; i + 1 < scan.size; ++i) {
-    if (!joined[i - 1] || !joined[i] || g[i - 1] * g[i] <= 0.0 || g[i] * g[i + 1] <= 0.0) continue;
+  // A parabola through a dip (three samples of one sign, the middle one of
+  // least |g|) or one sample further on either side (the dip of a function
+  // steeper on one side is missed by the first alone), in δ and, at a cusp
+  // of R(θC) where a turn vanishes (δA = 0, δA = turning), in √ of the
+  // distance to it: near one g goes as √δ.
+  auto dips = [&](int first, int lowest, double sign) {
+    if (first < 0 || first + 2 >= scan.size || !joined[first] || !joined[first + 1] ||
+        g[first] * g[lowest] <= 0.0 || g[first + 2] * g[lowest] <= 0.0)
+      return false;
+    const double* d = &scan.deflection[first];
+    if (parabolaDipsBelowZero(d[0], sign * g[first], d[1], sign * g[first + 1], d[2], sign * g[first + 2]))
+      return true;
+    const double cusp = std::abs(d[1]) <= std::abs(d[1] - core.turning) ? 0.0 : core.turning;
+    if (d[0] != cusp && d[1] != cusp && d[2] != cusp) return false;
+    auto from_cusp = [&](double x) { return std::copysign(std::sqrt(std::abs(x - cusp)), x - cusp); };
+    return parabolaDipsBelowZero(from_cusp(d[0]), sign * g[first], from_cusp(d[1]), sign * g[first + 1],
+                                 from_cusp(d[2]), sign * g[first + 2]);
+  };
+  for (int i = 0; i + 1 < scan.size; ++i) {
+    if (!joined[i]) continue;
+    if (g[i] * g[i + 1] <= 0.0) {
+      brackets.push_back({slot, i, i + 1, -1, lengthBound(core, scan, i, i + 1)});
+      continue;
+    }
     const double sign = g[i] > 0.0 ? 1.0 : -1.0;
-    const double lo = sign * g[i - 1], mid = sign * g[i], hi = sign * g[i + 1];
-    if (mid <= lo && mid <= hi &&
-        parabolaDipsBelowZero(scan.deflection[i - 1], lo, scan.deflection[i], mid, scan.deflection[i + 1], hi))
-      brackets.push_back({slot, i - 1, true, lengthBound(core, scan, i - 1, i + 1)});
+    const int lower = sign * g[i] < sign * g[i + 1] ? i : i + 1;
+    // The dip about sample i + 1.
+    const int mid = i + 1;
+    if (lower == mid && mid + 1 < scan.size && joined[mid] && g[mid] * g[mid + 1] > 0.0 &&
+        sign * g[mid] <= sign * g[mid + 1] && (dips(i, mid, sign) || dips(i - 1, mid, sign) || dips(mid, mid, sign))) {
+      brackets.push_back({slot, i, mid + 1, mid, lengthBound(core, scan, i, mid + 1)});
+      continue;
+    }
+    // |g| falling so fast toward the lower sample that the same slope would
+    // cross zero within another interval, where a dip has no neighbour to
+    // fit a parabola to: at the ends of a continuous piece of the core (a
+    // wrap of turn B, the scan's ends) and at a cusp.
+    const bool at_edge = lower == 0 || lower + 1 == scan.size || !joined[lower - 1] || !joined[lower] ||
+                         scan.deflection[lower] == 0.0 || scan.deflection[lower] == core.turning;
+    if (at_edge && sign * g[lower] < std::abs(g[i + 1] - g[i]))
+      brackets.push_back({slot, i, i + 1, lower, lengthBound(core, scan, i, i + 1)});
   }
 }
 
-// The single-line paths of a bracket. A dip is searched for a sign change by
-// golden section first, and both of its roots are solved.
+// The single-line paths of a bracket. A dip is searched for a sign change
+// first (Brent's minimisation), and both of its roots are solved.
 void solveBracket(const Core& core, const Scan& scan, const RootBracket& bracket, const Misalignments& g,
                   CoreSolution& best) {
-  const int i = bracket.first;
-  if (!bracket.dip) {
-    solveRoot(core, bracket.slot, scan.deflection[i], g[i], scan.deflection[i + 1], g[i + 1], best);
+  const int lo = bracket.lo, hi = bracket.hi, lowest = bracket.lowest;
+  if (lowest < 0) {
+    solveRoot(core, bracket.slot, scan.deflection[lo], g[lo], scan.deflection[hi], g[hi], best);
     return;
   }
-  const double sign = g[i + 1] > 0.0 ? 1.0 : -1.0;
-  GoldenBracket dip{scan.deflection[i], scan.deflection[i + 1], scan.deflection[i + 2],
-                    sign * g[i],        sign * g[i + 1],        sign * g[i + 2]};
+  // sign·g minimised from the lowest sample (parabolic steps, golden-section
+  // ones where a parabola would leave the bracket), until a value of the
+  // other sign shows the two roots or the minimum is pinned down.
+  const double sign = g[lowest] > 0.0 ? 1.0 : -1.0;
+  const double golden = 0.5 * (3.0 - std::sqrt(5.0));
+  double a = scan.deflection[lo], b = scan.deflection[hi], fa = sign * g[lo], fb = sign * g[hi];
+  double x = scan.deflection[lowest], w = x, v = x, fx = sign * g[lowest], fw = fx, fv = fx;
+  const double tolerance = kDipWidth * (b - a);
+  double step = 0.0, previous_step = 0.0;
   for (int k = 0; k < kDipEvaluations; ++k) {
-    const double deflection_a = dip.probe();
-    const Core::Eval e = core.evaluate(deflection_a);
+    const double middle = 0.5 * (a + b);
+    if (std::abs(x - middle) <= 2.0 * tolerance - 0.5 * (b - a)) return;  // a minimum of one sign: no roots
+    bool parabolic = false;
+    if (std::abs(previous_step) > tolerance) {
+      const double r = (x - w) * (fx - fv), q0 = (x - v) * (fx - fw);
+      double p = (x - v) * q0 - (x - w) * r, q = 2.0 * (q0 - r);
+      if (q > 0.0) p = -p;
+      q = std::abs(q);
+      if (std::abs(p) < std::abs(0.5 * q * previous_step) && p > q * (a - x) && p < q * (b - x)) {
+        previous_step = step;
+        step = p / q;
+        parabolic = true;
+        if (x + step - a < 2.0 * tolerance || b - (x + step) < 2.0 * tolerance) step = std::copysign(tolerance, middle - x);
+      }
+    }
+    if (!parabolic) {
+      previous_step = x >= middle ? a - x : b - x;
+      step = golden * previous_step;
+    }
+    const double u = std::abs(step) >= tolerance ? x + step : x + std::copysign(tolerance, step);
+    const Core::Eval e = core.evaluate(u);
     if (!e.valid) return;
-    const double value = sign * misalignment(core, e, bracket.slot);
-    if (value <= 0.0) {
-      solveRoot(core, bracket.slot, dip.lo, sign * dip.f_lo, deflection_a, sign * value, best);
-      solveRoot(core, bracket.slot, deflection_a, sign * value, dip.hi, sign * dip.f_hi, best);
+    const double fu = sign * misalignment(core, e, bracket.slot);
+    if (fu <= 0.0) {
+      solveRoot(core, bracket.slot, a, sign * fa, u, sign * fu, best);
+      solveRoot(core, bracket.slot, u, sign * fu, b, sign * fb, best);
       return;
     }
-    dip.update(deflection_a, value);
+    if (fu <= fx) {
+      if (u >= x) { a = x; fa = fx; } else { b = x; fb = fx; }
+      v = w; fv = fw;
+      w = x; fw = fx;
+      x = u; fx = fu;
+    } else {
+      if (u < x) { a = u; fa = fu; } else { b = u; fb = fu; }
+      if (fu <= fw || w == x) {
+        v = w; fv = fw;
+        w = u; fw = fu;
+      } else if (fu <= fv || v == x || v == w) {
+        v = u; fv = fu;
+      }
+    }
   }
 }
 
