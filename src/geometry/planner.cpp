@@ -491,7 +491,9 @@ Scan scanCore(const Core& core) {
     bool operator==(const Sample& other) const { return deflection == other.deflection && side == other.side; }
   };
   std::array<Sample, kMaxScanSamples> samples;
-  auto add = [&](double deflection, int side = 0) { samples[scan.size++] = {deflection, side, true, unit(deflection)}; };
+  auto add = [&](double deflection, int side = 0) {
+    samples[scan.size++] = {deflection, side, true, unit(deflection)};
+  };
   auto add_between = [&](double deflection, const Vec& rotation) {
     samples[scan.size++] = {deflection, 0, false, rotation};
   };
@@ -701,7 +703,8 @@ void findSingleLines(const Core& core, const Scan& scan, LineSlot slot, Misalign
     // The dip about sample i + 1.
     const int mid = i + 1;
     if (lower == mid && mid + 1 < scan.size && joined[mid] && g[mid] * g[mid + 1] > 0.0 &&
-        sign * g[mid] <= sign * g[mid + 1] && (dips(i, mid, sign) || dips(i - 1, mid, sign) || dips(mid, mid, sign))) {
+        sign * g[mid] <= sign * g[mid + 1] &&
+        (dips(i, mid, sign) || dips(i - 1, mid, sign) || dips(mid, mid, sign))) {
       brackets.push_back({slot, i, mid + 1, mid, lengthBound(core, scan, i, mid + 1)});
       continue;
     }
@@ -747,7 +750,8 @@ void solveBracket(const Core& core, const Scan& scan, const RootBracket& bracket
         previous_step = step;
         step = p / q;
         parabolic = true;
-        if (x + step - a < 2.0 * tolerance || b - (x + step) < 2.0 * tolerance) step = std::copysign(tolerance, middle - x);
+        if (x + step - a < 2.0 * tolerance || b - (x + step) < 2.0 * tolerance)
+          step = std::copysign(tolerance, middle - x);
       }
     }
     if (!parabolic) {
