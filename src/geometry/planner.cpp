@@ -651,16 +651,23 @@ struct RootBracket {
   double length_bound;  // no path with θC in the bracket is shorter
 };
 
-// No path with θC between scan samples lo and hi is shorter than this: turn
-// lengths grow with |δ| and no turn vanishes strictly between samples (where
-// one does is a sample), and no core is shorter than its chord.
+// No path with θC between scan samples lo and hi is shorter than this. Turn
+// lengths T grow with |δ| and so does the excess T − |D| of a turn's length
+// over its displacement (checked on a grid of 20000 deflections for 100
+// shapes, σ1, σ2 in [0.01, 3], κmax in [0.05, 5]); no turn vanishes strictly
+// between samples (where one does is a sample). The lines cover at least
+// |chord| − |D_A| − |D_B|, so the core is at least |chord| plus both excesses.
 double lengthBound(const Core& core, const Scan& scan, int lo, int hi) {
-  double turn_a = kInf, turn_b = kInf;
+  double turn_a = kInf, turn_b = kInf, excess_a = kInf, excess_b = kInf;
   for (int i = lo; i <= hi; ++i) {
-    turn_a = std::min(turn_a, scan.eval[i].a.length());
-    turn_b = std::min(turn_b, scan.eval[i].b.length());
+    const Turn &a = scan.eval[i].a, &b = scan.eval[i].b;
+    turn_a = std::min(turn_a, a.length());
+    turn_b = std::min(turn_b, b.length());
+    excess_a = std::min(excess_a, a.length() - a.displacement.norm());
+    excess_b = std::min(excess_b, b.length() - b.displacement.norm());
   }
-  return std::max(turn_a + turn_b, core.chord.norm()) + fixedLength(core.start) + fixedLength(core.goal);
+  return std::max(turn_a + turn_b, core.chord.norm() + excess_a + excess_b) + fixedLength(core.start) +
+         fixedLength(core.goal);
 }
 
 using Misalignments = std::array<double, kMaxScanSamples>;
