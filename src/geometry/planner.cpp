@@ -426,9 +426,10 @@ constexpr int kDipEvaluations = 16;  // probes for a sign change in a dip (solve
 constexpr double kDipWidth = 1e-2;   // ... until its minimum is pinned to this fraction of its width
 
 // The scan of θC, by the deflection δ of turn A in (−π, π], ascending and
-// without duplicates: uniform (away from ±π and 0); at ±π/2, ±π/4, … about
-// the chord direction qA → qB, down to a quarter of the smaller turn there
-// (θC = θchord) and at most to ±π/2¹⁶, so the small turns of road-scale
+// without duplicates: uniform (away from ±π and 0); at ±π/16, ±π/32, … about
+// the chord direction qA → qB (the first offsets finer than the uniform
+// spacing), down to a quarter of the smaller turn there (θC = θchord) and at
+// most to ±π/2¹⁶, so the small turns of road-scale
 // queries (1e-4 rad and less) are bracketed at every scale; and at the breaks
 // of the core, where the feasible intervals of θC often end and the shortest
 // path lies: both sides of the wraps of turn A (δ = ±π) and of turn B, where
@@ -465,7 +466,13 @@ struct ScanRotations {
     for (int k = 0; k < kChordSamples / 2; ++k) chord_offset[k] = unit(chordOffset(k));
   }
   static double uniformDeflection(int i) { return -kPi + (i + 0.5) * kUniformSpacing; }
-  static double chordOffset(int k) { return std::ldexp(kPi, -(k + 1)); }
+  static constexpr double chordOffset(int k) { return kPi / double(2 << k); }  // π/2^(k+1)
+  // The first offset finer than the uniform spacing: coarser ones add nothing.
+  static constexpr int firstChordLevel() {
+    int k = 0;
+    while (chordOffset(k) >= kUniformSpacing) ++k;
+    return k;
+  }
   std::array<Vec, kUniformSamples> uniform;
   std::array<Vec, kChordSamples / 2> chord_offset;
 };
@@ -485,8 +492,11 @@ Scan scanCore(const Core& core) {
     int side;  // at turn B's wrap
     bool at_break;
     Vec rotation;  // u(deflection)
+    // Ordered by δ and side; of equal ones a break first, so that unique keeps it.
     bool operator<(const Sample& other) const {
-      return deflection < other.deflection || (deflection == other.deflection && side < other.side);
+      if (deflection != other.deflection) return deflection < other.deflection;
+      if (side != other.side) return side < other.side;
+      return at_break && !other.at_break;
     }
     bool operator==(const Sample& other) const { return deflection == other.deflection && side == other.side; }
   };
@@ -500,9 +510,8 @@ Scan scanCore(const Core& core) {
   for (int i = 0; i < kUniformSamples; ++i) add_between(ScanRotations::uniformDeflection(i), rotations.uniform[i]);
   const double smaller_chord_turn = std::min(std::abs(wrapNear(theta_chord - theta_a)),
                                              std::abs(wrapNear(core.goal.core.theta - theta_chord)));
-  for (int k = 0; k < kChordSamples / 2; ++k) {
+  for (int k = ScanRotations::firstChordLevel(); k < kChordSamples / 2; ++k) {
     const double offset = ScanRotations::chordOffset(k);
-    if (offset >= kUniformSpacing) continue;  // as coarse as the uniform samples: adds nothing
     if (offset < kChordSampleDepth * smaller_chord_turn) break;
     const Vec& u = rotations.chord_offset[k];
     add_between(wrapNear(theta_chord + offset - theta_a), rotate(chord_rotation, u));
@@ -522,10 +531,7 @@ Scan scanCore(const Core& core) {
   if (core.start.kind == EndKind::sitting) add(sittingDeflection(core.start, core.sigma.a1, core.sigma.a2));
   if (core.goal.kind == EndKind::sitting)
     add(wrapNear(core.turning - sittingDeflection(core.goal, core.sigma.b1, core.sigma.b2)));
-  // A sample that is both a break and between breaks is a break.
-  std::sort(samples.begin(), samples.begin() + scan.size, [](const Sample& x, const Sample& y) {
-    return x < y || (x == y && x.at_break && !y.at_break);
-  });
+  std::sort(samples.begin(), samples.begin() + scan.size);
   scan.size = int(std::unique(samples.begin(), samples.begin() + scan.size) - samples.begin());
   for (int i = 0; i < scan.size; ++i) {
     const auto [deflection, side, at_break, rotation_a] = samples[i];
