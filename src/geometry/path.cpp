@@ -7,10 +7,13 @@
 #include "ccpilot/geometry/fresnel.hpp"
 #include "ccpilot/geometry/unit_vector.hpp"
 
+#include "sinc.hpp"
+
 namespace ccpilot::geometry {
 namespace {
 
 using Complex = std::complex<double>;
+using detail::sinc;
 
 // Below this |a| = |σ|ℓ² the Fresnel form loses digits (it divides by √a) and
 // the power series in a converges in a handful of terms instead.
@@ -25,8 +28,6 @@ Complex polar(double r, double theta) {
   return {r * u.cos, r * u.sin};
 }
 
-// sin(z)/z, exact at 0.
-double sinc(double z) { return std::abs(z) < 1e-8 ? 1.0 - z * z / 6.0 : std::sin(z) / z; }
 
 // I(a, b) = ∫₀¹ exp(i (a τ²/2 + b τ)) dτ: the unit displacement of a piece with
 // a = σℓ² and b = κ0 ℓ (paper annex A, generalised to κ0 ≠ 0).

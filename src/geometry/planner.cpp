@@ -2,6 +2,7 @@
 
 #include "query_checks.hpp"
 #include "vec2.hpp"
+#include "sinc.hpp"
 
 #include <Eigen/Dense>
 #include <algorithm>
@@ -18,6 +19,7 @@ namespace ccpilot::geometry {
 namespace {
 
 using Vec = detail::Vec2;
+using detail::sinc;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 Vec unit(double theta) {
@@ -28,7 +30,6 @@ double cross(const Vec& a, const Vec& b) { return a.x() * b.y() - a.y() * b.x();
 // Rotation by the angle whose unit vector is u = (cos, sin).
 Vec rotate(const Vec& v, const Vec& u) { return {u.x() * v.x() - u.y() * v.y(), u.y() * v.x() + u.x() * v.y()}; }
 Vec rotate(const Vec& v, double theta) { return rotate(v, unit(theta)); }
-double sinc(double z) { return std::abs(z) < 1e-8 ? 1.0 - z * z / 6.0 : std::sin(z) / z; }
 Vec position(const Configuration& q) { return {q.x, q.y}; }
 // wrapAngle without std::remainder for angles within a turn of (−π, π], as
 // differences of wrapped angles are; ±2π is exact there (Sterbenz).
