@@ -69,8 +69,8 @@ void HighwayController::reset(const Configuration& q, double speed) {
   manoeuvre_.from = manoeuvre_.to = road_.laneAt(p.lateral).value_or(0);
 }
 
-geometry::CurvatureBounds HighwayController::boundsFor(double kappa_a, double kappa_b) const {
-  geometry::CurvatureBounds b = speedAwareBounds(std::max(speed_, 1.0), params_.comfort);
+geometry::CurvatureBounds HighwayController::boundsFor(double kappa_a, double kappa_b, double speed) const {
+  geometry::CurvatureBounds b = speedAwareBounds(std::max(speed, 1.0), params_.comfort);
   // a_max bounds what a manoeuvre adds to the lane's own curvature (UN R79
   // counts a lane change's added lateral acceleration); the speed law keeps
   // the lane's own v²κ within a_max. A lane curving more than the steering
@@ -81,17 +81,43 @@ geometry::CurvatureBounds HighwayController::boundsFor(double kappa_a, double ka
 }
 
 double HighwayController::laneChangeLength(double lateral_distance, double speed) const {
-  // Line-free four-clothoid profile: L ≈ (32 d / σ)^(1/3) (dcc-method.md), with
-  // σ a fraction of σmax(v) so the exact solution stays inside the bound.
-  const double sigma = params_.lane_change_sharpness_fraction *
-                       speedAwareBounds(std::max(speed, 1.0), params_.comfort).sigma_max;
-  return 1.05 * std::cbrt(32.0 * std::abs(lateral_distance) / sigma);
+  // Line-free four-clothoid profile (dcc-method.md): d ≈ σ L³/32 and its peak
+  // curvature σ L/4 = 8 d / L². So L ≈ (32 d / σ)^(1/3), with σ a fraction of
+  // σmax(v) so the exact solution stays inside the bound, and at least
+  // √(8 d / κa) so the curvature it adds stays within κa = a_max / v².
+  const double v = std::max(speed, 1.0);
+  const double sigma =
+      params_.lane_change_sharpness_fraction * speedAwareBounds(v, params_.comfort).sigma_max;
+  const double added_kappa = params_.lane_change_sharpness_fraction * params_.comfort.lateral_acceleration_max / (v * v);
+  const double d = std::abs(lateral_distance);
+  return 1.05 * std::max(std::cbrt(32.0 * d / sigma), std::sqrt(8.0 * d / added_kappa));
+}
+
+double HighwayController::desiredSpeed(const LaneModel& lane) const {
+  return lane.speed_limit > 0 ? std::min(params_.max_speed, lane.speed_limit * params_.speed_factor)
+                              : params_.max_speed;
+}
+
+double HighwayController::manoeuvreSpeedCap() const {
+  if (manoeuvre_.kind == Manoeuvre::Kind::keep) return kInf;
+  double cap = kInf;
+  // A plan made at a lower speed keeps its sharpness: j = v³σ stays ≤ j_max
+  // only if the ego does not speed up past (j_max/σ)^(1/3) while following it.
+  if (manoeuvre_.sigma_hint > 0.0) cap = std::cbrt(params_.comfort.lateral_jerk_max / manoeuvre_.sigma_hint);
+  // Likewise the curvature it adds to the lane's: v²|κ − κb| ≤ a_max. κ is
+  // linear in s on each segment, so its extremes are at segment ends.
+  double added = 0.0;
+  for (const geometry::Segment& seg : manoeuvre_.plan.segments())
+    added = std::max({added, std::abs(seg.kappa - manoeuvre_.base_kappa),
+                      std::abs(seg.kappa + seg.sigma * seg.length - manoeuvre_.base_kappa)});
+  if (added > 0.0) cap = std::min(cap, std::sqrt(params_.comfort.lateral_acceleration_max / added));
+  return cap;
 }
 
 std::optional<Path> HighwayController::planTo(const Configuration& target, double base_kappa, const Path& previous,
-                                              double sigma_hint, std::string& status,
+                                              double sigma_hint, double speed, std::string& status,
                                               double sharpness_factor) const {
-  geometry::CurvatureBounds bounds = boundsFor(q_.kappa, target.kappa);
+  geometry::CurvatureBounds bounds = boundsFor(q_.kappa, target.kappa, speed);
   bounds.sigma_max *= sharpness_factor;
   // The line-free profile about the lane's curvature (bang-bang lateral jerk,
   // the smallest sharpness that reaches the end point) first; the DCC forms
@@ -147,8 +173,7 @@ std::optional<double> HighwayController::laneChangeSpeed(std::size_t lane, doubl
   // judged on constant speeds for them and, for the ego, on what the
   // longitudinal law will do: a slower leader close ahead in its own lane
   // holds it at its speed until it has moved clear (about half the change).
-  const double top_speed =
-      std::max(speed_, std::min(params_.max_speed, l.speed_limit > 0 ? l.speed_limit : params_.max_speed));
+  const double top_speed = std::max(speed_, desiredSpeed(l));
   bool held = false;
   for (const TrafficVehicle& v : traffic) {
     const double gap = v.s - v.length - s;
@@ -191,7 +216,7 @@ double HighwayController::longitudinalAcceleration(double s, double lateral, dou
   double limit = params_.max_speed;
   const double braking = 0.5 * params_.comfortable_deceleration;
   const double horizon = std::max(100.0, speed_ * speed_ / (2.0 * braking) + 8.0 * speed_);
-  for (const LaneModel& lane : road_.lanes) limit = std::min(limit, lane.speed_limit > 0 ? lane.speed_limit : limit);
+  for (const LaneModel& lane : road_.lanes) limit = std::min(limit, desiredSpeed(lane));
   // The curvature ahead on the lanes the ego is on and heading for.
   const std::size_t lanes_ahead[] = {manoeuvre_.from, manoeuvre_.to};
   for (std::size_t k = 0; k < (manoeuvre_.from == manoeuvre_.to ? 1u : 2u); ++k) {
@@ -205,10 +230,7 @@ double HighwayController::longitudinalAcceleration(double s, double lateral, dou
       limit = std::min(limit, std::sqrt(curve_speed * curve_speed + 2.0 * braking * ds));
     }
   }
-  // A plan made at a lower speed keeps its sharpness: j = v³σ stays ≤ j_max
-  // only if the ego does not speed up past (j_max/σ)^(1/3) while following it.
-  if (manoeuvre_.kind != Manoeuvre::Kind::keep && manoeuvre_.sigma_hint > 0.0)
-    limit = std::min(limit, std::cbrt(params_.comfort.lateral_jerk_max / manoeuvre_.sigma_hint));
+  limit = std::min(limit, manoeuvreSpeedCap());
   // Leader: the nearest vehicle ahead overlapping the ego's lane(s) — its own
   // and, during a manoeuvre, the target lane; a vehicle in the lane being
   // left only until the ego's plan will have taken it clear of it.
@@ -264,6 +286,8 @@ bool HighwayController::startChange(std::size_t to, double design_speed, bool ov
                                     bool return_after_overtake, const std::string& overtaken) {
   const LaneModel& lane = road_.lanes[to];
   const double lateral_distance = lane.offset - road_.reference().project(xy(q_)).lateral;
+  // Designed for the highest speed it can reach: the ego's now or at its end.
+  design_speed = std::max(design_speed, speed_);
   for (double stretch : {1.0, 1.2, 1.5}) {
     const double length = stretch * laneChangeLength(lateral_distance, design_speed);
     const double target_s = lane.centre.project(xy(q_)).s + length;
@@ -271,7 +295,7 @@ bool HighwayController::startChange(std::size_t to, double design_speed, bool ov
     const Configuration target = lane.centre.at(target_s);
     const double base_kappa = lane.centre.at(target_s - 0.5 * length).kappa;
     std::string status;
-    if (auto plan = planTo(target, base_kappa, Path(), 0.0, status)) {
+    if (auto plan = planTo(target, base_kappa, Path(), 0.0, design_speed, status)) {
       Manoeuvre m;
       m.kind = Manoeuvre::Kind::change;
       m.from = manoeuvre_.to;
@@ -279,6 +303,7 @@ bool HighwayController::startChange(std::size_t to, double design_speed, bool ov
       m.target_s = target_s;
       m.target = target;
       m.base_kappa = base_kappa;
+      m.design_speed = design_speed;
       m.plan = *plan;
       m.sigma_hint = plan->segments().empty() ? 0.0 : std::abs(plan->segments().front().sigma);
       m.overtake = overtake;
@@ -312,15 +337,21 @@ void HighwayController::decide(double t, double s, double lateral,
     return;
   }
   if (manoeuvre_.kind != Manoeuvre::Kind::keep) return;
-  // Commanded changes (scenario tests) wait for a safe gap.
+  // Commanded changes (scenario tests) wait for a safe gap, up to the timeout.
   if (!commands_.empty() && t >= commands_.front().time) {
-    const int direction = commands_.front().direction;
-    const auto to = std::ptrdiff_t(here) + direction;
+    const CommandedChange command = commands_.front();
+    const auto to = std::ptrdiff_t(here) + command.direction;
     if (to < 0 || to >= std::ptrdiff_t(road_.lanes.size())) {
-      commands_.erase(commands_.begin());  // no such lane: dropped, and the log says so
+      decideCommand("refused", std::string("no drivable lane to the ") + (command.direction > 0 ? "left" : "right") +
+                                   " of lane " + road_.lanes[here].id,
+                    t);
     } else if (const auto speed = laneChangeSpeed(std::size_t(to), s, duration, traffic);
                speed && startChange(std::size_t(to), *speed, false, false, "")) {
-      commands_.erase(commands_.begin());
+      decideCommand("done", "", t);
+    } else if (t - command.time >= params_.command_timeout) {
+      decideCommand("timed_out", "no safe gap to lane " + road_.lanes[std::size_t(to)].id + " within " +
+                                     std::to_string(int(std::lround(params_.command_timeout))) + " s",
+                    t);
     }
     return;
   }
@@ -333,7 +364,7 @@ void HighwayController::decide(double t, double s, double lateral,
         (!leader || v.s < leader->s))
       leader = &v;
   }
-  const double desired = std::min(params_.max_speed, road_.lanes[here].speed_limit);
+  const double desired = desiredSpeed(road_.lanes[here]);
   if (leader && leader->speed < desired - 1.0 && leader->s - leader->length - s < std::max(80.0, 5.0 * speed_) &&
       here + 1 < road_.lanes.size()) {
     if (const auto speed = laneChangeSpeed(here + 1, s, duration, traffic)) {
@@ -357,6 +388,18 @@ void HighwayController::decide(double t, double s, double lateral,
   }
 }
 
+void HighwayController::decideCommand(std::string status, std::string why, double t) {
+  outcomes_.push_back({commands_.front(), std::move(status), std::move(why), t});
+  commands_.erase(commands_.begin());
+}
+
+void HighwayController::expirePendingCommands(double t) {
+  while (!commands_.empty())
+    decideCommand("timed_out", commands_.front().time <= t ? "the run ended before a safe gap came"
+                                                           : "the run ended before the command's time",
+                  t);
+}
+
 ControlStep HighwayController::step(double t, double dt, const std::vector<TrafficVehicle>& traffic) {
   const auto clock_start = std::chrono::steady_clock::now();
   const CurveProjection here = road_.reference().project(xy(q_));
@@ -378,7 +421,7 @@ ControlStep HighwayController::step(double t, double dt, const std::vector<Traff
     // distance, applied as an arc for the whole step (it jumps; eq. of §2.3).
     const double lookahead = std::max(15.0, params_.pure_pursuit_lookahead_time * speed_);
     const Configuration aim = target_lane.centre.at(target_lane.centre.project(xy(q_)).s + lookahead);
-    const geometry::CurvatureBounds b = boundsFor(0.0, aim.kappa);
+    const geometry::CurvatureBounds b = boundsFor(0.0, aim.kappa, speed_);
     Configuration q = q_;
     q.kappa = purePursuitCurvature(q_, aim.x, aim.y, b.kappa_max);
     next = geometry::advance(q, 0.0, ds);
@@ -410,8 +453,8 @@ ControlStep HighwayController::step(double t, double dt, const std::vector<Traff
       status = "lane";
     } else if (manoeuvre_.kind != Manoeuvre::Kind::keep || manoeuvre_.target_s - lane_s >= ds) {
       // A fixed end point: if nothing disturbed the ego, the replan is the rest of the plan.
-      planned = planTo(manoeuvre_.target, manoeuvre_.base_kappa, manoeuvre_.plan, manoeuvre_.sigma_hint, status,
-                       manoeuvre_.sharpness_factor);
+      planned = planTo(manoeuvre_.target, manoeuvre_.base_kappa, manoeuvre_.plan, manoeuvre_.sigma_hint,
+                       std::max(speed_, manoeuvre_.design_speed), status, manoeuvre_.sharpness_factor);
       // The ego is still on the previous plan (it moves along it); a replan
       // sharper than that one would only lower the speed j_max allows.
       if (planned && !manoeuvre_.plan.empty() &&
@@ -428,7 +471,8 @@ ControlStep HighwayController::step(double t, double dt, const std::vector<Traff
         for (double stretch : {1.0, 1.5, 2.0}) {
           const double target_s = lane_s + stretch * base;
           const double base_kappa = target_lane.centre.at(lane_s + 0.5 * stretch * base).kappa;
-          if ((planned = planTo(target_lane.centre.at(target_s), base_kappa, Path(), 0.0, status, sharpness_factor))) {
+          if ((planned = planTo(target_lane.centre.at(target_s), base_kappa, Path(), 0.0, speed_, status,
+                                sharpness_factor))) {
             manoeuvre_.target_s = target_s;
             manoeuvre_.target = target_lane.centre.at(target_s);
             manoeuvre_.base_kappa = base_kappa;
@@ -446,7 +490,7 @@ ControlStep HighwayController::step(double t, double dt, const std::vector<Traff
       status = "kept_plan";
     } else {
       // Nothing to follow: unwind κ toward 0 at σmax, continuous by construction.
-      const double sigma_max = boundsFor(q_.kappa, 0.0).sigma_max;
+      const double sigma_max = boundsFor(q_.kappa, 0.0, speed_).sigma_max;
       const double sigma = q_.kappa > 0 ? -sigma_max : sigma_max;
       const double unwind = std::min(ds, std::abs(q_.kappa) / sigma_max);
       std::vector<geometry::Segment> segs;
@@ -474,6 +518,7 @@ ControlStep HighwayController::step(double t, double dt, const std::vector<Traff
         manoeuvre_.from = manoeuvre_.to;
         manoeuvre_.sigma_hint = 0.0;
         manoeuvre_.sharpness_factor = 1.0;
+        manoeuvre_.design_speed = 0.0;
       }
     } else {
       next = geometry::advance(plan.end(), 0.0, ds - plan.length());

@@ -42,6 +42,8 @@ const std::vector<ExpectationKey>& expectationKeys() {
       {"min_lane_change_s", "number > 0", "every lane change lasts at least this [s]"},
       {"max_lane_change_s", "number > 0", "every lane change lasts at most this [s]"},
       {"enters_forbidden_lane", "true | false", "whether the ego enters a lane its class may not use"},
+      {"command_outcomes", "[\"done\" | \"refused\" | \"timed_out\", ...]",
+       "what became of each commanded lane change, in the order they were decided, exactly"},
   };
   return keys;
 }
@@ -154,12 +156,20 @@ ScenarioExpectations parseExpectations(const json& expect, const std::string& so
   e.min_lane_change_s = p.number("min_lane_change_s", false);
   e.max_lane_change_s = p.number("max_lane_change_s", false);
   e.enters_forbidden_lane = p.boolean("enters_forbidden_lane");
+  if (expect.contains("command_outcomes")) {
+    const json& list = expect["command_outcomes"];
+    const auto known = [](const json& v) { return v == "done" || v == "refused" || v == "timed_out"; };
+    if (!list.is_array() || !std::all_of(list.begin(), list.end(), known))
+      p.fail("command_outcomes", "must be a list of \"done\", \"refused\" or \"timed_out\"");
+    e.command_outcomes = list.get<std::vector<std::string>>();
+  }
   if (e.within_s && !e.overtakes && !e.lane_changes) p.fail("within_s", "needs 'overtakes' or 'lane_changes' to apply to");
   if (e.min_lane_change_s && e.max_lane_change_s && *e.min_lane_change_s > *e.max_lane_change_s)
     p.fail("min_lane_change_s", "must not exceed 'max_lane_change_s' (" + figure(*e.max_lane_change_s) + ")");
   const bool any_check = e.overtakes || e.lane_changes || e.collisions || e.footprint_overlaps || e.max_a_lat ||
                          e.max_j_lat || e.max_avg_j_lat || e.end_lane || e.min_gap_m || e.min_ttc_s ||
-                         e.min_lane_change_s || e.max_lane_change_s || e.enters_forbidden_lane;
+                         e.min_lane_change_s || e.max_lane_change_s || e.enters_forbidden_lane ||
+                         e.command_outcomes;
   if (!any_check) throw ExpectationError(source + ": no check (give at least one of overtakes, collisions, max_a_lat, ...)");
   return e;
 }
@@ -283,6 +293,23 @@ std::vector<CheckResult> checkExpectations(const ScenarioExpectations& e, const 
                            std::string(is_max ? "longest" : "shortest") + " lane change " + figure(*worst) + " s" +
                                (ok ? (is_max ? " <= " : " >= ") : (is_max ? " > " : " < ")) + figure(*limit) + " s"});
       }
+    }
+  }
+  if (e.command_outcomes) {
+    const json* commands = entry(summary, {"commands"});
+    if (!commands || !commands->is_array()) {
+      missing("command_outcomes", "commands list");
+    } else {
+      std::vector<std::string> measured;
+      for (const auto& c : *commands) measured.push_back(c.value("status", std::string("?")));
+      const auto text = [](const std::vector<std::string>& list) {
+        std::string joined;
+        for (const auto& item : list) joined += (joined.empty() ? "" : ", ") + item;
+        return "[" + joined + "]";
+      };
+      const bool ok = measured == *e.command_outcomes;
+      results.push_back({"command_outcomes", ok,
+                         "command_outcomes " + text(measured) + (ok ? " == " : " != ") + text(*e.command_outcomes)});
     }
   }
   if (e.enters_forbidden_lane) {

@@ -203,6 +203,15 @@ std::string driverName(EgoDriver d, SumoLaneChange lc) {
   return "?";
 }
 
+// summary.json "commands": what became of each commanded lane change.
+json commandsJson(const std::vector<control::CommandOutcome>& outcomes) {
+  json list = json::array();
+  for (const auto& o : outcomes)
+    list.push_back({{"t", o.command.time}, {"to", o.command.direction > 0 ? "left" : "right"},
+                    {"status", o.status}, {"why", o.why}, {"decided_t", o.decided_at}});
+  return list;
+}
+
 std::string fixed(double v, int digits) {
   std::ostringstream s;
   s << std::fixed << std::setprecision(digits) << v;
@@ -260,6 +269,9 @@ RunResult runWith(const Scenario& scenario, const RunOptions& options) {
                {"controller", driverName(options.driver, options.sumo_lane_change)}, {"ego", ego},
                {"end_time", end_time}, {"seed", options.seed}};
   std::vector<double> controller_us;
+  // Commands when SUMO drives the ego (the controller keeps its own).
+  std::vector<control::CommandedChange> sumo_commands;
+  std::vector<control::CommandOutcome> sumo_outcomes;
   std::optional<control::HighwayController> controller;
   double sim_time = 0.0, min_gap = kInf, min_ttc = kInf;
   bool sumo_running = false;
@@ -318,6 +330,7 @@ RunResult runWith(const Scenario& scenario, const RunOptions& options) {
     params.ego_length = Api::Vehicle::getLength(ego);
     params.ego_width = Api::Vehicle::getWidth(ego);
     params.max_speed = Api::Vehicle::getMaxSpeed(ego);
+    params.speed_factor = Api::Vehicle::getSpeedFactor(ego);
     const control::RoadModel road = buildRoad<Api>(Api::Vehicle::getRoadID(ego), vclass);
     if (options.driver != EgoDriver::sumo && road.lanes.size() < 2)
       throw std::runtime_error("edge '" + Api::Vehicle::getRoadID(ego) + "' has no drivable neighbour lane for the ego");
@@ -339,8 +352,18 @@ RunResult runWith(const Scenario& scenario, const RunOptions& options) {
       const auto p = Api::Vehicle::getPosition(ego);
       view->followEgo(ego, p.x, p.y);
     }
+    {  // ego.csv starts where SUMO's fcd does: at the ego's departure. A state
+       // read after a step to time T is the one SUMO's fcd writes at T − dt.
+      const auto p = Api::Vehicle::getPosition(ego);
+      writeEgoRow(ego_csv, {Api::Simulation::getTime() - dt, p.x, p.y, fromSumoAngleDeg(Api::Vehicle::getAngle(ego)), 0, 0,
+                            Api::Vehicle::getSpeed(ego), Api::Vehicle::getAcceleration(ego), 0, 0,
+                            Api::Vehicle::getLaneIndex(ego), Api::Vehicle::getLateralLanePosition(ego),
+                            ccpilot_drives ? "keep" : "sumo", ccpilot_drives ? "depart" : "sumo", 0, kInf, kInf});
+    }
     StepPacer pacer(std::chrono::duration<double>(view ? dt : 0.0));
-    std::vector<control::CommandedChange> sumo_commands = options.commands;
+    if (!ccpilot_drives) sumo_commands = options.commands;
+    std::stable_sort(sumo_commands.begin(), sumo_commands.end(),
+                     [](const auto& a, const auto& b) { return a.time < b.time; });
     double last_progress = 0.0;
     // Where the ego was last seen, whoever drives it: leaving the network there
     // is "reached the end of its road" or "left early".
@@ -366,7 +389,7 @@ RunResult runWith(const Scenario& scenario, const RunOptions& options) {
         Api::Vehicle::moveToXY(ego, "", -1, step.q.x, step.q.y, toSumoAngleDeg(step.q.theta), kMoveToXYKeepExactPose);
         if (view) view->showPlan(step.plan, step.manoeuvre);
         const double v = step.speed;
-        row = {sim_time + dt, step.q.x, step.q.y, step.q.theta, step.q.kappa, step.sigma, v, step.acceleration,
+        row = {sim_time, step.q.x, step.q.y, step.q.theta, step.q.kappa, step.sigma, v, step.acceleration,
                v * v * step.q.kappa, v * v * v * step.sigma + 2.0 * v * step.acceleration * step.q.kappa,
                step.lane, step.lateral_offset, step.manoeuvre, step.planner_status, step.plan_time_us,
                step.min_gap, step.min_ttc};
@@ -374,8 +397,19 @@ RunResult runWith(const Scenario& scenario, const RunOptions& options) {
         min_gap = std::min(min_gap, step.min_gap);
         min_ttc = std::min(min_ttc, step.min_ttc);
       } else if (!sumo_commands.empty() && sim_time >= sumo_commands.front().time) {
-        const int lane = Api::Vehicle::getLaneIndex(ego) + sumo_commands.front().direction;
-        Api::Vehicle::changeLane(ego, lane, 5.0);
+        const control::CommandedChange command = sumo_commands.front();
+        const std::string edge = Api::Vehicle::getRoadID(ego);
+        const int lane = Api::Vehicle::getLaneIndex(ego) + command.direction;
+        if (lane >= 0 && lane < Api::Edge::getLaneNumber(edge) &&
+            drivableFor<Api>(edge + "_" + std::to_string(lane), vclass)) {
+          Api::Vehicle::changeLane(ego, lane, 5.0);
+          sumo_outcomes.push_back({command, "done", "", sim_time});
+        } else {
+          sumo_outcomes.push_back({command, "refused",
+                                   std::string("no drivable lane to the ") + (command.direction > 0 ? "left" : "right") +
+                                       " of lane " + Api::Vehicle::getLaneID(ego),
+                                   sim_time});
+        }
         sumo_commands.erase(sumo_commands.begin());
       }
       Api::Simulation::step();
@@ -390,7 +424,7 @@ RunResult runWith(const Scenario& scenario, const RunOptions& options) {
       }
       if (!ccpilot_drives) {
         const auto p = Api::Vehicle::getPosition(ego);
-        row = {Api::Simulation::getTime(), p.x, p.y, fromSumoAngleDeg(Api::Vehicle::getAngle(ego)), 0, 0,
+        row = {sim_time, p.x, p.y, fromSumoAngleDeg(Api::Vehicle::getAngle(ego)), 0, 0,
                Api::Vehicle::getSpeed(ego), Api::Vehicle::getAcceleration(ego), 0, 0,
                Api::Vehicle::getLaneIndex(ego), Api::Vehicle::getLateralLanePosition(ego), "sumo", "sumo", 0, 0, 0};
       }
@@ -467,6 +501,19 @@ RunResult runWith(const Scenario& scenario, const RunOptions& options) {
       }
     }
   }
+  std::vector<control::CommandOutcome> outcomes = sumo_outcomes;
+  if (controller) {
+    controller->expirePendingCommands(sim_time);
+    outcomes = controller->commandOutcomes();
+  } else {
+    for (const auto& c : sumo_commands) outcomes.push_back({c, "timed_out", "the run ended before the command's time", sim_time});
+  }
+  summary["commands"] = commandsJson(outcomes);
+  for (const auto& o : outcomes)
+    if (o.status != "done")
+      std::cerr << "ccpilot run: warning: lane change to the " << (o.command.direction > 0 ? "left" : "right")
+                << " commanded at t = " << fixed(o.command.time, 1) << " s " << (o.status == "refused" ? "refused" : "timed out")
+                << " at t = " << fixed(o.decided_at, 1) << " s: " << o.why << "\n";
   if (controller) {
     const auto& c = controller->counts();
     summary["lane_changes_started"] = c.lane_changes_started;
@@ -474,8 +521,10 @@ RunResult runWith(const Scenario& scenario, const RunOptions& options) {
     summary["lane_changes_aborted"] = c.lane_changes_aborted;
     summary["overtakes_completed"] = c.overtakes_completed;
   }
-  summary["min_gap_m"] = std::isfinite(min_gap) ? json(min_gap) : json(nullptr);
-  summary["min_ttc_s"] = std::isfinite(min_ttc) ? json(min_ttc) : json(nullptr);
+  // What the controller saw each step (vehicles in its path, in its road
+  // coordinates); "fcd" holds the same figures from what SUMO executed.
+  summary["controller_view"] = {{"min_gap_m", std::isfinite(min_gap) ? json(min_gap) : json(nullptr)},
+                                {"min_ttc_s", std::isfinite(min_ttc) ? json(min_ttc) : json(nullptr)}};
   summary["steps"] = steps;
   summary["controller_us_per_step_median"] = median(controller_us);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();

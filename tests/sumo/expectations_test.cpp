@@ -69,7 +69,8 @@ TEST(Expectations, ParsesEveryKey) {
                        {"min_ttc_s", 3},
                        {"min_lane_change_s", 4},
                        {"max_lane_change_s", 9},
-                       {"enters_forbidden_lane", false}};
+                       {"enters_forbidden_lane", false},
+                       {"command_outcomes", {"done", "refused"}}};
   ASSERT_EQ(expect.size(), expectationKeys().size()) << "every documented key is exercised";
   const ScenarioExpectations e = parseExpectations(expect, "expect.json");
   EXPECT_EQ(e.controller, "pp");
@@ -78,6 +79,7 @@ TEST(Expectations, ParsesEveryKey) {
   EXPECT_FALSE(e.commands[1].left);
   EXPECT_EQ(e.end_s, 30.0);
   EXPECT_EQ(e.seed, 7);
+  EXPECT_EQ(e.command_outcomes, (std::vector<std::string>{"done", "refused"}));
   EXPECT_EQ(e.overtakes, 1);
   EXPECT_EQ(e.within_s, 40.0);
   EXPECT_EQ(e.max_avg_j_lat, 0.6);

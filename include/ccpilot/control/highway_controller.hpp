@@ -45,6 +45,9 @@ struct HighwayParams {
   ComfortLimits comfort;
   double ego_length = 5.0, ego_width = 1.8;  ///< [m]
   double max_speed = 36.0;                   ///< the ego's own limit (vType maxSpeed) [m/s]
+  /// The vehicle's own speed factor (SUMO's speedFactor, drawn from speedDev):
+  /// its desired speed is the lane limit times it, as for SUMO's drivers.
+  double speed_factor = 1.0;
   // Longitudinal: IDM (Treiber et al. 2000) with a jerk limit.
   double max_acceleration = 1.5;       ///< [m/s²]
   double comfortable_deceleration = 2.0;  ///< [m/s²]
@@ -61,12 +64,23 @@ struct HighwayParams {
   double min_ttc = 4.0;                         ///< [s]
   double keep_lane_target_time = 3.0;           ///< lane-keeping target distance [s of travel]
   double pure_pursuit_lookahead_time = 2.0;     ///< pure pursuit look-ahead [s of travel]
+  double command_timeout = 30.0;                ///< a commanded change waits this long for a gap [s]
 };
 
 /// A lane change asked for at a time (scenario tests): +1 left, −1 right.
 struct CommandedChange {
   double time = 0.0;
   int direction = 0;
+};
+
+/// What became of a commanded change: "done" (the change started), "refused"
+/// (no lane that way) or "timed_out" (no safe gap within the timeout, or none
+/// before the run ended), with why.
+struct CommandOutcome {
+  CommandedChange command;
+  std::string status;
+  std::string why;
+  double decided_at = 0.0;  ///< [s]
 };
 
 /// What the controller did in one step.
@@ -102,6 +116,10 @@ class HighwayController {
   ControlStep step(double t, double dt, const std::vector<TrafficVehicle>& traffic);
 
   const ManoeuvreCounts& counts() const { return counts_; }
+  /// Commands decided so far, in the order they were decided.
+  const std::vector<CommandOutcome>& commandOutcomes() const { return outcomes_; }
+  /// Marks every command still waiting at time t (the run's end) as timed out.
+  void expirePendingCommands(double t);
   const RoadModel& road() const { return road_; }
 
  private:
@@ -111,6 +129,7 @@ class HighwayController {
     double target_s = 0.0;         // fixed end point along the reference [m]
     geometry::Configuration target;
     double base_kappa = 0.0;        // lane curvature the line-free profile is planned about [1/m]
+    double design_speed = 0.0;      // the highest speed the manoeuvre is designed to reach [m/s]
     double sigma_hint = 0.0;
     double sharpness_factor = 1.0;  // > 1 where lane keeping had to relax σmax(v)
     geometry::Path plan;
@@ -129,19 +148,30 @@ class HighwayController {
   void decide(double t, double s, double lateral, const std::vector<TrafficVehicle>& traffic);
   bool startChange(std::size_t to, double design_speed, bool overtake, bool return_after_overtake,
                    const std::string& overtaken);
-  /// Plans from the ego to target; `previous` (the rest of the plan being
-  /// followed, or empty) and `sigma_hint` seed the replan of a manoeuvre.
+  /// Plans from the ego to target, within the bounds for driving it at up to
+  /// `speed`; `previous` (the rest of the plan being followed, or empty) and
+  /// `sigma_hint` seed the replan of a manoeuvre.
   std::optional<geometry::Path> planTo(const geometry::Configuration& target, double base_kappa,
-                                       const geometry::Path& previous, double sigma_hint, std::string& status,
-                                       double sharpness_factor = 1.0) const;
-  geometry::CurvatureBounds boundsFor(double kappa_a, double kappa_b) const;
-  /// Length of a lane change over `lateral_distance` whose sharpness suits `speed`.
+                                       const geometry::Path& previous, double sigma_hint, double speed,
+                                       std::string& status, double sharpness_factor = 1.0) const;
+  /// Bounds for a path from curvature kappa_a to kappa_b driven at up to `speed`.
+  geometry::CurvatureBounds boundsFor(double kappa_a, double kappa_b, double speed) const;
+  /// Length of a lane change over `lateral_distance` whose sharpness and added
+  /// curvature suit `speed`.
   double laneChangeLength(double lateral_distance, double speed) const;
+  /// The lane's limit times the vehicle's speed factor, capped by its own limit [m/s].
+  double desiredSpeed(const LaneModel& lane) const;
+  /// The speed up to which the manoeuvre's plan keeps j = v³σ ≤ j_max and the
+  /// lateral acceleration it adds, v²|κ − κb|, ≤ a_max [m/s].
+  double manoeuvreSpeedCap() const;
 
   RoadModel road_;
   std::vector<std::vector<double>> curvature_ahead_;  // per lane: |κ| every kCurvatureSampleM along it
   HighwayParams params_;
-  std::vector<CommandedChange> commands_;
+  std::vector<CommandedChange> commands_;  // pending, earliest first
+  std::vector<CommandOutcome> outcomes_;
+  /// Takes the earliest pending command off the queue with its outcome.
+  void decideCommand(std::string status, std::string why, double t);
   geometry::Configuration q_;
   double speed_ = 0.0, acceleration_ = 0.0;
   Manoeuvre manoeuvre_;

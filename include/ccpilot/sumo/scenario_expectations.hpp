@@ -50,6 +50,7 @@ struct ScenarioExpectations {
   std::optional<double> min_gap_m, min_ttc_s;
   std::optional<double> min_lane_change_s, max_lane_change_s;
   std::optional<bool> enters_forbidden_lane;
+  std::optional<std::vector<std::string>> command_outcomes;  ///< done | refused | timed_out, in order
 };
 
 /// Parses an expect.json object; `source` (the file) prefixes every message.
