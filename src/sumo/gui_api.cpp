@@ -157,6 +157,12 @@ double Gui::Simulation::getDeltaT() {
 std::vector<std::string> Gui::Simulation::getLoadedIDList() {
   return guarded([&] { return libtraci::Simulation::getLoadedIDList(); });
 }
+double Gui::Simulation::getEndTime() {
+  return guarded([&] { return libtraci::Simulation::getEndTime(); });
+}
+std::vector<std::string> Gui::Simulation::getStartingTeleportIDList() {
+  return guarded([&] { return libtraci::Simulation::getStartingTeleportIDList(); });
+}
 
 std::vector<std::string> Gui::Vehicle::getIDList() {
   return guarded([&] { return libtraci::Vehicle::getIDList(); });
@@ -212,6 +218,28 @@ void Gui::Vehicle::add(const std::string& id, const std::string& route, const st
 }
 void Gui::Vehicle::remove(const std::string& id) {
   guarded([&] { libtraci::Vehicle::remove(id); });
+}
+
+double Gui::Vehicle::getSpeedFactor(const std::string& id) {
+  return guarded([&] { return libtraci::Vehicle::getSpeedFactor(id); });
+}
+std::string Gui::Vehicle::getLaneID(const std::string& id) {
+  return guarded([&] { return libtraci::Vehicle::getLaneID(id); });
+}
+std::vector<std::string> Gui::Vehicle::getRoute(const std::string& id) {
+  return guarded([&] { return libtraci::Vehicle::getRoute(id); });
+}
+int Gui::Vehicle::getRouteIndex(const std::string& id) {
+  return guarded([&] { return libtraci::Vehicle::getRouteIndex(id); });
+}
+std::vector<libsumo::TraCINextTLSData> Gui::Vehicle::getNextTLS(const std::string& id) {
+  return guarded([&] { return libtraci::Vehicle::getNextTLS(id); });
+}
+std::vector<libsumo::TraCIConnection> Gui::Lane::getLinks(const std::string& id) {
+  return guarded([&] { return libtraci::Lane::getLinks(id); });
+}
+std::string Gui::Lane::getEdgeID(const std::string& id) {
+  return guarded([&] { return libtraci::Lane::getEdgeID(id); });
 }
 
 std::vector<std::string> Gui::Lane::getAllowed(const std::string& id) {

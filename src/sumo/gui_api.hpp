@@ -37,6 +37,8 @@ struct Gui {
     static double getTime();
     static double getDeltaT();
     static std::vector<std::string> getLoadedIDList();
+    static double getEndTime();
+    static std::vector<std::string> getStartingTeleportIDList();
   };
   struct Vehicle {
     static std::vector<std::string> getIDList();
@@ -59,6 +61,11 @@ struct Gui {
     /// Departs at the next step, wherever moveToXY puts it.
     static void add(const std::string& id, const std::string& route, const std::string& type);
     static void remove(const std::string& id);
+    static double getSpeedFactor(const std::string& id);
+    static std::string getLaneID(const std::string& id);
+    static std::vector<std::string> getRoute(const std::string& id);
+    static int getRouteIndex(const std::string& id);
+    static std::vector<libsumo::TraCINextTLSData> getNextTLS(const std::string& id);
   };
   struct Lane {
     static std::vector<std::string> getAllowed(const std::string& id);
@@ -66,6 +73,8 @@ struct Gui {
     static libsumo::TraCIPositionVector getShape(const std::string& id);
     static double getWidth(const std::string& id);
     static double getMaxSpeed(const std::string& id);
+    static std::vector<libsumo::TraCIConnection> getLinks(const std::string& id);
+    static std::string getEdgeID(const std::string& id);
   };
   struct Edge {
     static int getLaneNumber(const std::string& id);
