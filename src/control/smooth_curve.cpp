@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace ccpilot::control {
@@ -64,12 +65,22 @@ geometry::Configuration SmoothCurve::at(double s) const {
 }
 
 CurveProjection SmoothCurve::project(const Eigen::Vector2d& p) const {
+  return project(p, -std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity());
+}
+
+CurveProjection SmoothCurve::project(const Eigen::Vector2d& p, double s_from, double s_to) const {
   // Closest polyline segment first, then Newton on (r(s) − p)·r'(s) = 0. The
   // segments are searched chunk by chunk, nearest bounding box first, and a
   // chunk whose box is farther than the best segment so far holds no better one.
   std::vector<std::pair<double, const Chunk*>> order;
   order.reserve(chunks_.size());
-  for (const Chunk& chunk : chunks_) order.emplace_back(chunk.box.squaredExteriorDistance(p), &chunk);
+  for (const Chunk& chunk : chunks_)
+    if (t_[chunk.last] >= s_from && t_[chunk.first] <= s_to)
+      order.emplace_back(chunk.box.squaredExteriorDistance(p), &chunk);
+  if (order.empty()) {  // the window lies beyond an end: the nearest end chunk
+    const Chunk& end = s_from > length() ? chunks_.back() : chunks_.front();
+    order.emplace_back(end.box.squaredExteriorDistance(p), &end);
+  }
   std::sort(order.begin(), order.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   double best_distance = std::numeric_limits<double>::infinity(), s = 0.0;
   for (const auto& [box_distance, chunk] : order) {

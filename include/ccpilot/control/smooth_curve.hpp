@@ -28,6 +28,9 @@ class SmoothCurve {
   geometry::Configuration at(double s) const;
   /// Closest point of the curve to p (s clamped to the curve's ends).
   CurveProjection project(const Eigen::Vector2d& p) const;
+  /// Closest point of the curve's part between s_from and s_to to p: on a long
+  /// curve (a route), a point known to be near s is found without searching it all.
+  CurveProjection project(const Eigen::Vector2d& p, double s_from, double s_to) const;
 
  private:
   struct Derivatives {

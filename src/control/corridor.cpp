@@ -1,0 +1,304 @@
+#include "ccpilot/control/corridor.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <optional>
+
+namespace ccpilot::control {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+// A lane's lateral position is sampled this often along it [m].
+constexpr double kOffsetSampleM = 5.0;
+// Where the reference passes from a lane that ends to one that goes on, it
+// blends from one to the other over this much of the ending lane [m].
+constexpr double kReferenceBlendM = 200.0;
+// Projections that follow a curve point by point search this far around the last [m].
+constexpr double kTrackingWindowM = 60.0;
+
+// A chain of net lanes joined by connections, before smoothing.
+struct RawChain {
+  std::vector<Eigen::Vector2d> points;
+  std::vector<double> arc;  // cumulative length at each point
+  std::vector<std::pair<double, CorridorLane::Piece>> pieces;  // raw arc where each starts
+  std::size_t first_edge = 0, last_edge = 0;
+  std::size_t last_lane = 0;  // position of its last edge lane in that edge's lanes
+
+  void append(const NetLane& lane, const std::string& edge) {
+    if (lane.shape.size() < 2)
+      throw CorridorError("lane '" + lane.id + "' has no shape (fewer than two points)");
+    for (const auto& p : lane.shape)
+      if (!p.allFinite()) throw CorridorError("lane '" + lane.id + "' has a non-finite shape point");
+    CorridorLane::Piece piece{lane.id, edge, lane.sumo_index, lane.width, lane.speed_limit, 0.0};
+    for (const auto& p : lane.shape) {
+      if (!points.empty() && (p - points.back()).norm() <= 1e-9) {
+        if (&p == &lane.shape.front()) pieces.emplace_back(arc.back(), piece);
+        continue;
+      }
+      arc.push_back(points.empty() ? 0.0 : arc.back() + (p - points.back()).norm());
+      points.push_back(p);
+      if (&p == &lane.shape.front()) pieces.emplace_back(arc.back(), piece);
+    }
+  }
+  double length() const { return arc.empty() ? 0.0 : arc.back(); }
+};
+
+// Chains over the route: each lane of the first edge starts one; at every edge
+// boundary the connections are matched one to one, straightest first (the
+// connection whose lanes meet with the smallest gap), so a lane continues
+// into at most one lane and a lane is continued by at most one. A lane left
+// unmatched ends there (a lane drop, a merge, a lane the route leaves); a lane
+// of the next edge left unmatched starts a chain (an acceleration lane).
+std::vector<RawChain> buildChains(const std::vector<RouteEdge>& route) {
+  std::vector<RawChain> chains;
+  std::vector<std::size_t> open;  // chain of each lane of the current edge
+  for (std::size_t k = 0; k < route.front().lanes.size(); ++k) {
+    RawChain& c = chains.emplace_back();
+    c.append(route.front().lanes[k], route.front().id);
+    c.first_edge = c.last_edge = 0;
+    c.last_lane = k;
+    open.push_back(chains.size() - 1);
+  }
+  for (std::size_t e = 0; e + 1 < route.size(); ++e) {
+    const RouteEdge& edge = route[e];
+    const RouteEdge& next = route[e + 1];
+    if (next.lanes.empty()) throw CorridorError("edge '" + next.id + "' has no lane the vehicle may use");
+    std::vector<std::pair<double, const RouteEdge::Link*>> candidates;
+    for (const auto& link : edge.links) {
+      if (link.from >= edge.lanes.size() || link.to >= next.lanes.size())
+        throw CorridorError("a connection of edge '" + edge.id + "' names a lane it does not have");
+      const double gap = (edge.lanes[link.from].shape.back() - next.lanes[link.to].shape.front()).norm();
+      candidates.emplace_back(gap, &link);
+    }
+    if (candidates.empty())
+      throw CorridorError("no drivable connection from edge '" + edge.id + "' to edge '" + next.id +
+                          "' for the vehicle's class");
+    std::stable_sort(candidates.begin(), candidates.end(),
+                     [](const auto& a, const auto& b) { return a.first < b.first; });
+    std::vector<bool> from_used(edge.lanes.size(), false), to_used(next.lanes.size(), false);
+    std::vector<std::size_t> next_open(next.lanes.size(), std::size_t(-1));
+    for (const auto& [gap, link] : candidates) {
+      if (from_used[link->from] || to_used[link->to]) continue;
+      from_used[link->from] = to_used[link->to] = true;
+      RawChain& c = chains[open[link->from]];
+      for (const NetLane& via : link->via) c.append(via, "");
+      c.append(next.lanes[link->to], next.id);
+      c.last_edge = e + 1;
+      c.last_lane = link->to;
+      next_open[link->to] = open[link->from];
+    }
+    for (std::size_t k = 0; k < next.lanes.size(); ++k) {
+      if (to_used[k]) continue;
+      RawChain& c = chains.emplace_back();
+      c.append(next.lanes[k], next.id);
+      c.first_edge = c.last_edge = e + 1;
+      c.last_lane = k;
+      next_open[k] = chains.size() - 1;
+    }
+    open = next_open;
+  }
+  return chains;
+}
+
+Eigen::Vector2d pointAt(const RawChain& c, double u) {
+  u = std::clamp(u, 0.0, c.length());
+  const auto it = std::upper_bound(c.arc.begin(), c.arc.end(), u);
+  const std::size_t i = std::min<std::size_t>(std::max<std::ptrdiff_t>(it - c.arc.begin() - 1, 0), c.arc.size() - 2);
+  const double span = c.arc[i + 1] - c.arc[i];
+  const double w = span > 0 ? (u - c.arc[i]) / span : 0.0;
+  return c.points[i] + w * (c.points[i + 1] - c.points[i]);
+}
+
+// The reference line: the chain reaching farthest from the first edge; where
+// it ends before the route does, it blends into the nearest chain beside it
+// that goes on farther, and so on to the route's end.
+std::vector<Eigen::Vector2d> referencePolyline(const std::vector<RawChain>& chains, const std::vector<RouteEdge>& route) {
+  const auto better = [&](std::size_t a, std::size_t b) {  // farther, then rightmost
+    return chains[a].last_edge != chains[b].last_edge ? chains[a].last_edge > chains[b].last_edge
+                                                      : chains[a].last_lane < chains[b].last_lane;
+  };
+  std::size_t current = 0;
+  for (std::size_t i = 1; i < chains.size(); ++i)
+    if (chains[i].first_edge == 0 && better(i, current)) current = i;
+  std::vector<Eigen::Vector2d> points;
+  double from_arc = -1.0;  // the current chain's points beyond this are the reference's
+  const auto take = [&](const RawChain& c, double below) {
+    for (std::size_t k = 0; k < c.points.size(); ++k)
+      if (c.arc[k] > from_arc && c.arc[k] < below) points.push_back(c.points[k]);
+  };
+  while (chains[current].last_edge + 1 < route.size()) {
+    const RawChain& a = chains[current];
+    std::optional<std::size_t> next;
+    double nearest = kInf;
+    for (std::size_t i = 0; i < chains.size(); ++i) {
+      const RawChain& b = chains[i];
+      if (b.first_edge > a.last_edge || b.last_edge <= a.last_edge) continue;
+      const double d = std::abs(SmoothCurve(b.points).project(a.points.back()).lateral);
+      if (d < nearest) nearest = d, next = i;
+    }
+    if (!next)
+      throw CorridorError("no lane of edge '" + route[a.last_edge].id + "' leads on to edge '" +
+                          route[a.last_edge + 1].id + "' for the vehicle's class");
+    const RawChain& b = chains[*next];
+    const SmoothCurve b_line(b.points);
+    // Over the ending lane's last part: (1 − w) a + w b, w a smoothstep in its arc.
+    const double blend_from = std::max(from_arc, a.length() - kReferenceBlendM);
+    take(a, blend_from);
+    double b_arc = 0.0;
+    for (double u = blend_from; u <= a.length() + 1e-9; u += 2.0) {
+      const Eigen::Vector2d pa = pointAt(a, u);
+      const CurveProjection on_b = b_line.project(pa);
+      const double x = a.length() > blend_from ? (u - blend_from) / (a.length() - blend_from) : 1.0;
+      const double w = x * x * (3.0 - 2.0 * x);
+      const auto pb = b_line.at(on_b.s);
+      points.push_back((1.0 - w) * pa + w * Eigen::Vector2d(pb.x, pb.y));
+      b_arc = on_b.s;
+    }
+    from_arc = b_arc + 1.0;
+    current = *next;
+  }
+  take(chains[current], kInf);
+  return points;
+}
+
+}  // namespace
+
+namespace {
+// Linear interpolation of samples `values` at `s` in the increasing `at`, clamped to its ends.
+double interpolate(const std::vector<double>& at, const std::vector<double>& values, double s) {
+  if (at.size() == 1) return values.front();
+  const auto it = std::upper_bound(at.begin(), at.end(), s);
+  const std::size_t i = std::min<std::size_t>(std::max<std::ptrdiff_t>(it - at.begin() - 1, 0), at.size() - 2);
+  const double span = at[i + 1] - at[i];
+  const double w = span > 0 ? std::clamp((s - at[i]) / span, 0.0, 1.0) : 0.0;
+  return values[i] + w * (values[i + 1] - values[i]);
+}
+}  // namespace
+
+double CorridorLane::offsetAt(double s) const { return interpolate(offset_samples_s, offset_samples_d, s); }
+
+double CorridorLane::centreAt(double s) const { return interpolate(offset_samples_s, offset_samples_u, s); }
+
+const CorridorLane::Piece& CorridorLane::pieceAt(double u) const {
+  const auto it = std::upper_bound(pieces.begin(), pieces.end(), u,
+                                   [](double value, const Piece& p) { return value < p.begin; });
+  return it == pieces.begin() ? pieces.front() : *std::prev(it);
+}
+
+Corridor::Corridor(const std::vector<RouteEdge>& route, const CorridorOptions& options)
+    : Corridor(build(route, options)) {}
+
+Corridor::Corridor(Parts parts) : lanes_(std::move(parts.lanes)), reference_(std::move(parts.reference)) {}
+
+Corridor::Parts Corridor::build(const std::vector<RouteEdge>& route, const CorridorOptions& options) {
+  if (route.empty()) throw CorridorError("the route has no edge");
+  if (route.front().lanes.empty()) throw CorridorError("edge '" + route.front().id + "' has no lane the vehicle may use");
+  const std::vector<RawChain> chains = buildChains(route);
+  Parts parts{{}, SmoothCurve(smoothPolyline(referencePolyline(chains, route), options.smoothing).points)};
+  const SmoothCurve& reference = parts.reference;
+  for (const RawChain& raw : chains) {
+    const SmoothedPolyline smoothed = smoothPolyline(raw.points, options.smoothing);
+    CorridorLane lane{SmoothCurve(smoothed.points), {}, 0.0, 0.0, raw.last_edge + 1 == route.size(),
+                      smoothed.max_deviation, {}, {}, {}};
+    // A piece's start: its raw arc carried onto the smoothed curve's
+    // parameter through the resampled points (each knows its raw arc).
+    std::vector<double> knot{0.0};
+    for (std::size_t i = 1; i < smoothed.points.size(); ++i)
+      knot.push_back(knot.back() + (smoothed.points[i] - smoothed.points[i - 1]).norm());
+    for (const auto& [raw_arc, piece] : raw.pieces) {
+      const auto it = std::upper_bound(smoothed.input_arc.begin(), smoothed.input_arc.end(), raw_arc);
+      const std::size_t i = std::min<std::size_t>(std::max<std::ptrdiff_t>(it - smoothed.input_arc.begin() - 1, 0),
+                                                  smoothed.input_arc.size() - 1);
+      const double span = i + 1 < knot.size() ? smoothed.input_arc[i + 1] - smoothed.input_arc[i] : 0.0;
+      const double w = span > 0 ? (raw_arc - smoothed.input_arc[i]) / span : 0.0;
+      CorridorLane::Piece p = piece;
+      p.begin = i + 1 < knot.size() ? knot[i] + w * (knot[i + 1] - knot[i]) : knot.back();
+      lane.pieces.push_back(p);
+    }
+    // Its lateral position along the reference, followed point by point.
+    double s_hint = reference.project(smoothed.points.front()).s;
+    for (double u = 0.0;; u = std::min(u + kOffsetSampleM, lane.centre.length())) {
+      const auto q = lane.centre.at(u);
+      const CurveProjection p = reference.project({q.x, q.y}, s_hint - kTrackingWindowM, s_hint + kTrackingWindowM);
+      if (lane.offset_samples_s.empty() || p.s > lane.offset_samples_s.back()) {
+        lane.offset_samples_s.push_back(p.s);
+        lane.offset_samples_d.push_back(p.lateral);
+        lane.offset_samples_u.push_back(u);
+      }
+      s_hint = p.s;
+      if (u >= lane.centre.length()) break;
+    }
+    lane.s_begin = lane.offset_samples_s.front();
+    lane.s_end = lane.offset_samples_s.back();
+    parts.lanes.push_back(std::move(lane));
+  }
+  return parts;
+}
+
+std::optional<std::size_t> Corridor::laneAt(double s, double d) const {
+  std::optional<std::size_t> best;
+  double best_distance = kInf;
+  for (std::size_t i = 0; i < lanes_.size(); ++i) {
+    const CorridorLane& lane = lanes_[i];
+    if (s < lane.s_begin || s > lane.s_end) continue;
+    const double distance = std::abs(d - lane.offsetAt(s));
+    const double half_width = 0.5 * lane.widthAt(s);
+    if (distance <= half_width && distance < best_distance) best_distance = distance, best = i;
+  }
+  return best;
+}
+
+std::size_t Corridor::nearestLane(double s, double d) const {
+  std::size_t best = 0;
+  double best_distance = kInf;
+  for (std::size_t i = 0; i < lanes_.size(); ++i) {
+    const CorridorLane& lane = lanes_[i];
+    const double outside = std::max({lane.s_begin - s, s - lane.s_end, 0.0});
+    const double distance = std::hypot(outside, d - lane.offsetAt(s));
+    if (distance < best_distance) best_distance = distance, best = i;
+  }
+  return best;
+}
+
+std::optional<std::size_t> Corridor::neighbour(std::size_t lane, double s, int side) const {
+  const double own = lanes_[lane].offsetAt(s);
+  std::optional<std::size_t> best;
+  double best_step = kInf;
+  for (std::size_t i = 0; i < lanes_.size(); ++i) {
+    if (i == lane || s < lanes_[i].s_begin || s > lanes_[i].s_end) continue;
+    const double step = side * (lanes_[i].offsetAt(s) - own);
+    // The next lane over: beside it, not two lanes away or overlapping it.
+    if (step > 0.5 && step < 6.0 && step < best_step) best_step = step, best = i;
+  }
+  return best;
+}
+
+double Corridor::remaining(std::size_t lane, double s) const {
+  return lanes_[lane].continues ? kInf : lanes_[lane].s_end - s;
+}
+
+std::optional<Corridor::RequiredChange> Corridor::requiredChange(std::size_t lane, double s) const {
+  if (lanes_[lane].continues) return std::nullopt;
+  std::optional<RequiredChange> best;
+  double best_end = lanes_[lane].s_end;
+  for (int side : {-1, +1}) {
+    std::size_t at = lane;
+    for (int count = 1; count <= 8; ++count) {
+      const auto next = neighbour(at, s, side);
+      if (!next) break;
+      at = *next;
+      const double end = lanes_[at].continues ? kInf : lanes_[at].s_end;
+      // The nearest lane that goes on farther; of two at the same count, the one going farthest.
+      if (end > best_end + 1.0 && (!best || count < best->count || (count == best->count && end > best_end))) {
+        best = RequiredChange{side, count, *neighbour(lane, s, side)};
+        best_end = end;
+      }
+      if (best && count >= best->count) break;
+    }
+  }
+  return best;
+}
+
+}  // namespace ccpilot::control
