@@ -6,6 +6,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <memory>
 
 #include "ccpilot/control/highway_controller.hpp"
 
@@ -13,20 +15,50 @@ namespace {
 
 using namespace ccpilot::control;
 
-RoadModel straightRoad() {
-  RoadModel road;
+// A straight 5 km three-lane road as one route edge.
+std::shared_ptr<const Corridor> straightRoad() {
+  RouteEdge edge{"road", {}, {}};
   for (int i = 0; i < 3; ++i) {
     const double y = 3.5 * i;
-    road.lanes.push_back({"road_" + std::to_string(i), i, 3.5, 33.33,
-                          SmoothCurve({{0.0, y}, {5000.0, y}}), y});
+    edge.lanes.push_back({"road_" + std::to_string(i), i, 3.5, 33.33, {{0.0, y}, {5000.0, y}}});
   }
-  return road;
+  return std::make_shared<const Corridor>(std::vector<RouteEdge>{edge});
 }
+
+// A route of `km` kilometres: 300 m edges of three lanes whose polylines kink
+// every 25 m, joined by 10 m junction lanes (the corridor is built over all of it).
+std::vector<RouteEdge> longRoute(double km) {
+  std::vector<RouteEdge> route;
+  double x = 0.0;
+  for (int e = 0; x < km * 1000.0; ++e) {
+    RouteEdge edge{"e" + std::to_string(e), {}, {}};
+    for (int i = 0; i < 3; ++i) {
+      NetLane lane{edge.id + "_" + std::to_string(i), i, 3.5, 33.33, {}};
+      for (double u = 0.0; u <= 300.0; u += 25.0)
+        lane.shape.emplace_back(x + u, 3.5 * i + 0.3 * std::sin(0.01 * (x + u)) + (int(u / 25) % 2) * 0.05);
+      edge.lanes.push_back(lane);
+    }
+    if (!route.empty())
+      for (std::size_t i = 0; i < 3; ++i)
+        route.back().links.push_back({i, i, {{":j" + std::to_string(e) + "_" + std::to_string(i), 0, 3.5, 33.33,
+                                              {route.back().lanes[i].shape.back(), edge.lanes[i].shape.front()}}}});
+    route.push_back(edge);
+    x += 310.0;
+  }
+  return route;
+}
+
+void BM_CorridorBuild(benchmark::State& state) {
+  const std::vector<RouteEdge> route = longRoute(double(state.range(0)));
+  for (auto _ : state) benchmark::DoNotOptimize(Corridor(route));
+  state.counters["edges"] = double(route.size());
+}
+BENCHMARK(BM_CorridorBuild)->Arg(5)->Arg(50)->Unit(benchmark::kMillisecond);
 
 void runHighway(benchmark::State& state, LateralController lateral) {
   HighwayParams params;
   params.lateral = lateral;
-  const RoadModel road = straightRoad();
+  const std::shared_ptr<const Corridor> road = straightRoad();
   constexpr double kStep = 0.1;  // [s]
   constexpr int kSteps = 400;
   std::vector<double> step_us;

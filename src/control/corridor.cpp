@@ -12,9 +12,8 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 // A lane's lateral position is sampled this often along it [m].
 constexpr double kOffsetSampleM = 5.0;
-// Where the reference passes from a lane that ends to one that goes on, it
-// blends from one to the other over this much of the ending lane [m].
-constexpr double kReferenceBlendM = 200.0;
+// Where the reference goes on beside a lane, it is sampled this often [m].
+constexpr double kReferenceStepM = 4.0;
 // Projections that follow a curve point by point search this far around the last [m].
 constexpr double kTrackingWindowM = 60.0;
 
@@ -102,18 +101,12 @@ std::vector<RawChain> buildChains(const std::vector<RouteEdge>& route) {
   return chains;
 }
 
-Eigen::Vector2d pointAt(const RawChain& c, double u) {
-  u = std::clamp(u, 0.0, c.length());
-  const auto it = std::upper_bound(c.arc.begin(), c.arc.end(), u);
-  const std::size_t i = std::min<std::size_t>(std::max<std::ptrdiff_t>(it - c.arc.begin() - 1, 0), c.arc.size() - 2);
-  const double span = c.arc[i + 1] - c.arc[i];
-  const double w = span > 0 ? (u - c.arc[i]) / span : 0.0;
-  return c.points[i] + w * (c.points[i + 1] - c.points[i]);
-}
-
 // The reference line: the chain reaching farthest from the first edge; where
-// it ends before the route does, it blends into the nearest chain beside it
-// that goes on farther, and so on to the route's end.
+// it ends before the route does, it goes on parallel to the nearest chain
+// beside it that reaches farther, at the same lateral distance from that one
+// as it had when the first ended, and so on to the route's end. So every
+// lane's lateral position d(s) stays continuous, and a vehicle keeping its
+// lane keeps its d, wherever lanes end or begin.
 std::vector<Eigen::Vector2d> referencePolyline(const std::vector<RawChain>& chains, const std::vector<RouteEdge>& route) {
   const auto better = [&](std::size_t a, std::size_t b) {  // farther, then rightmost
     return chains[a].last_edge != chains[b].last_edge ? chains[a].last_edge > chains[b].last_edge
@@ -122,12 +115,7 @@ std::vector<Eigen::Vector2d> referencePolyline(const std::vector<RawChain>& chai
   std::size_t current = 0;
   for (std::size_t i = 1; i < chains.size(); ++i)
     if (chains[i].first_edge == 0 && better(i, current)) current = i;
-  std::vector<Eigen::Vector2d> points;
-  double from_arc = -1.0;  // the current chain's points beyond this are the reference's
-  const auto take = [&](const RawChain& c, double below) {
-    for (std::size_t k = 0; k < c.points.size(); ++k)
-      if (c.arc[k] > from_arc && c.arc[k] < below) points.push_back(c.points[k]);
-  };
+  std::vector<Eigen::Vector2d> points = chains[current].points;
   while (chains[current].last_edge + 1 < route.size()) {
     const RawChain& a = chains[current];
     std::optional<std::size_t> next;
@@ -135,7 +123,7 @@ std::vector<Eigen::Vector2d> referencePolyline(const std::vector<RawChain>& chai
     for (std::size_t i = 0; i < chains.size(); ++i) {
       const RawChain& b = chains[i];
       if (b.first_edge > a.last_edge || b.last_edge <= a.last_edge) continue;
-      const double d = std::abs(SmoothCurve(b.points).project(a.points.back()).lateral);
+      const double d = std::abs(SmoothCurve(b.points).project(points.back()).lateral);
       if (d < nearest) nearest = d, next = i;
     }
     if (!next)
@@ -143,23 +131,15 @@ std::vector<Eigen::Vector2d> referencePolyline(const std::vector<RawChain>& chai
                           route[a.last_edge + 1].id + "' for the vehicle's class");
     const RawChain& b = chains[*next];
     const SmoothCurve b_line(b.points);
-    // Over the ending lane's last part: (1 − w) a + w b, w a smoothstep in its arc.
-    const double blend_from = std::max(from_arc, a.length() - kReferenceBlendM);
-    take(a, blend_from);
-    double b_arc = 0.0;
-    for (double u = blend_from; u <= a.length() + 1e-9; u += 2.0) {
-      const Eigen::Vector2d pa = pointAt(a, u);
-      const CurveProjection on_b = b_line.project(pa);
-      const double x = a.length() > blend_from ? (u - blend_from) / (a.length() - blend_from) : 1.0;
-      const double w = x * x * (3.0 - 2.0 * x);
-      const auto pb = b_line.at(on_b.s);
-      points.push_back((1.0 - w) * pa + w * Eigen::Vector2d(pb.x, pb.y));
-      b_arc = on_b.s;
+    const CurveProjection join = b_line.project(points.back());
+    for (double u = join.s + kReferenceStepM; u < b_line.length(); u += kReferenceStepM) {
+      const geometry::Configuration q = b_line.at(u);
+      points.emplace_back(q.x - join.lateral * std::sin(q.theta), q.y + join.lateral * std::cos(q.theta));
     }
-    from_arc = b_arc + 1.0;
+    const geometry::Configuration end = b_line.at(b_line.length());
+    points.emplace_back(end.x - join.lateral * std::sin(end.theta), end.y + join.lateral * std::cos(end.theta));
     current = *next;
   }
-  take(chains[current], kInf);
   return points;
 }
 

@@ -22,6 +22,15 @@ constexpr double kOnLaneHeadingTolerance = 1e-5;  // [rad]
 constexpr double kOnLaneCurvatureTolerance = 1e-6;  // [1/m]
 // Lane curvature is sampled this often for the speed law's look-ahead.
 constexpr double kCurvatureSampleM = 10.0;
+// Points near the ego are projected onto curves within this of its position [m].
+constexpr double kSearchWindowM = 500.0;
+// A standing obstacle (a lane's end, a red signal) is braked for once stopping
+// short of it takes this fraction of the comfortable deceleration.
+constexpr double kStopBrakingFraction = 0.75;
+// No overtake when the ego's lane, or the one it would pass in, ends within this [m].
+constexpr double kNoOvertakeBeforeLaneEndM = 2000.0;
+// No return to a lane that ends within this [m] (unless the route needs it).
+constexpr double kNoReturnBeforeLaneEndM = 1000.0;
 
 // Relative increase of the peak sharpness over the current plan's that counts
 // as a sharper replan (the same path replanned differs by rounding only).
@@ -41,22 +50,16 @@ bool overlapsLaterally(double lateral_a, double width_a, double lateral_b, doubl
 
 }  // namespace
 
-std::optional<std::size_t> RoadModel::laneAt(double lateral) const {
-  for (std::size_t i = 0; i < lanes.size(); ++i)
-    if (std::abs(lateral - lanes[i].offset) <= 0.5 * lanes[i].width) return i;
-  return std::nullopt;
-}
-
-HighwayController::HighwayController(RoadModel road, HighwayParams params,
+HighwayController::HighwayController(std::shared_ptr<const Corridor> corridor, HighwayParams params,
                                      std::vector<CommandedChange> commands)
-    : road_(std::move(road)), params_(params), commands_(std::move(commands)) {
-  if (road_.lanes.empty()) throw std::invalid_argument("the road has no drivable lane for the ego");
+    : corridor_(std::move(corridor)), params_(params), commands_(std::move(commands)) {
+  if (!corridor_ || corridor_->lanes().empty()) throw std::invalid_argument("the corridor has no lane for the ego");
   std::sort(commands_.begin(), commands_.end(),
             [](const CommandedChange& a, const CommandedChange& b) { return a.time < b.time; });
-  for (const LaneModel& lane : road_.lanes) {
+  for (const CorridorLane& lane : corridor_->lanes()) {
     std::vector<double>& samples = curvature_ahead_.emplace_back();
-    for (double s = 0.0; s <= lane.centre.length() + kCurvatureSampleM; s += kCurvatureSampleM)
-      samples.push_back(std::abs(lane.centre.at(s).kappa));
+    for (double u = 0.0; u <= lane.centre.length() + kCurvatureSampleM; u += kCurvatureSampleM)
+      samples.push_back(std::abs(lane.centre.at(u).kappa));
   }
 }
 
@@ -64,9 +67,19 @@ void HighwayController::reset(const Configuration& q, double speed) {
   q_ = q;
   speed_ = speed;
   acceleration_ = 0.0;
-  const CurveProjection p = road_.reference().project(xy(q));
+  here_ = corridor_->project(xy(q));
   manoeuvre_ = {};
-  manoeuvre_.from = manoeuvre_.to = road_.laneAt(p.lateral).value_or(0);
+  manoeuvre_.from = manoeuvre_.to = corridor_->nearestLane(here_.s, here_.lateral);
+}
+
+CurveProjection HighwayController::project(const Eigen::Vector2d& p) const {
+  return corridor_->reference().project(p, here_.s - kSearchWindowM, here_.s + kSearchWindowM);
+}
+
+CurveProjection HighwayController::onLane(std::size_t lane, const Eigen::Vector2d& p) const {
+  const CorridorLane& l = corridor_->lanes()[lane];
+  const double u = l.centreAt(here_.s);
+  return l.centre.project(p, u - kSearchWindowM, u + kSearchWindowM);
 }
 
 geometry::CurvatureBounds HighwayController::boundsFor(double kappa_a, double kappa_b, double speed) const {
@@ -93,9 +106,9 @@ double HighwayController::laneChangeLength(double lateral_distance, double speed
   return 1.05 * std::max(std::cbrt(32.0 * d / sigma), std::sqrt(8.0 * d / added_kappa));
 }
 
-double HighwayController::desiredSpeed(const LaneModel& lane) const {
-  return lane.speed_limit > 0 ? std::min(params_.max_speed, lane.speed_limit * params_.speed_factor)
-                              : params_.max_speed;
+double HighwayController::desiredSpeed(std::size_t lane, double s) const {
+  const double limit = corridor_->lanes()[lane].speedLimitAt(s);
+  return limit > 0 ? std::min(params_.max_speed, limit * params_.speed_factor) : params_.max_speed;
 }
 
 double HighwayController::manoeuvreSpeedCap() const {
@@ -167,23 +180,25 @@ struct PredictedEgoMotion {
 
 std::optional<double> HighwayController::laneChangeSpeed(std::size_t lane, double s, double duration,
                                                         const std::vector<TrafficVehicle>& traffic) const {
-  const LaneModel& l = road_.lanes[lane];
-  const LaneModel& own = road_.lanes[manoeuvre_.to];
+  const CorridorLane& l = corridor_->lanes()[lane];
+  const CorridorLane& own = corridor_->lanes()[manoeuvre_.to];
+  const double l_offset = l.offsetAt(s), l_width = l.widthAt(s);
+  const double own_offset = own.offsetAt(s), own_width = own.widthAt(s);
   // SUMO's vehicles only react once the ego's bumper crosses, so the gaps are
   // judged on constant speeds for them and, for the ego, on what the
   // longitudinal law will do: a slower leader close ahead in its own lane
   // holds it at its speed until it has moved clear (about half the change).
-  const double top_speed = std::max(speed_, desiredSpeed(l));
+  const double top_speed = std::max(speed_, desiredSpeed(lane, s));
   bool held = false;
   for (const TrafficVehicle& v : traffic) {
     const double gap = v.s - v.length - s;
-    held = held || (gap > 0 && overlapsLaterally(v.lateral, v.width, own.offset, own.width) && v.speed < top_speed &&
+    held = held || (gap > 0 && overlapsLaterally(v.lateral, v.width, own_offset, own_width) && v.speed < top_speed &&
                     gap < 2.0 * (params_.standstill_gap + params_.time_headway * speed_));
   }
   const PredictedEgoMotion lagging{speed_, params_.max_acceleration, top_speed, held ? 0.5 * duration : 0.0};
   const PredictedEgoMotion leading{speed_, params_.max_acceleration, top_speed, 0.0};  // toward a lead: at once
   for (const TrafficVehicle& v : traffic) {
-    if (!overlapsLaterally(v.lateral, v.width, l.offset, l.width)) continue;
+    if (!overlapsLaterally(v.lateral, v.width, l_offset, l_width)) continue;
     if (v.s - v.length >= s) {  // lead vehicle in the target lane
       const double gap = v.s - v.length - s;
       if (gap < params_.min_gap + params_.safe_time_gap * speed_) return std::nullopt;
@@ -216,29 +231,33 @@ double HighwayController::longitudinalAcceleration(double s, double lateral, dou
   double limit = params_.max_speed;
   const double braking = 0.5 * params_.comfortable_deceleration;
   const double horizon = std::max(100.0, speed_ * speed_ / (2.0 * braking) + 8.0 * speed_);
-  for (const LaneModel& lane : road_.lanes) limit = std::min(limit, desiredSpeed(lane));
-  // The curvature ahead on the lanes the ego is on and heading for.
+  // The lanes the ego is on and heading for: their limits and the curvature ahead.
   const std::size_t lanes_ahead[] = {manoeuvre_.from, manoeuvre_.to};
   for (std::size_t k = 0; k < (manoeuvre_.from == manoeuvre_.to ? 1u : 2u); ++k) {
+    limit = std::min(limit, desiredSpeed(lanes_ahead[k], s));
     const std::vector<double>& samples = curvature_ahead_[lanes_ahead[k]];
-    const auto first = std::size_t(std::max(s, 0.0) / kCurvatureSampleM);
-    const auto last = std::min(samples.size(), std::size_t((std::max(s, 0.0) + horizon) / kCurvatureSampleM) + 2);
+    const double u = std::max(corridor_->lanes()[lanes_ahead[k]].centreAt(s), 0.0);
+    const auto first = std::size_t(u / kCurvatureSampleM);
+    const auto last = std::min(samples.size(), std::size_t((u + horizon) / kCurvatureSampleM) + 2);
     for (std::size_t i = first; i < last; ++i) {
       if (samples[i] == 0.0) continue;
-      const double ds = std::max(double(i) * kCurvatureSampleM - s, 0.0);
+      const double ds = std::max(double(i) * kCurvatureSampleM - u, 0.0);
       const double curve_speed = std::sqrt(0.95 * params_.comfort.lateral_acceleration_max / samples[i]);
       limit = std::min(limit, std::sqrt(curve_speed * curve_speed + 2.0 * braking * ds));
     }
   }
   limit = std::min(limit, manoeuvreSpeedCap());
+  if (merge_lane_ && manoeuvre_.kind == Manoeuvre::Kind::keep)
+    if (const auto aligned = gapAlignedSpeed(*merge_lane_, s, traffic)) limit = std::min(limit, *aligned);
   // Leader: the nearest vehicle ahead overlapping the ego's lane(s) — its own
   // and, during a manoeuvre, the target lane; a vehicle in the lane being
   // left only until the ego's plan will have taken it clear of it.
   double gap = kInf, leader_speed = 0.0;
-  const LaneModel& target = road_.lanes[manoeuvre_.to];
+  const CorridorLane& target = corridor_->lanes()[manoeuvre_.to];
+  const double target_offset = target.offsetAt(s), target_width = target.widthAt(s);
   const bool manoeuvring = manoeuvre_.kind != Manoeuvre::Kind::keep;
   for (const TrafficVehicle& v : traffic) {
-    const bool in_target = manoeuvring && overlapsLaterally(v.lateral, v.width, target.offset, target.width);
+    const bool in_target = manoeuvring && overlapsLaterally(v.lateral, v.width, target_offset, target_width);
     const bool in_path = in_target || (overlapsLaterally(v.lateral, v.width, lateral, params_.ego_width) &&
                                        !(manoeuvring && movesClearBeforeReaching(v)));
     const double g = v.s - v.length - s;
@@ -254,16 +273,78 @@ double HighwayController::longitudinalAcceleration(double s, double lateral, dou
                                speed_ * (speed_ - leader_speed) / (2.0 * std::sqrt(a * b));
     idm -= a * std::pow(std::max(desired_gap, 0.0) / std::max(gap, 0.1), 2);
   }
+  // Where the ego must stop: the end of a lane it stays on (a mandatory change
+  // found no gap; the end of the lane it leaves too, while the change ends
+  // beyond it), a red signal's stop line. Braked for at the constant
+  // deceleration that stops it there, once that takes a fair part of the
+  // comfortable one, and held there.
+  double stop_gap = kInf;
+  const auto lane_end = [&](std::size_t lane) {
+    const CorridorLane& l = corridor_->lanes()[lane];
+    if (!l.continues) stop_gap = std::min(stop_gap, l.s_end - s - 1.0);
+  };
+  lane_end(manoeuvre_.to);
+  if (manoeuvring && manoeuvre_.from != manoeuvre_.to &&
+      project(xy(manoeuvre_.target)).s > corridor_->lanes()[manoeuvre_.from].s_end)
+    lane_end(manoeuvre_.from);
+  if (stop_line_s_) stop_gap = std::min(stop_gap, *stop_line_s_ - s - 1.0);
+  bool urgent_stop = false;
+  if (std::isfinite(stop_gap)) {
+    if (stop_gap < params_.standstill_gap) {
+      idm = std::min(idm, -speed_ / std::max(dt, 1e-3));
+      urgent_stop = speed_ > 0.0;
+    } else {
+      const double needed = speed_ * speed_ / (2.0 * (stop_gap - params_.standstill_gap + 1e-3));
+      if (needed >= kStopBrakingFraction * b) idm = std::min(idm, -needed);
+      urgent_stop = needed > b;
+    }
+  }
   idm = std::max(idm, -params_.emergency_deceleration);
-  // Jerk-limited, except where stopping short of the leader at constant
-  // deceleration takes more than the comfortable one (IDM itself brakes
-  // harder than that early on, with time to spare).
+  // Jerk-limited, except where stopping short of the leader (or a stop point)
+  // at constant deceleration takes more than the comfortable one (IDM itself
+  // brakes harder than that early on, with time to spare).
   const double jerk_step = params_.longitudinal_jerk_max * dt;
   const double closing = speed_ - leader_speed;
-  const bool urgent = std::isfinite(gap) && closing > 0.0 &&
-                      closing * closing > 2.0 * b * std::max(gap - params_.standstill_gap, 0.0);
+  const bool urgent = urgent_stop || (std::isfinite(gap) && closing > 0.0 &&
+                                      closing * closing > 2.0 * b * std::max(gap - params_.standstill_gap, 0.0));
   if (urgent) return std::max(idm, acceleration_ - 4.0 * jerk_step);
   return std::clamp(idm, acceleration_ - jerk_step, acceleration_ + jerk_step);
+}
+
+std::optional<double> HighwayController::gapAlignedSpeed(std::size_t lane, double s,
+                                                        const std::vector<TrafficVehicle>& traffic) const {
+  // The vehicles in the lane to merge into, front to back, and the gaps
+  // between them (the open road before the first and after the last).
+  const CorridorLane& l = corridor_->lanes()[lane];
+  const double offset = l.offsetAt(s), width = l.widthAt(s);
+  std::vector<const TrafficVehicle*> in_lane;
+  for (const TrafficVehicle& v : traffic)
+    if (overlapsLaterally(v.lateral, v.width, offset, width)) in_lane.push_back(&v);
+  if (in_lane.empty()) return std::nullopt;
+  std::sort(in_lane.begin(), in_lane.end(), [](const auto* a, const auto* b) { return a->s > b->s; });
+  // Of the gaps long enough for the ego with the accepted lead and lag gaps,
+  // the one whose middle is nearest; the ego's speed then tracks the gap's
+  // (its leader's, or its follower's at the back) and closes on its middle
+  // over kGapAlignTime.
+  constexpr double kGapAlignTime = 5.0;  // [s]
+  std::optional<double> best_speed;
+  double best_distance = kInf;
+  for (std::size_t k = 0; k <= in_lane.size(); ++k) {
+    const TrafficVehicle* lead = k > 0 ? in_lane[k - 1] : nullptr;
+    const TrafficVehicle* lag = k < in_lane.size() ? in_lane[k] : nullptr;
+    const double front_room = params_.min_gap + params_.safe_time_gap * speed_;
+    const double back_room = lag ? params_.min_gap + params_.safe_time_gap * lag->speed : 0.0;
+    const double lead_rear = lead ? lead->s - lead->length : kInf, lag_front = lag ? lag->s : -kInf;
+    const double spare = lead_rear - lag_front - params_.ego_length - front_room - back_room;
+    if (spare < 0.0) continue;
+    const double aim = lead ? (lag ? lead_rear - front_room - 0.5 * spare : lead_rear - front_room)
+                            : lag_front + back_room + params_.ego_length;
+    const double distance = std::abs(aim - s);
+    if (distance >= best_distance) continue;
+    best_distance = distance;
+    best_speed = std::max(0.0, (lead ? lead->speed : lag->speed) + (aim - s) / kGapAlignTime);
+  }
+  return best_speed;
 }
 
 bool HighwayController::movesClearBeforeReaching(const TrafficVehicle& v) const {
@@ -274,7 +355,7 @@ bool HighwayController::movesClearBeforeReaching(const TrafficVehicle& v) const 
   const double half_widths = 0.5 * (params_.ego_width + v.width);
   for (int i = 1; i <= kSamples; ++i) {
     const double along = plan.length() * i / kSamples;
-    const CurveProjection p = road_.reference().project(xy(plan.at(along)));
+    const CurveProjection p = project(xy(plan.at(along)));
     if (std::abs(p.lateral - v.lateral) < half_widths) continue;
     const double time = along / std::max(speed_, 1.0);
     return p.s + params_.min_gap < v.s - v.length + v.speed * time;
@@ -284,13 +365,20 @@ bool HighwayController::movesClearBeforeReaching(const TrafficVehicle& v) const 
 
 bool HighwayController::startChange(std::size_t to, double design_speed, bool overtake,
                                     bool return_after_overtake, const std::string& overtaken) {
-  const LaneModel& lane = road_.lanes[to];
-  const double lateral_distance = lane.offset - road_.reference().project(xy(q_)).lateral;
+  const CorridorLane& lane = corridor_->lanes()[to];
+  const CorridorLane& from = corridor_->lanes()[manoeuvre_.to];
+  const double lateral_distance = lane.offsetAt(here_.s) - here_.lateral;
   // Designed for the highest speed it can reach: the ego's now or at its end.
   design_speed = std::max(design_speed, speed_);
-  for (double stretch : {1.0, 1.2, 1.5}) {
+  // Longer than the bounds need where it can; where the lane being left ends,
+  // the ego must be over the line before it does, so shorter ones come last
+  // (their sharpness is then above the jerk target, and the figures show it).
+  const double room = from.continues ? kInf : from.s_end - here_.s;
+  for (double stretch : {1.0, 1.2, 1.5, 0.8, 0.65}) {
     const double length = stretch * laneChangeLength(lateral_distance, design_speed);
-    const double target_s = lane.centre.project(xy(q_)).s + length;
+    if (stretch > 1.0 && 0.6 * length > room) continue;
+    if (stretch < 1.0 && 0.6 * length / stretch <= room) break;  // the full length fitted: no need
+    const double target_s = lanePosition(to, xy(q_)) + length;
     if (target_s > lane.centre.length() - 1.0) return false;
     const Configuration target = lane.centre.at(target_s);
     const double base_kappa = lane.centre.at(target_s - 0.5 * length).kappa;
@@ -321,10 +409,11 @@ void HighwayController::decide(double t, double s, double lateral,
                                const std::vector<TrafficVehicle>& traffic) {
   const double duration = laneChangeLength(3.5, speed_) / std::max(speed_, 1.0);
   const std::size_t here = manoeuvre_.to;
+  const CorridorLane& own = corridor_->lanes()[here];
   if (manoeuvre_.kind == Manoeuvre::Kind::change) {
     // Abort if the target lane stops being safe while most of the change is ahead.
     const double remaining = manoeuvre_.plan.length();
-    const bool early = road_.laneAt(lateral).value_or(manoeuvre_.from) == manoeuvre_.from;
+    const bool early = corridor_->laneAt(s, lateral).value_or(manoeuvre_.from) == manoeuvre_.from;
     if (early && remaining > 0.3 * laneChangeLength(3.5, speed_) &&
         !laneChangeSpeed(manoeuvre_.to, s, remaining / std::max(speed_, 1.0), traffic)) {
       const std::size_t back = manoeuvre_.from;
@@ -337,56 +426,101 @@ void HighwayController::decide(double t, double s, double lateral,
     return;
   }
   if (manoeuvre_.kind != Manoeuvre::Kind::keep) return;
+  // The route comes first: a lane that ends is left in time.
+  if (mandatoryChange(t, s, traffic)) return;
   // Commanded changes (scenario tests) wait for a safe gap, up to the timeout.
   if (!commands_.empty() && t >= commands_.front().time) {
     const CommandedChange command = commands_.front();
-    const auto to = std::ptrdiff_t(here) + command.direction;
-    if (to < 0 || to >= std::ptrdiff_t(road_.lanes.size())) {
+    const auto to = corridor_->neighbour(here, s, command.direction);
+    if (!to) {
       decideCommand("refused", std::string("no drivable lane to the ") + (command.direction > 0 ? "left" : "right") +
-                                   " of lane " + road_.lanes[here].id,
+                                   " of lane " + own.pieceAt(own.centreAt(s)).id,
                     t);
-    } else if (const auto speed = laneChangeSpeed(std::size_t(to), s, duration, traffic);
-               speed && startChange(std::size_t(to), *speed, false, false, "")) {
+    } else if (const auto speed = laneChangeSpeed(*to, s, duration, traffic);
+               speed && startChange(*to, *speed, false, false, "")) {
       decideCommand("done", "", t);
     } else if (t - command.time >= params_.command_timeout) {
-      decideCommand("timed_out", "no safe gap to lane " + road_.lanes[std::size_t(to)].id + " within " +
+      const CorridorLane& target = corridor_->lanes()[*to];
+      decideCommand("timed_out", "no safe gap to lane " + target.pieceAt(target.centreAt(s)).id + " within " +
                                      std::to_string(int(std::lround(params_.command_timeout))) + " s",
                     t);
     }
     return;
   }
   if (!params_.overtaking) return;
-  // Overtake a slower leader on the current lane through the lane to the left.
+  // Overtake a slower leader on the current lane through the lane to the
+  // left, unless either lane ends before the overtake would be over.
   const TrafficVehicle* leader = nullptr;
+  const double own_offset = own.offsetAt(s), own_width = own.widthAt(s);
   for (const TrafficVehicle& v : traffic) {
     const double gap = v.s - v.length - s;
-    if (gap > 0 && overlapsLaterally(v.lateral, v.width, road_.lanes[here].offset, road_.lanes[here].width) &&
-        (!leader || v.s < leader->s))
+    if (gap > 0 && overlapsLaterally(v.lateral, v.width, own_offset, own_width) && (!leader || v.s < leader->s))
       leader = &v;
   }
-  const double desired = desiredSpeed(road_.lanes[here]);
-  if (leader && leader->speed < desired - 1.0 && leader->s - leader->length - s < std::max(80.0, 5.0 * speed_) &&
-      here + 1 < road_.lanes.size()) {
-    if (const auto speed = laneChangeSpeed(here + 1, s, duration, traffic)) {
-      startChange(here + 1, *speed, true, false, leader->id);
+  const double desired = desiredSpeed(here, s);
+  const auto left = corridor_->neighbour(here, s, +1);
+  if (leader && left && leader->speed < desired - 1.0 &&
+      leader->s - leader->length - s < std::max(80.0, 5.0 * speed_) &&
+      corridor_->remaining(here, s) > kNoOvertakeBeforeLaneEndM &&
+      corridor_->remaining(*left, s) > kNoOvertakeBeforeLaneEndM) {
+    if (const auto speed = laneChangeSpeed(*left, s, duration, traffic)) {
+      startChange(*left, *speed, true, false, leader->id);
       return;
     }
   }
   // Keep right: return once the overtaken vehicle is safely behind and the
-  // right lane has no slower leader close ahead.
-  if (params_.keep_right && here > 0) {
-    const LaneModel& right = road_.lanes[here - 1];
+  // right lane has no slower leader close ahead and does not end soon.
+  const auto right = corridor_->neighbour(here, s, -1);
+  if (params_.keep_right && right && corridor_->remaining(*right, s) > kNoReturnBeforeLaneEndM) {
+    const CorridorLane& r = corridor_->lanes()[*right];
+    const double right_offset = r.offsetAt(s), right_width = r.widthAt(s);
     for (const TrafficVehicle& v : traffic) {
-      if (!overlapsLaterally(v.lateral, v.width, right.offset, right.width)) continue;
+      if (!overlapsLaterally(v.lateral, v.width, right_offset, right_width)) continue;
       const double gap = v.s - v.length - s;
       if (gap > -params_.ego_length && gap < std::max(100.0, 6.0 * speed_) && v.speed < desired - 1.0) return;
     }
-    if (const auto speed = laneChangeSpeed(here - 1, s, duration, traffic)) {
+    if (const auto speed = laneChangeSpeed(*right, s, duration, traffic)) {
       const bool was_overtake = !overtaken_.empty();
-      if (startChange(here - 1, *speed, false, was_overtake, overtaken_)) overtaken_.clear();
+      if (startChange(*right, *speed, false, was_overtake, overtaken_)) overtaken_.clear();
     }
   }
 }
+
+bool HighwayController::mandatoryChange(double t, double s, const std::vector<TrafficVehicle>& traffic) {
+  const std::size_t here = manoeuvre_.to;
+  const auto need = corridor_->requiredChange(here, s);
+  if (!need) return false;
+  // Due once what is left of the lane is within what the changes take at this
+  // speed, plus 10 s of travel each to wait for a gap, plus a margin.
+  const double left = corridor_->remaining(here, s);
+  const double change = laneChangeLength(3.5, std::max(speed_, 10.0));
+  merge_lane_.reset();
+  if (left > need->count * (change + 10.0 * speed_) + 200.0) return false;
+  const double duration = laneChangeLength(3.5, speed_) / std::max(speed_, 1.0);
+  merge_lane_ = need->toward;  // until a gap is taken, the speed lines the ego up with one
+  if (const auto speed = laneChangeSpeed(need->toward, s, duration, traffic);
+      speed && startChange(need->toward, *speed, false, false, "")) {
+    merge_lane_.reset();
+    manoeuvre_.mandatory = true;
+    ++counts_.mandatory_changes_started;
+    const CorridorLane& own = corridor_->lanes()[here];
+    mandatory_.push_back({t, own.pieceAt(own.centreAt(s)).id, left});
+  }
+  return true;
+}
+
+void HighwayController::completeManoeuvre() {
+  ++counts_.lane_changes_completed;
+  if (manoeuvre_.return_after_overtake) ++counts_.overtakes_completed;
+  manoeuvre_.kind = Manoeuvre::Kind::keep;
+  manoeuvre_.from = manoeuvre_.to;
+  manoeuvre_.sigma_hint = 0.0;
+  manoeuvre_.sharpness_factor = 1.0;
+  manoeuvre_.design_speed = 0.0;
+  manoeuvre_.mandatory = false;
+}
+
+double HighwayController::lanePosition(std::size_t lane, const Eigen::Vector2d& p) const { return onLane(lane, p).s; }
 
 void HighwayController::decideCommand(std::string status, std::string why, double t) {
   outcomes_.push_back({commands_.front(), std::move(status), std::move(why), t});
@@ -402,7 +536,7 @@ void HighwayController::expirePendingCommands(double t) {
 
 ControlStep HighwayController::step(double t, double dt, const std::vector<TrafficVehicle>& traffic) {
   const auto clock_start = std::chrono::steady_clock::now();
-  const CurveProjection here = road_.reference().project(xy(q_));
+  const CurveProjection here = here_;
   ControlStep out;
   // Longitudinal.
   acceleration_ = longitudinalAcceleration(here.s, here.lateral, dt, traffic);
@@ -413,28 +547,24 @@ ControlStep HighwayController::step(double t, double dt, const std::vector<Traff
   decide(t, here.s, here.lateral, traffic);
   if (manoeuvre_.kind == Manoeuvre::Kind::change && manoeuvre_.overtake && before == Manoeuvre::Kind::keep)
     overtaken_ = manoeuvre_.overtaken;
-  const LaneModel& target_lane = road_.lanes[manoeuvre_.to];
+  const CorridorLane& target_lane = corridor_->lanes()[manoeuvre_.to];
   std::string status;
   Configuration next;
   if (params_.lateral == LateralController::pure_pursuit) {
     // Baseline: curvature toward the target lane's point at the look-ahead
     // distance, applied as an arc for the whole step (it jumps; eq. of §2.3).
     const double lookahead = std::max(15.0, params_.pure_pursuit_lookahead_time * speed_);
-    const Configuration aim = target_lane.centre.at(target_lane.centre.project(xy(q_)).s + lookahead);
+    const Configuration aim = target_lane.centre.at(lanePosition(manoeuvre_.to, xy(q_)) + lookahead);
     const geometry::CurvatureBounds b = boundsFor(0.0, aim.kappa, speed_);
     Configuration q = q_;
     q.kappa = purePursuitCurvature(q_, aim.x, aim.y, b.kappa_max);
     next = geometry::advance(q, 0.0, ds);
     out.plan = Path(q, {{ds, q.kappa, 0.0}});
     status = "pure_pursuit";
-    if (manoeuvre_.kind != Manoeuvre::Kind::keep && std::abs(target_lane.centre.project(xy(next)).lateral) < 0.1) {
-      ++counts_.lane_changes_completed;
-      if (manoeuvre_.return_after_overtake) ++counts_.overtakes_completed;
-      manoeuvre_.kind = Manoeuvre::Kind::keep;
-      manoeuvre_.from = manoeuvre_.to;
-    }
+    if (manoeuvre_.kind != Manoeuvre::Kind::keep && std::abs(onLane(manoeuvre_.to, xy(next)).lateral) < 0.1)
+      completeManoeuvre();
   } else {
-    const double lane_s = target_lane.centre.project(xy(q_)).s;
+    const double lane_s = lanePosition(manoeuvre_.to, xy(q_));
     // Lane keeping on the centreline itself while the ego is on it: a DCC
     // cannot hold an arc (its turns start and end at κ = 0, eq. 13–14). The
     // centreline is C², so κ stays continuous; where the lane's own sharpness
@@ -511,15 +641,7 @@ ControlStep HighwayController::step(double t, double dt, const std::vector<Traff
       // The plan ends this step at its end point, which lies on the lane
       // centre: carry on along the lane for the rest of the step.
       next = target_lane.centre.at(manoeuvre_.target_s + (ds - plan.length()));
-      if (manoeuvre_.kind != Manoeuvre::Kind::keep) {
-        ++counts_.lane_changes_completed;
-        if (manoeuvre_.return_after_overtake) ++counts_.overtakes_completed;
-        manoeuvre_.kind = Manoeuvre::Kind::keep;
-        manoeuvre_.from = manoeuvre_.to;
-        manoeuvre_.sigma_hint = 0.0;
-        manoeuvre_.sharpness_factor = 1.0;
-        manoeuvre_.design_speed = 0.0;
-      }
+      if (manoeuvre_.kind != Manoeuvre::Kind::keep) completeManoeuvre();
     } else {
       next = geometry::advance(plan.end(), 0.0, ds - plan.length());
     }
@@ -533,16 +655,25 @@ ControlStep HighwayController::step(double t, double dt, const std::vector<Traff
   out.speed = speed_;
   out.acceleration = acceleration_;
   out.planner_status = status;
+  here_ = project(xy(q_));
+  const CurveProjection after = here_;
+  const CorridorLane& to = corridor_->lanes()[manoeuvre_.to];
   switch (manoeuvre_.kind) {
     case Manoeuvre::Kind::keep: out.manoeuvre = "keep"; break;
     case Manoeuvre::Kind::abort: out.manoeuvre = "abort"; break;
-    case Manoeuvre::Kind::change: out.manoeuvre = manoeuvre_.to > manoeuvre_.from ? "change_left" : "change_right"; break;
+    case Manoeuvre::Kind::change:
+      out.manoeuvre =
+          to.offsetAt(after.s) > corridor_->lanes()[manoeuvre_.from].offsetAt(after.s) ? "change_left" : "change_right";
+      break;
   }
-  const CurveProjection after = road_.reference().project(xy(q_));
-  const auto lane = road_.laneAt(after.lateral);
-  out.lane = lane ? road_.lanes[*lane].sumo_index : -1;
-  out.target_lane = road_.lanes[manoeuvre_.to].sumo_index;
-  out.lateral_offset = road_.lanes[manoeuvre_.to].centre.project(xy(q_)).lateral;
+  out.mandatory = manoeuvre_.mandatory;
+  if (const auto lane = corridor_->laneAt(after.s, after.lateral)) {
+    const CorridorLane::Piece& piece = corridor_->lanes()[*lane].pieceAt(corridor_->lanes()[*lane].centreAt(after.s));
+    out.lane = piece.sumo_index;
+    out.lane_id = piece.id;
+  }
+  out.target_lane = to.pieceAt(to.centreAt(after.s)).sumo_index;
+  out.lateral_offset = onLane(manoeuvre_.to, xy(q_)).lateral;
   out.min_gap = kInf;
   out.min_ttc = kInf;
   for (const TrafficVehicle& v : traffic) {

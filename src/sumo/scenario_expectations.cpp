@@ -42,6 +42,9 @@ const std::vector<ExpectationKey>& expectationKeys() {
       {"min_lane_change_s", "number > 0", "every lane change lasts at least this [s]"},
       {"max_lane_change_s", "number > 0", "every lane change lasts at most this [s]"},
       {"enters_forbidden_lane", "true | false", "whether the ego enters a lane its class may not use"},
+      {"route_completed", "true | false", "whether the ego arrived at the end of its route"},
+      {"stays_on_route", "true | false",
+       "whether SUMO kept the ego on lanes of its route (its edges and their junction lanes) all along"},
       {"command_outcomes", "[\"done\" | \"refused\" | \"timed_out\", ...]",
        "what became of each commanded lane change, in the order they were decided, exactly"},
   };
@@ -156,6 +159,8 @@ ScenarioExpectations parseExpectations(const json& expect, const std::string& so
   e.min_lane_change_s = p.number("min_lane_change_s", false);
   e.max_lane_change_s = p.number("max_lane_change_s", false);
   e.enters_forbidden_lane = p.boolean("enters_forbidden_lane");
+  e.route_completed = p.boolean("route_completed");
+  e.stays_on_route = p.boolean("stays_on_route");
   if (expect.contains("command_outcomes")) {
     const json& list = expect["command_outcomes"];
     const auto known = [](const json& v) { return v == "done" || v == "refused" || v == "timed_out"; };
@@ -169,7 +174,7 @@ ScenarioExpectations parseExpectations(const json& expect, const std::string& so
   const bool any_check = e.overtakes || e.lane_changes || e.collisions || e.footprint_overlaps || e.max_a_lat ||
                          e.max_j_lat || e.max_avg_j_lat || e.end_lane || e.min_gap_m || e.min_ttc_s ||
                          e.min_lane_change_s || e.max_lane_change_s || e.enters_forbidden_lane ||
-                         e.command_outcomes;
+                         e.command_outcomes || e.route_completed || e.stays_on_route;
   if (!any_check) throw ExpectationError(source + ": no check (give at least one of overtakes, collisions, max_a_lat, ...)");
   return e;
 }
@@ -312,17 +317,20 @@ std::vector<CheckResult> checkExpectations(const ScenarioExpectations& e, const 
                          "command_outcomes " + text(measured) + (ok ? " == " : " != ") + text(*e.command_outcomes)});
     }
   }
-  if (e.enters_forbidden_lane) {
-    const json* entered = entry(summary, {"entered_forbidden_lane"});
-    if (!entered || !entered->is_boolean()) {
-      missing("enters_forbidden_lane", "entered_forbidden_lane");
-    } else {
-      const bool ok = entered->get<bool>() == *e.enters_forbidden_lane;
-      results.push_back({"enters_forbidden_lane", ok,
-                         std::string("enters_forbidden_lane ") + (entered->get<bool>() ? "true" : "false") +
-                             (ok ? " == " : " != ") + (*e.enters_forbidden_lane ? "true" : "false")});
-    }
-  }
+  // A yes/no figure of the summary against the expected one.
+  const auto flag = [&](const std::string& key, const std::optional<bool>& expected,
+                        std::initializer_list<const char*> path) {
+    if (!expected) return;
+    const json* value = entry(summary, path);
+    if (!value || !value->is_boolean()) return missing(key, key);
+    const bool ok = value->get<bool>() == *expected;
+    results.push_back({key, ok,
+                       key + " " + (value->get<bool>() ? "true" : "false") + (ok ? " == " : " != ") +
+                           (*expected ? "true" : "false")});
+  };
+  flag("enters_forbidden_lane", e.enters_forbidden_lane, {"entered_forbidden_lane"});
+  flag("route_completed", e.route_completed, {"route_completed"});
+  flag("stays_on_route", e.stays_on_route, {"route", "stays_on_route"});
   return results;
 }
 

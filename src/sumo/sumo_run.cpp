@@ -11,6 +11,7 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <memory>
 #include <set>
 #include <sstream>
 
@@ -19,6 +20,7 @@
 #include "ccpilot/sumo/run_analysis.hpp"
 #include "ccpilot/sumo/sumo_frame.hpp"
 #include "gui_api.hpp"
+#include "route_corridor.hpp"
 
 namespace ccpilot::sumo {
 namespace fs = std::filesystem;
@@ -27,9 +29,13 @@ using nlohmann::json;
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-// Within this of its road's end [m] the ego driven by ccpilot has reached it
-// (lane centres are clamped there, so it would otherwise stand still).
-constexpr double kRoadEndMarginM = 0.5;
+// Within this of its route's end [m] the ego driven by ccpilot has arrived
+// (lane centres end there, so it would otherwise stand still).
+constexpr double kRouteEndMarginM = 0.5;
+// Vehicles farther than this from the ego are not its traffic [m].
+constexpr double kTrafficRangeM = 400.0;
+// Signals farther ahead than this are not looked at [m].
+constexpr double kSignalHorizonM = 400.0;
 
 // The run loop is a template over the SUMO API: libsumo in-process, or Gui
 // (gui_api.hpp), the same calls through libtraci to a sumo-gui window.
@@ -48,46 +54,6 @@ json readJson(const fs::path& file) {
   } catch (const json::exception& e) {
     throw std::runtime_error(file.string() + ": malformed JSON: " + e.what());
   }
-}
-
-template <class Api>
-bool drivableFor(const std::string& lane, const std::string& vclass) {
-  const auto disallowed = Api::Lane::getDisallowed(lane);
-  if (std::find(disallowed.begin(), disallowed.end(), vclass) != disallowed.end()) return false;
-  const auto allowed = Api::Lane::getAllowed(lane);
-  return allowed.empty() || std::find(allowed.begin(), allowed.end(), vclass) != allowed.end();
-}
-
-// The drivable lanes of `edge` for the ego's class, right to left, with smooth centrelines.
-template <class Api>
-control::RoadModel buildRoad(const std::string& edge, const std::string& vclass) {
-  control::RoadModel road;
-  const int count = Api::Edge::getLaneNumber(edge);
-  for (int i = 0; i < count; ++i) {
-    const std::string id = edge + "_" + std::to_string(i);
-    if (!drivableFor<Api>(id, vclass)) continue;
-    // Knots about every 5 m, so the spline follows long straight segments closely.
-    std::vector<Eigen::Vector2d> points;
-    for (const auto& p : Api::Lane::getShape(id).value) {
-      const Eigen::Vector2d next(p.x, p.y);
-      if (!points.empty()) {
-        const Eigen::Vector2d last = points.back();
-        // floor, not ceil: a vertex spacing just over 5 m (an arc) is left alone,
-        // else chord midpoints between arc points make the spline zig-zag.
-        const int pieces = std::max(1, int(std::floor((next - last).norm() / 5.0)));
-        for (int k = 1; k < pieces; ++k) points.push_back(last + (next - last) * (double(k) / pieces));
-      }
-      points.push_back(next);
-    }
-    road.lanes.push_back({id, i, Api::Lane::getWidth(id), Api::Lane::getMaxSpeed(id),
-                          control::SmoothCurve(points), 0.0});
-  }
-  if (road.lanes.empty()) throw std::runtime_error("edge '" + edge + "' has no lane the ego's class '" + vclass + "' may use");
-  for (auto& lane : road.lanes) {
-    const auto mid = lane.centre.at(0.5 * lane.centre.length());
-    lane.offset = road.reference().project({mid.x, mid.y}).lateral;
-  }
-  return road;
 }
 
 struct EgoRow {
@@ -218,6 +184,128 @@ std::string fixed(double v, int digits) {
   return s.str();
 }
 
+
+/// Every vehicle in the simulation this step, read once (front bumper).
+struct SeenVehicle {
+  std::string id;
+  double x = 0.0, y = 0.0, speed = 0.0, length = 5.0, width = 1.8;
+};
+
+template <class Api>
+std::vector<SeenVehicle> readVehicles(VehicleSizes& sizes) {
+  std::vector<SeenVehicle> seen;
+  for (const auto& id : Api::Vehicle::getIDList()) {
+    if (!sizes.count(id)) sizes[id] = {Api::Vehicle::getLength(id), Api::Vehicle::getWidth(id)};
+    const auto p = Api::Vehicle::getPosition(id);
+    seen.push_back({id, p.x, p.y, Api::Vehicle::getSpeed(id), sizes[id].first, sizes[id].second});
+  }
+  return seen;
+}
+
+/// A vehicle ccpilot drives: its route corridor, its controller and its logs.
+/// Each step: drive() plans and places it, SUMO steps, record() reads back
+/// where SUMO put it and logs the row.
+template <class Api>
+class ControlledVehicle {
+ public:
+  ControlledVehicle(const std::string& id, std::shared_ptr<const control::Corridor> corridor,
+                    const RunOptions& options, std::ostream& ego_csv, std::ostream& plans_log)
+      : id_(id), ego_csv_(ego_csv), plans_log_(plans_log), corridor_(std::move(corridor)) {
+    params_ = options.params;
+    params_.ego_length = Api::Vehicle::getLength(id);
+    params_.ego_width = Api::Vehicle::getWidth(id);
+    params_.max_speed = Api::Vehicle::getMaxSpeed(id);
+    params_.speed_factor = Api::Vehicle::getSpeedFactor(id);
+    params_.lateral = options.driver == EgoDriver::dcc ? control::LateralController::dcc
+                                                       : control::LateralController::pure_pursuit;
+    for (const auto& edge : Api::Vehicle::getRoute(id)) route_edges_.insert(edge);
+    for (const auto& lane : corridor_->lanes())
+      for (const auto& piece : lane.pieces) corridor_lanes_.insert(piece.id);
+    controller_.emplace(corridor_, params_, options.commands);
+    const auto p = Api::Vehicle::getPosition(id);
+    controller_->reset({p.x, p.y, fromSumoAngleDeg(Api::Vehicle::getAngle(id)), 0.0}, Api::Vehicle::getSpeed(id));
+    Api::Vehicle::setLaneChangeMode(id, 0);
+    Api::Vehicle::setSpeedMode(id, 0);
+  }
+
+  void drive(double t, double dt, const std::vector<SeenVehicle>& world, GuiView* view) {
+    const control::CurveProjection here = controller_->position();
+    std::vector<control::TrafficVehicle> traffic;
+    for (const SeenVehicle& v : world) {
+      if (v.id == id_ || std::hypot(v.x - controller_->state().x, v.y - controller_->state().y) > kTrafficRangeM)
+        continue;
+      const auto p = corridor_->reference().project({v.x, v.y}, here.s - kTrafficRangeM, here.s + kTrafficRangeM);
+      traffic.push_back({v.id, p.s, p.lateral, v.speed, v.length, v.width});
+    }
+    controller_->setStopLine(stopLine(here.s));
+    step_ = controller_->step(t, dt, traffic);
+    controller_us_.push_back(step_.plan_time_us);
+    Api::Vehicle::moveToXY(id_, "", -1, step_.q.x, step_.q.y, toSumoAngleDeg(step_.q.theta),
+                           kMoveToXYExactPoseOnRoute);
+    if (view) view->showPlan(step_.plan, step_.manoeuvre);
+    writePlanLine(plans_log_, t, step_.plan, step_.manoeuvre);
+    min_gap_ = std::min(min_gap_, step_.min_gap);
+    min_ttc_ = std::min(min_ttc_, step_.min_ttc);
+  }
+
+  /// After SUMO's step to time t: the lane SUMO put it on, and its row.
+  void record(double t) {
+    const std::string lane = Api::Vehicle::getLaneID(id_);
+    const bool on_route = lane.empty() || corridor_lanes_.count(lane) ||
+                          (lane.front() != ':' && route_edges_.count(Api::Vehicle::getRoadID(id_)));
+    if (!on_route) {
+      ++off_route_steps_;
+      lanes_off_route_.insert(lane);
+    }
+    const double v = step_.speed;
+    writeEgoRow(ego_csv_, {t, step_.q.x, step_.q.y, step_.q.theta, step_.q.kappa, step_.sigma, v, step_.acceleration,
+                           v * v * step_.q.kappa,
+                           v * v * v * step_.sigma + 2.0 * v * step_.acceleration * step_.q.kappa, step_.lane,
+                           step_.lateral_offset, step_.manoeuvre, step_.planner_status, step_.plan_time_us,
+                           step_.min_gap, step_.min_ttc});
+  }
+
+  bool arrived() const { return controller_->position().s >= corridor_->length() - kRouteEndMarginM; }
+
+  const control::HighwayController& controller() const { return *controller_; }
+  control::HighwayController& controller() { return *controller_; }
+  const control::Corridor& corridor() const { return *corridor_; }
+  const control::HighwayParams& params() const { return params_; }
+  const std::vector<double>& controllerMicroseconds() const { return controller_us_; }
+  double minGap() const { return min_gap_; }
+  double minTtc() const { return min_ttc_; }
+  std::size_t offRouteSteps() const { return off_route_steps_; }
+  const std::set<std::string>& lanesOffRoute() const { return lanes_off_route_; }
+
+ private:
+  /// The stop line of a signal ahead showing red (or yellow, where it can be
+  /// stopped for at the comfortable deceleration), in road coordinates.
+  std::optional<double> stopLine(double s) const {
+    for (const auto& tls : Api::Vehicle::getNextTLS(id_)) {
+      if (tls.dist > kSignalHorizonM) break;
+      const bool red = tls.state == 'r' || tls.state == 'R' || tls.state == 'u';
+      const bool yellow = tls.state == 'y' || tls.state == 'Y';
+      const double v = controller_->speed();
+      if (red || (yellow && v * v <= 2.0 * params_.comfortable_deceleration * std::max(tls.dist - 1.0, 0.0)))
+        return s + tls.dist;
+      break;  // the next signal is green: the ones after it are for later
+    }
+    return std::nullopt;
+  }
+
+  std::string id_;
+  std::ostream& ego_csv_;
+  std::ostream& plans_log_;
+  std::shared_ptr<const control::Corridor> corridor_;
+  control::HighwayParams params_;
+  std::set<std::string> route_edges_, corridor_lanes_, lanes_off_route_;
+  std::optional<control::HighwayController> controller_;
+  control::ControlStep step_;
+  std::vector<double> controller_us_;
+  double min_gap_ = kInf, min_ttc_ = kInf;
+  std::size_t off_route_steps_ = 0;
+};
+
 }  // namespace
 
 Scenario loadScenario(const fs::path& path) {
@@ -257,25 +345,123 @@ Scenario loadScenario(const fs::path& path) {
 
 namespace {
 
+/// The SUMO command line of a run: the scenario's .sumocfg, ccpilot's outputs,
+/// the baseline's lane-change model; --end only where the user or ccpilot.json
+/// sets one (else the .sumocfg's own begin, end and step length hold).
+std::vector<std::string> sumoCommand(const Scenario& scenario, const RunOptions& options, const fs::path& out_dir,
+                                     std::optional<double> end_time) {
+  std::vector<std::string> args{"sumo", "-c", scenario.sumocfg.string(),
+                                "--fcd-output", (out_dir / "fcd.xml").string(),
+                                "--fcd-output.attributes", "x,y,angle,speed,pos,lane,posLat,acceleration",
+                                "--precision", "6",
+                                "--collision-output", (out_dir / "collisions.xml").string(),
+                                "--collision.action", "warn",
+                                "--seed", std::to_string(options.seed),
+                                "--no-step-log", "true", "--no-warnings", "true"};
+  if (end_time) args.insert(args.end(), {"--end", fixed(*end_time, 3)});
+  if (options.driver == EgoDriver::sumo && options.sumo_lane_change == SumoLaneChange::duration)
+    args.insert(args.end(), {"--lanechange.duration", "3"});
+  if (options.driver == EgoDriver::sumo && options.sumo_lane_change == SumoLaneChange::sl2015)
+    args.insert(args.end(), {"--lateral-resolution", "0.8"});
+  return args;
+}
+
+// The corridor's lanes, for plots and replay: id, SUMO index, width, median
+// offset from the reference and the centreline every 10 m.
+json lanesJson(const control::Corridor& corridor) {
+  const LaneGrid grid(corridor);
+  json lanes = json::array();
+  for (std::size_t i = 0; i < corridor.lanes().size(); ++i) {
+    const control::CorridorLane& lane = corridor.lanes()[i];
+    json points = json::array();
+    for (double u = 0; u < lane.centre.length(); u += 10.0) {
+      const auto q = lane.centre.at(u);
+      points.push_back({q.x, q.y});
+    }
+    const auto q = lane.centre.at(lane.centre.length());
+    points.push_back({q.x, q.y});
+    json pieces = json::array();
+    for (const auto& piece : lane.pieces) pieces.push_back(piece.id);
+    lanes.push_back({{"id", lane.pieces.front().id}, {"index", lane.pieces.front().sumo_index},
+                     {"width", lane.pieces.front().width}, {"offset", grid.lanes()[i].offset},
+                     {"s_begin", lane.s_begin}, {"s_end", lane.s_end}, {"continues", lane.continues},
+                     {"pieces", pieces}, {"centre", points}});
+  }
+  return lanes;
+}
+
+/// What the run's outputs say, from SUMO's own (fcd, collisions), into the
+/// summary; series.csv and lanes.json beside them.
+void analyseRun(const fs::path& out_dir, const std::string& ego, const control::Corridor& corridor,
+                const VehicleSizes& sizes, json& summary) {
+  const double length = summary["ego_length_m"].get<double>(), width = summary["ego_width_m"].get<double>();
+  // Comfort from what SUMO executed (its fcd), not from the controller's log.
+  const FcdData fcd = readFcd(out_dir / "fcd.xml");
+  const auto& ego_samples = fcd.vehicle(ego);
+  const auto poses = toTimedPoses(ego_samples);
+  const LaneGrid grid(corridor);
+  std::vector<double> offset;
+  std::optional<double> last_s;
+  for (const auto& p : poses) {
+    const auto q = last_s ? corridor.reference().project({p.x, p.y}, *last_s - 100.0, *last_s + 100.0)
+                          : corridor.project({p.x, p.y});
+    last_s = q.s;
+    offset.push_back(grid.offset({p.x, p.y}, q));
+  }
+  const control::ComfortAnalysis comfort = control::analyzeComfort(poses, {}, offset);
+  summary["vehicle_frame"] = lateralJson(comfort.summary.lateral);
+  summary["road_frame"] = lateralJson(*comfort.summary.road_lateral);
+  summary["peak_a_long"] = comfort.summary.peak_acceleration;
+  summary["peak_decel"] = comfort.summary.peak_deceleration;
+  summary["peak_abs_j_long"] = comfort.summary.peak_abs_longitudinal_jerk;
+  summary["peak_abs_kappa"] = comfort.summary.peak_abs_curvature;
+  summary["max_kappa_step"] = comfort.summary.max_curvature_step;
+  summary.update(executedManoeuvres(fcd, ego, corridor, comfort.series.road_lateral_jerk, sizes, length, width));
+  writeComfortSeries(out_dir / "series.csv", poses, offset, comfort.series);
+  summary["collisions"] = countCollisions(out_dir / "collisions.xml");
+  summary["footprint_overlaps"] = countFootprintOverlaps(fcd, ego, length, width, sizes);
+  std::set<std::string> lanes_used, route_edges, corridor_lanes;
+  for (const auto& s : ego_samples) lanes_used.insert(s.lane);
+  for (const auto& lane : corridor.lanes())
+    for (const auto& piece : lane.pieces) {
+      corridor_lanes.insert(piece.id);
+      if (!piece.edge.empty()) route_edges.insert(piece.edge);
+    }
+  summary["lanes_used"] = lanes_used;
+  // A lane of a route edge that is no corridor lane is one the ego's class may
+  // not use; a lane elsewhere (another edge, a junction lane toward one) is off its route.
+  std::set<std::string> forbidden, off_route;
+  for (const auto& lane : lanes_used) {
+    if (lane.empty() || corridor_lanes.count(lane)) continue;
+    const std::string edge = lane.substr(0, lane.rfind('_'));
+    (route_edges.count(edge) ? forbidden : off_route).insert(lane);
+  }
+  summary["entered_forbidden_lane"] = !forbidden.empty();
+  summary["route"]["lanes_off_route"] = off_route;
+  summary["route"]["stays_on_route"] = off_route.empty();
+  std::ofstream(out_dir / "lanes.json") << lanesJson(corridor).dump() << "\n";
+}
+
 template <class Api>
 RunResult runWith(const Scenario& scenario, const RunOptions& options) {
   const auto wall_start = std::chrono::steady_clock::now();
   RunResult result;
   result.out_dir = options.out_dir.empty() ? fs::path("out") / scenario.name : options.out_dir;
   const std::string ego = options.ego_id.empty() ? scenario.ego_id : options.ego_id;
-  const double end_time = options.end_time >= 0 ? options.end_time : scenario.end_time;
+  const std::optional<double> requested_end = options.end_time >= 0 ? std::optional(options.end_time) : scenario.end_time;
   const fs::path fcd_file = result.out_dir / "fcd.xml", collision_file = result.out_dir / "collisions.xml";
   json summary{{"scenario", scenario.name}, {"sumocfg", fs::absolute(scenario.sumocfg).string()},
                {"controller", driverName(options.driver, options.sumo_lane_change)}, {"ego", ego},
-               {"end_time", end_time}, {"seed", options.seed}};
-  std::vector<double> controller_us;
+               {"seed", options.seed}};
+  std::shared_ptr<const control::Corridor> corridor;
+  std::optional<ControlledVehicle<Api>> driven;
   // Commands when SUMO drives the ego (the controller keeps its own).
   std::vector<control::CommandedChange> sumo_commands;
   std::vector<control::CommandOutcome> sumo_outcomes;
-  std::optional<control::HighwayController> controller;
-  double sim_time = 0.0, min_gap = kInf, min_ttc = kInf;
-  bool sumo_running = false;
+  double sim_time = 0.0;
+  bool sumo_running = false, arrived = false;
   std::size_t steps = 0;
+  VehicleSizes sizes;
   try {
     fs::create_directories(result.out_dir);
     std::ofstream ego_csv(result.out_dir / "ego.csv");
@@ -286,19 +472,7 @@ RunResult runWith(const Scenario& scenario, const RunOptions& options) {
     // "segments": [[length, kappa, sigma], ...], "manoeuvre"}; replay samples it.
     std::ofstream plans_log(result.out_dir / "plans.jsonl");
     if (!std::getenv("SUMO_HOME")) setenv("SUMO_HOME", "/usr/share/sumo", 0);
-    std::vector<std::string> args{"sumo", "-c", scenario.sumocfg.string(),
-                                  "--fcd-output", fcd_file.string(),
-                                  "--fcd-output.attributes", "x,y,angle,speed,pos,lane,posLat,acceleration",
-                                  "--precision", "6",
-                                  "--collision-output", collision_file.string(),
-                                  "--collision.action", "warn",
-                                  "--seed", std::to_string(options.seed),
-                                  "--end", fixed(end_time, 3),
-                                  "--no-step-log", "true", "--no-warnings", "true"};
-    if (options.driver == EgoDriver::sumo && options.sumo_lane_change == SumoLaneChange::duration)
-      args.insert(args.end(), {"--lanechange.duration", "3"});
-    if (options.driver == EgoDriver::sumo && options.sumo_lane_change == SumoLaneChange::sl2015)
-      args.insert(args.end(), {"--lateral-resolution", "0.8"});
+    const std::vector<std::string> args = sumoCommand(scenario, options, result.out_dir, requested_end);
     // Live view: sumo-gui in real time, closing when the run ends (replay shows it again).
     std::optional<GuiView> view;
     if (options.gui) view.emplace(/*quit_at_end=*/true);
@@ -309,6 +483,12 @@ RunResult runWith(const Scenario& scenario, const RunOptions& options) {
     }
     sumo_running = true;
     const double dt = Api::Simulation::getDeltaT();
+    // The .sumocfg's own end unless one was asked for; none at all: until the ego arrives.
+    const double end_time = requested_end ? *requested_end
+                            : Api::Simulation::getEndTime() >= 0 ? Api::Simulation::getEndTime()
+                                                                   : kInf;
+    summary["end_time"] = std::isfinite(end_time) ? json(end_time) : json(nullptr);
+    summary["step_length_s"] = dt;
     // Wait for the ego to depart.
     const auto loaded = Api::Simulation::getLoadedIDList();
     if (std::find(loaded.begin(), loaded.end(), ego) == loaded.end()) {
@@ -326,27 +506,25 @@ RunResult runWith(const Scenario& scenario, const RunOptions& options) {
       Api::Simulation::step();
     }
     const std::string vclass = Api::Vehicle::getVehicleClass(ego);
-    control::HighwayParams params = options.params;
-    params.ego_length = Api::Vehicle::getLength(ego);
-    params.ego_width = Api::Vehicle::getWidth(ego);
-    params.max_speed = Api::Vehicle::getMaxSpeed(ego);
-    params.speed_factor = Api::Vehicle::getSpeedFactor(ego);
-    const control::RoadModel road = buildRoad<Api>(Api::Vehicle::getRoadID(ego), vclass);
-    if (options.driver != EgoDriver::sumo && road.lanes.size() < 2)
-      throw std::runtime_error("edge '" + Api::Vehicle::getRoadID(ego) + "' has no drivable neighbour lane for the ego");
-    summary["ego_length_m"] = params.ego_length;
-    summary["ego_width_m"] = params.ego_width;
-    std::map<std::string, std::pair<double, double>> sizes;  // id → length, width
+    summary["ego_length_m"] = Api::Vehicle::getLength(ego);
+    summary["ego_width_m"] = Api::Vehicle::getWidth(ego);
+    const std::vector<std::string> route = Api::Vehicle::getRoute(ego);
+    try {
+      corridor = std::make_shared<const control::Corridor>(
+          routeEdges<Api>(route, std::size_t(std::max(Api::Vehicle::getRouteIndex(ego), 0)), vclass));
+    } catch (const control::CorridorError& e) {
+      throw std::runtime_error("the route of '" + ego + "' cannot be followed: " + e.what());
+    }
+    summary["route"] = {{"edges", route.size()},
+                        {"corridor_length_m", corridor->length()},
+                        {"corridor_lanes", corridor->lanes().size()}};
     const bool ccpilot_drives = options.driver != EgoDriver::sumo;
     if (ccpilot_drives) {
-      params.lateral = options.driver == EgoDriver::dcc ? control::LateralController::dcc
-                                                         : control::LateralController::pure_pursuit;
-      controller.emplace(road, params, options.commands);
-      const auto p = Api::Vehicle::getPosition(ego);
-      controller->reset({p.x, p.y, fromSumoAngleDeg(Api::Vehicle::getAngle(ego)), 0.0},
-                        Api::Vehicle::getSpeed(ego));
-      Api::Vehicle::setLaneChangeMode(ego, 0);
-      Api::Vehicle::setSpeedMode(ego, 0);
+      driven.emplace(ego, corridor, options, ego_csv, plans_log);
+    } else {
+      sumo_commands = options.commands;
+      std::stable_sort(sumo_commands.begin(), sumo_commands.end(),
+                       [](const auto& a, const auto& b) { return a.time < b.time; });
     }
     if (view) {
       const auto p = Api::Vehicle::getPosition(ego);
@@ -361,41 +539,13 @@ RunResult runWith(const Scenario& scenario, const RunOptions& options) {
                             ccpilot_drives ? "keep" : "sumo", ccpilot_drives ? "depart" : "sumo", 0, kInf, kInf});
     }
     StepPacer pacer(std::chrono::duration<double>(view ? dt : 0.0));
-    if (!ccpilot_drives) sumo_commands = options.commands;
-    std::stable_sort(sumo_commands.begin(), sumo_commands.end(),
-                     [](const auto& a, const auto& b) { return a.time < b.time; });
     double last_progress = 0.0;
-    // Where the ego was last seen, whoever drives it: leaving the network there
-    // is "reached the end of its road" or "left early".
-    const auto departure = Api::Vehicle::getPosition(ego);
-    Eigen::Vector2d last_ego_xy(departure.x, departure.y);
-    const auto note_road_end = [&](double t) {
-      summary["note"] = "ego reached the end of its road at t = " + fixed(t, 1) + " s";
-    };
+    // Read the world, drive, step SUMO, record; until the end or the ego's arrival.
     while (Api::Simulation::getTime() < end_time - 0.5 * dt) {
       sim_time = Api::Simulation::getTime();
-      std::vector<control::TrafficVehicle> traffic;
-      for (const auto& id : Api::Vehicle::getIDList()) {
-        if (id == ego) continue;
-        if (!sizes.count(id)) sizes[id] = {Api::Vehicle::getLength(id), Api::Vehicle::getWidth(id)};
-        const auto p = Api::Vehicle::getPosition(id);
-        const auto proj = road.reference().project({p.x, p.y});
-        traffic.push_back({id, proj.s, proj.lateral, Api::Vehicle::getSpeed(id), sizes[id].first, sizes[id].second});
-      }
-      EgoRow row{};
-      if (ccpilot_drives) {
-        const control::ControlStep step = controller->step(sim_time, dt, traffic);
-        controller_us.push_back(step.plan_time_us);
-        Api::Vehicle::moveToXY(ego, "", -1, step.q.x, step.q.y, toSumoAngleDeg(step.q.theta), kMoveToXYKeepExactPose);
-        if (view) view->showPlan(step.plan, step.manoeuvre);
-        const double v = step.speed;
-        row = {sim_time, step.q.x, step.q.y, step.q.theta, step.q.kappa, step.sigma, v, step.acceleration,
-               v * v * step.q.kappa, v * v * v * step.sigma + 2.0 * v * step.acceleration * step.q.kappa,
-               step.lane, step.lateral_offset, step.manoeuvre, step.planner_status, step.plan_time_us,
-               step.min_gap, step.min_ttc};
-        writePlanLine(plans_log, sim_time, step.plan, step.manoeuvre);
-        min_gap = std::min(min_gap, step.min_gap);
-        min_ttc = std::min(min_ttc, step.min_ttc);
+      const std::vector<SeenVehicle> world = readVehicles<Api>(sizes);
+      if (driven) {
+        driven->drive(sim_time, dt, world, view ? &*view : nullptr);
       } else if (!sumo_commands.empty() && sim_time >= sumo_commands.front().time) {
         const control::CommandedChange command = sumo_commands.front();
         const std::string edge = Api::Vehicle::getRoadID(ego);
@@ -415,33 +565,41 @@ RunResult runWith(const Scenario& scenario, const RunOptions& options) {
       Api::Simulation::step();
       ++steps;
       pacer.wait();
+      const auto teleported = Api::Simulation::getStartingTeleportIDList();
+      if (std::find(teleported.begin(), teleported.end(), ego) != teleported.end())
+        throw std::runtime_error("SUMO teleported the ego '" + ego + "' at t = " + fixed(sim_time, 1) + " s");
       if (!ego_present()) {
-        const auto proj = road.reference().project(last_ego_xy);
-        if (proj.s < road.reference().length() - 50.0)
-          throw std::runtime_error("ego '" + ego + "' left the simulation early at t = " + fixed(sim_time, 1) + " s");
-        note_road_end(sim_time);
+        // SUMO removed it: at its route's end when SUMO drives it, else early.
+        if (driven && !driven->arrived())
+          throw std::runtime_error("SUMO removed the ego '" + ego + "' at t = " + fixed(sim_time, 1) +
+                                   " s before the end of its route");
+        arrived = true;
+        summary["note"] = "ego arrived at the end of its route at t = " + fixed(sim_time, 1) + " s";
         break;
       }
-      if (!ccpilot_drives) {
+      const double now = Api::Simulation::getTime();
+      if (driven) {
+        driven->record(sim_time);
+      } else {
         const auto p = Api::Vehicle::getPosition(ego);
-        row = {sim_time, p.x, p.y, fromSumoAngleDeg(Api::Vehicle::getAngle(ego)), 0, 0,
-               Api::Vehicle::getSpeed(ego), Api::Vehicle::getAcceleration(ego), 0, 0,
-               Api::Vehicle::getLaneIndex(ego), Api::Vehicle::getLateralLanePosition(ego), "sumo", "sumo", 0, 0, 0};
+        writeEgoRow(ego_csv, {sim_time, p.x, p.y, fromSumoAngleDeg(Api::Vehicle::getAngle(ego)), 0, 0,
+                              Api::Vehicle::getSpeed(ego), Api::Vehicle::getAcceleration(ego), 0, 0,
+                              Api::Vehicle::getLaneIndex(ego), Api::Vehicle::getLateralLanePosition(ego), "sumo",
+                              "sumo", 0, 0, 0});
       }
-      writeEgoRow(ego_csv, row);
-      last_ego_xy = {row.x, row.y};
-      // ccpilot drives only on the ego's road: at its end the run is over, as
-      // when SUMO removes a vehicle it drives there.
-      if (ccpilot_drives && road.reference().project(last_ego_xy).s >= road.reference().length() - kRoadEndMarginM) {
-        note_road_end(row.t);
+      // ccpilot drives to the route's end: there the run is over, as when SUMO
+      // removes a vehicle it drives there.
+      if (driven && driven->arrived()) {
+        arrived = true;
+        summary["note"] = "ego arrived at the end of its route at t = " + fixed(now, 1) + " s";
         break;
       }
       if (options.progress) {
         const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
         if (wall - last_progress > 1.0) {
           last_progress = wall;
-          std::cerr << "\r  t = " << fixed(Api::Simulation::getTime(), 1) << " / " << fixed(end_time, 1)
-                    << " s, real-time factor " << fixed(Api::Simulation::getTime() / wall, 1) << std::flush;
+          std::cerr << "\r  t = " << fixed(now, 1) << (std::isfinite(end_time) ? " / " + fixed(end_time, 1) : "")
+                    << " s, real-time factor " << fixed(now / wall, 1) << std::flush;
         }
       }
     }
@@ -449,46 +607,8 @@ RunResult runWith(const Scenario& scenario, const RunOptions& options) {
     Api::Simulation::close();
     sumo_running = false;
     ego_csv.close();
-    // Comfort from what SUMO executed (its fcd), not from the controller's log.
-    const FcdData fcd = readFcd(fcd_file);
-    const auto& ego_samples = fcd.vehicle(ego);
-    const auto poses = toTimedPoses(ego_samples);
-    std::vector<double> offset;
-    for (const auto& p : poses) offset.push_back(road.reference().project({p.x, p.y}).lateral);
-    const control::ComfortAnalysis comfort = control::analyzeComfort(poses, {}, offset);
-    summary["vehicle_frame"] = lateralJson(comfort.summary.lateral);
-    summary["road_frame"] = lateralJson(*comfort.summary.road_lateral);
-    summary["peak_a_long"] = comfort.summary.peak_acceleration;
-    summary["peak_decel"] = comfort.summary.peak_deceleration;
-    summary["peak_abs_j_long"] = comfort.summary.peak_abs_longitudinal_jerk;
-    summary["peak_abs_kappa"] = comfort.summary.peak_abs_curvature;
-    summary["max_kappa_step"] = comfort.summary.max_curvature_step;
-    summary.update(executedManoeuvres(fcd, ego, road, comfort.series.road_lateral_jerk, sizes, params.ego_length,
-                                      params.ego_width));
-    writeComfortSeries(result.out_dir / "series.csv", poses, offset, comfort.series);
-    summary["collisions"] = countCollisions(collision_file);
-    summary["footprint_overlaps"] = countFootprintOverlaps(fcd, ego, params.ego_length, params.ego_width, sizes);
-    std::set<std::string> lanes_used;
-    for (const auto& s : ego_samples) lanes_used.insert(s.lane);
-    summary["lanes_used"] = lanes_used;
-    bool forbidden = false;  // SUMO maps the ego onto lanes its class may use only, if at all
-    for (const auto& lane : lanes_used)
-      forbidden |= !lane.empty() && std::none_of(road.lanes.begin(), road.lanes.end(),
-                                                 [&](const control::LaneModel& l) { return l.id == lane; });
-    summary["entered_forbidden_lane"] = forbidden;
-    // The road's drivable lanes, for plots and replay.
-    json lanes = json::array();
-    for (const auto& lane : road.lanes) {
-      json points = json::array();
-      for (double s = 0; s < lane.centre.length(); s += 10.0) {
-        const auto q = lane.centre.at(s);
-        points.push_back({q.x, q.y});
-      }
-      const auto q = lane.centre.at(lane.centre.length());
-      points.push_back({q.x, q.y});
-      lanes.push_back({{"id", lane.id}, {"index", lane.sumo_index}, {"width", lane.width}, {"offset", lane.offset}, {"centre", points}});
-    }
-    std::ofstream(result.out_dir / "lanes.json") << lanes.dump() << "\n";
+    plans_log.close();
+    analyseRun(result.out_dir, ego, *corridor, sizes, summary);
     result.ok = true;
     result.message = summary.value("note", std::string("completed"));
   } catch (const std::exception& e) {
@@ -501,10 +621,30 @@ RunResult runWith(const Scenario& scenario, const RunOptions& options) {
       }
     }
   }
+  summary["route_completed"] = arrived;
   std::vector<control::CommandOutcome> outcomes = sumo_outcomes;
-  if (controller) {
-    controller->expirePendingCommands(sim_time);
-    outcomes = controller->commandOutcomes();
+  if (driven) {
+    control::HighwayController& c = driven->controller();
+    c.expirePendingCommands(sim_time);
+    outcomes = c.commandOutcomes();
+    summary["lane_changes_started"] = c.counts().lane_changes_started;
+    summary["lane_changes_completed"] = c.counts().lane_changes_completed;
+    summary["lane_changes_aborted"] = c.counts().lane_changes_aborted;
+    summary["overtakes_completed"] = c.counts().overtakes_completed;
+    json mandatory = json::array();
+    for (const auto& m : c.mandatoryChanges())
+      mandatory.push_back({{"t", m.t}, {"from_lane", m.from_lane}, {"lane_left_m", m.lane_left_m}});
+    summary["mandatory_changes"] = mandatory;
+    // What the controller saw each step (vehicles in its path, in its road
+    // coordinates); "fcd" holds the same figures from what SUMO executed.
+    summary["controller_view"] = {
+        {"min_gap_m", std::isfinite(driven->minGap()) ? json(driven->minGap()) : json(nullptr)},
+        {"min_ttc_s", std::isfinite(driven->minTtc()) ? json(driven->minTtc()) : json(nullptr)}};
+    summary["controller_us_per_step_median"] = median(driven->controllerMicroseconds());
+    // Where SUMO mapped the ego after each move, if ever off its route.
+    summary["route"]["off_route_steps"] = driven->offRouteSteps();
+    summary["route"]["lanes_off_route_after_move"] = driven->lanesOffRoute();
+    if (driven->offRouteSteps() > 0) summary["route"]["stays_on_route"] = false;
   } else {
     for (const auto& c : sumo_commands) outcomes.push_back({c, "timed_out", "the run ended before the command's time", sim_time});
   }
@@ -512,21 +652,10 @@ RunResult runWith(const Scenario& scenario, const RunOptions& options) {
   for (const auto& o : outcomes)
     if (o.status != "done")
       std::cerr << "ccpilot run: warning: lane change to the " << (o.command.direction > 0 ? "left" : "right")
-                << " commanded at t = " << fixed(o.command.time, 1) << " s " << (o.status == "refused" ? "refused" : "timed out")
-                << " at t = " << fixed(o.decided_at, 1) << " s: " << o.why << "\n";
-  if (controller) {
-    const auto& c = controller->counts();
-    summary["lane_changes_started"] = c.lane_changes_started;
-    summary["lane_changes_completed"] = c.lane_changes_completed;
-    summary["lane_changes_aborted"] = c.lane_changes_aborted;
-    summary["overtakes_completed"] = c.overtakes_completed;
-  }
-  // What the controller saw each step (vehicles in its path, in its road
-  // coordinates); "fcd" holds the same figures from what SUMO executed.
-  summary["controller_view"] = {{"min_gap_m", std::isfinite(min_gap) ? json(min_gap) : json(nullptr)},
-                                {"min_ttc_s", std::isfinite(min_ttc) ? json(min_ttc) : json(nullptr)}};
+                << " commanded at t = " << fixed(o.command.time, 1) << " s "
+                << (o.status == "refused" ? "refused" : "timed out") << " at t = " << fixed(o.decided_at, 1)
+                << " s: " << o.why << "\n";
   summary["steps"] = steps;
-  summary["controller_us_per_step_median"] = median(controller_us);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   summary["wall_time_s"] = wall;
   summary["real_time_factor"] = wall > 0 ? sim_time / wall : 0.0;

@@ -70,6 +70,8 @@ TEST(Expectations, ParsesEveryKey) {
                        {"min_lane_change_s", 4},
                        {"max_lane_change_s", 9},
                        {"enters_forbidden_lane", false},
+                       {"route_completed", true},
+                       {"stays_on_route", true},
                        {"command_outcomes", {"done", "refused"}}};
   ASSERT_EQ(expect.size(), expectationKeys().size()) << "every documented key is exercised";
   const ScenarioExpectations e = parseExpectations(expect, "expect.json");

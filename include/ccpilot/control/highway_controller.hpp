@@ -1,38 +1,23 @@
 #pragma once
-// Lane keeping, lane changes and overtaking on a multi-lane road: decides the
-// manoeuvre, plans DCC paths to the target lane's centreline and advances the
-// ego by the exact kinematics (eq. 1). No SUMO here: the SUMO adapter feeds it
-// the road and the traffic and places the ego where it says.
+// Lane keeping, lane changes and overtaking along a route corridor: decides
+// the manoeuvre (mandatory changes where the ego's lane ends, overtaking,
+// keeping right, commanded changes), plans DCC paths to the target lane's
+// smoothed centreline and advances the ego by the exact kinematics (eq. 1).
+// No SUMO here: the SUMO adapter feeds it the corridor and the traffic and
+// places the ego where it says.
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include "ccpilot/control/smooth_curve.hpp"
+#include "ccpilot/control/corridor.hpp"
 #include "ccpilot/control/speed_bounds.hpp"
 #include "ccpilot/geometry/path.hpp"
 
 namespace ccpilot::control {
 
-/// One drivable lane. Lanes of a road are ordered right to left.
-struct LaneModel {
-  std::string id;
-  int sumo_index = 0;        ///< SUMO's lane index (0 = rightmost, drivable or not)
-  double width = 3.5;        ///< [m]
-  double speed_limit = 0.0;  ///< [m/s]
-  SmoothCurve centre;
-  double offset = 0.0;       ///< lateral offset of the centre from the road reference [m]
-};
-
-/// The drivable lanes of the road the ego is on; the first lane's centre is
-/// the road reference (arc length s, lateral offset d, positive left).
-struct RoadModel {
-  std::vector<LaneModel> lanes;
-  const SmoothCurve& reference() const { return lanes.front().centre; }
-  /// Lane (position in `lanes`) holding lateral offset d, or nullopt off the drivable lanes.
-  std::optional<std::size_t> laneAt(double lateral) const;
-};
-
-/// Another vehicle, in road coordinates (front bumper).
+/// Another vehicle, or a standing obstacle (a red signal's stop line), in
+/// road coordinates (front bumper).
 struct TrafficVehicle {
   std::string id;
   double s = 0.0, lateral = 0.0, speed = 0.0, length = 5.0, width = 1.8;
@@ -93,7 +78,9 @@ struct ControlStep {
   std::string planner_status;     ///< ok | kept_plan | fallback | pure_pursuit
   double plan_time_us = 0.0;
   int lane = -1;                  ///< SUMO lane index holding the front bumper (−1 off lanes)
+  std::string lane_id;            ///< the net lane holding it (empty off lanes)
   int target_lane = -1;           ///< SUMO lane index of the manoeuvre's target
+  bool mandatory = false;         ///< the manoeuvre is a change the route requires
   double lateral_offset = 0.0;    ///< from the target lane's centre, + left [m]
   double min_gap = 0.0;           ///< smallest gap to a vehicle in the ego's path [m]
   double min_ttc = 0.0;           ///< smallest time-to-collision this step [s] (inf if none)
@@ -104,14 +91,27 @@ struct ControlStep {
 struct ManoeuvreCounts {
   int lane_changes_started = 0, lane_changes_completed = 0, lane_changes_aborted = 0;
   int overtakes_completed = 0;
+  int mandatory_changes_started = 0;
+};
+
+/// A change the route required (the ego's lane ends), when it began and how
+/// much of the ending lane was left then.
+struct MandatoryChange {
+  double t = 0.0;          ///< [s]
+  std::string from_lane;   ///< net lane id
+  double lane_left_m = 0.0;
 };
 
 class HighwayController {
  public:
-  HighwayController(RoadModel road, HighwayParams params, std::vector<CommandedChange> commands);
+  HighwayController(std::shared_ptr<const Corridor> corridor, HighwayParams params,
+                    std::vector<CommandedChange> commands);
 
   /// Sets the ego's state before the first step.
   void reset(const geometry::Configuration& q, double speed);
+  /// Where the ego must stop this step, if anywhere (a red signal's stop line,
+  /// reference s [m]); a lane's end it knows itself.
+  void setStopLine(std::optional<double> s) { stop_line_s_ = s; }
   /// Advances the ego by dt seconds of simulated time t → t + dt.
   ControlStep step(double t, double dt, const std::vector<TrafficVehicle>& traffic);
 
@@ -120,12 +120,17 @@ class HighwayController {
   const std::vector<CommandOutcome>& commandOutcomes() const { return outcomes_; }
   /// Marks every command still waiting at time t (the run's end) as timed out.
   void expirePendingCommands(double t);
-  const RoadModel& road() const { return road_; }
+  const Corridor& corridor() const { return *corridor_; }
+  const std::vector<MandatoryChange>& mandatoryChanges() const { return mandatory_; }
+  /// Road coordinates of the ego now, its pose and speed.
+  CurveProjection position() const { return here_; }
+  const geometry::Configuration& state() const { return q_; }
+  double speed() const { return speed_; }
 
  private:
   struct Manoeuvre {
     enum class Kind { keep, change, abort } kind = Kind::keep;
-    std::size_t from = 0, to = 0;  // lanes (positions in road_.lanes)
+    std::size_t from = 0, to = 0;  // corridor lanes
     double target_s = 0.0;         // fixed end point along the reference [m]
     geometry::Configuration target;
     double base_kappa = 0.0;        // lane curvature the line-free profile is planned about [1/m]
@@ -133,12 +138,15 @@ class HighwayController {
     double sigma_hint = 0.0;
     double sharpness_factor = 1.0;  // > 1 where lane keeping had to relax σmax(v)
     geometry::Path plan;
-    bool overtake = false, return_after_overtake = false;
+    bool overtake = false, return_after_overtake = false, mandatory = false;
     std::string overtaken;
   };
 
   double longitudinalAcceleration(double s, double lateral, double dt,
                                   const std::vector<TrafficVehicle>& traffic) const;
+  /// The speed that lines the ego up with the nearest gap it could merge into
+  /// on `lane`, or nullopt with nobody there.
+  std::optional<double> gapAlignedSpeed(std::size_t lane, double s, const std::vector<TrafficVehicle>& traffic) const;
   /// Whether the current plan takes the ego laterally clear of v before it reaches v.
   bool movesClearBeforeReaching(const TrafficVehicle& v) const;
   /// nullopt unless a change to `lane` starting at s is safe over `duration`;
@@ -146,6 +154,9 @@ class HighwayController {
   std::optional<double> laneChangeSpeed(std::size_t lane, double s, double duration,
                                         const std::vector<TrafficVehicle>& traffic) const;
   void decide(double t, double s, double lateral, const std::vector<TrafficVehicle>& traffic);
+  /// A change the route requires now (the ego's lane ends soon): tries it and
+  /// returns true while one is due, so nothing else is started.
+  bool mandatoryChange(double t, double s, const std::vector<TrafficVehicle>& traffic);
   bool startChange(std::size_t to, double design_speed, bool overtake, bool return_after_overtake,
                    const std::string& overtaken);
   /// Plans from the ego to target, within the bounds for driving it at up to
@@ -159,14 +170,25 @@ class HighwayController {
   /// Length of a lane change over `lateral_distance` whose sharpness and added
   /// curvature suit `speed`.
   double laneChangeLength(double lateral_distance, double speed) const;
-  /// The lane's limit times the vehicle's speed factor, capped by its own limit [m/s].
-  double desiredSpeed(const LaneModel& lane) const;
+  /// A lane's limit at reference s times the vehicle's speed factor, capped by its own limit [m/s].
+  double desiredSpeed(std::size_t lane, double s) const;
+  /// Road coordinates of a point near the ego (searched around its position).
+  CurveProjection project(const Eigen::Vector2d& p) const;
+  /// The projection of a point near the ego onto `lane`'s centre.
+  CurveProjection onLane(std::size_t lane, const Eigen::Vector2d& p) const;
+  /// Where along `lane`'s centre a point near the ego lies [m].
+  double lanePosition(std::size_t lane, const Eigen::Vector2d& p) const;
+  /// The change in progress has reached its lane: count it, keep that lane.
+  void completeManoeuvre();
   /// The speed up to which the manoeuvre's plan keeps j = v³σ ≤ j_max and the
   /// lateral acceleration it adds, v²|κ − κb|, ≤ a_max [m/s].
   double manoeuvreSpeedCap() const;
 
-  RoadModel road_;
-  std::vector<std::vector<double>> curvature_ahead_;  // per lane: |κ| every kCurvatureSampleM along it
+  std::shared_ptr<const Corridor> corridor_;
+  std::vector<std::vector<double>> curvature_ahead_;  // per lane: |κ| every kCurvatureSampleM along its centre
+  CurveProjection here_;                              // the ego's road coordinates
+  std::optional<double> stop_line_s_;
+  std::optional<std::size_t> merge_lane_;  // a required change waits for a gap on this lane
   HighwayParams params_;
   std::vector<CommandedChange> commands_;  // pending, earliest first
   std::vector<CommandOutcome> outcomes_;
@@ -177,6 +199,7 @@ class HighwayController {
   Manoeuvre manoeuvre_;
   std::string overtaken_;  // vehicle passed in the current overtake, awaiting the return
   ManoeuvreCounts counts_;
+  std::vector<MandatoryChange> mandatory_;
 };
 
 }  // namespace ccpilot::control

@@ -12,10 +12,30 @@
 #include <nlohmann/json.hpp>
 
 #include "ccpilot/control/comfort_metrics.hpp"
-#include "ccpilot/control/highway_controller.hpp"
+#include "ccpilot/control/corridor.hpp"
+#include "ccpilot/control/manoeuvre_metrics.hpp"
 #include "ccpilot/sumo/fcd_reader.hpp"
 
 namespace ccpilot::sumo {
+
+/// The corridor's lanes as one lane grid for the manoeuvre metrics: each lane
+/// at its median lateral offset, and a point's offset taken relative to the
+/// lane nearest to it, so a reference that shifts where lanes end or appear
+/// does not read as lateral motion.
+class LaneGrid {
+ public:
+  explicit LaneGrid(const control::Corridor& corridor);
+  const std::vector<control::RoadLane>& lanes() const { return lanes_; }
+  /// Lateral offset in the grid [m] of point p, whose road coordinates are
+  /// `on_reference`: its lane's grid offset plus its distance from that lane's centre.
+  double offset(const Eigen::Vector2d& p, const control::CurveProjection& on_reference) const;
+  /// SUMO lane index under corridor lane `lane` at reference s.
+  int sumoIndex(std::size_t lane, double s) const;
+
+ private:
+  const control::Corridor& corridor_;
+  std::vector<control::RoadLane> lanes_;
+};
 
 /// Vehicle id → (length, width) [m]; vehicles not listed count as 5 m × 1.8 m.
 using VehicleSizes = std::map<std::string, std::pair<double, double>>;
@@ -28,7 +48,7 @@ using VehicleSizes = std::map<std::string, std::pair<double, double>>;
 ///           index of the lane under the ego's last sample, null off the lanes)}.
 /// `ego_road_jerk` is the road-frame lateral jerk of the ego's fcd samples
 /// (ComfortSeries::road_lateral_jerk), one value a sample.
-nlohmann::json executedManoeuvres(const FcdData& fcd, const std::string& ego, const control::RoadModel& road,
+nlohmann::json executedManoeuvres(const FcdData& fcd, const std::string& ego, const control::Corridor& corridor,
                                   const std::vector<double>& ego_road_jerk, const VehicleSizes& sizes,
                                   double ego_length_m, double ego_width_m);
 

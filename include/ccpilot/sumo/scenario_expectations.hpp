@@ -49,7 +49,7 @@ struct ScenarioExpectations {
   std::optional<int> end_lane;
   std::optional<double> min_gap_m, min_ttc_s;
   std::optional<double> min_lane_change_s, max_lane_change_s;
-  std::optional<bool> enters_forbidden_lane;
+  std::optional<bool> enters_forbidden_lane, route_completed, stays_on_route;
   std::optional<std::vector<std::string>> command_outcomes;  ///< done | refused | timed_out, in order
 };
 

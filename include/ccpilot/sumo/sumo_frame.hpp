@@ -28,6 +28,10 @@ double fromSumoAngleDeg(double sumo_angle_deg);
 /// moveToXY keepRoute value that puts the vehicle exactly at the sent x, y and
 /// angle, offsets between lanes included (bit 2); 0 and 1 snap it to a lane centre.
 inline constexpr int kMoveToXYKeepExactPose = 2;
+/// The same, mapped onto the vehicle's own route only (bit 1): on a net where
+/// a ramp runs beside the carriageway, 2 alone maps it to whichever lane is
+/// nearest and replaces its route (sumo-notes.md).
+inline constexpr int kMoveToXYExactPoseOnRoute = 3;
 
 /// A vehicle's rectangle in the ccpilot frame, corners counter-clockwise:
 /// front right, front left, rear left, rear right.

@@ -2,6 +2,7 @@
 // `ccpilot run`: one SUMO scenario with the ego driven by ccpilot (DCC or pure
 // pursuit) or by SUMO itself, its outputs written to a directory.
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -22,7 +23,7 @@ struct Scenario {
   std::filesystem::path sumocfg;
   std::string name;
   std::string ego_id = "ego";
-  double end_time = 60.0;  ///< [s]
+  std::optional<double> end_time;  ///< ccpilot.json's "end" [s]; none: the .sumocfg's own
 };
 
 /// SCENARIO is a directory holding one .sumocfg (or a ccpilot.json naming it)
@@ -34,7 +35,7 @@ struct RunOptions {
   EgoDriver driver = EgoDriver::dcc;
   SumoLaneChange sumo_lane_change = SumoLaneChange::instant;
   std::string ego_id;                 ///< empty: the scenario's
-  double end_time = -1.0;             ///< < 0: the scenario's [s]
+  double end_time = -1.0;             ///< < 0: the scenario's, else the .sumocfg's [s]
   std::filesystem::path out_dir;      ///< empty: out/<scenario name>
   int seed = 42;
   bool progress = true;               ///< progress line on stderr
