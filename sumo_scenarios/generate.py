@@ -1,15 +1,28 @@
 #!/usr/bin/python3
 """Regenerates the generated scenario files and every *.net.xml.
 
-Written by hand: the straight scenarios' *.nod.xml and *.edg.xml, the small *.rou.xml,
-*.sumocfg, ccpilot.json. Written here: the curve's nodes and edge shape (too many points
-to type), the dense traffic routes, and the networks (netconvert).
-Run from anywhere: /usr/bin/python3 sumo_scenarios/generate.py
+The four one-edge scenarios: written by hand are the straight scenarios' *.nod.xml and
+*.edg.xml, the small *.rou.xml, *.sumocfg, ccpilot.json and expect.json; written here are
+the curve's nodes and edge shape (too many points to type) and the dense traffic routes.
+The route scenarios (issue #11: several edges, junctions, ramps, lane drops) are written
+here whole: nodes, edges, connections (*.con.xml), the ramp meter's signal (*.tll.xml),
+routes, *.sumocfg (with its <end>), ccpilot.json and expect.json:
+  motorway_merge  on-ramp into a two-lane motorway through an acceleration lane that ends
+  motorway_exit   overtake a truck, then leave by an off-ramp 2.3 km on
+  lane_drop       3 -> 2 lanes, the ego on the lane that ends, traffic beside it
+  long_route      9 edges, priority junctions, R 1000/400/700 m curves, lanes 3 -> 2 -> 3
+  ramp_meter      a signal on the ego's on-ramp (red 30 s, green 7 s, yellow 3 s)
+  single_lane     one lane, a slow leader, nothing to change to
+  osm_kinks       an OSM-like kinked motorway (seeded) with a ramp running beside it
+Every net is built by netconvert; a net that differs from the one on disk only in
+netconvert's timestamp is left untouched, so regenerating changes no file unless its
+inputs changed. Run from anywhere: /usr/bin/python3 sumo_scenarios/generate.py
 """
 import json
 import math
 import os
 import pathlib
+import random
 import re
 import subprocess
 
@@ -30,64 +43,69 @@ POINT_SPACING_M = 5.0
 SUBSTEPS = 8
 
 
-def curvature_at(s):
-    """Design curvature of the centre line at arc length s from the west node."""
-    arc_m = CURVE_RADIUS_M * CURVE_SWEEP_RAD - TRANSITION_M
-    k = 1.0 / CURVE_RADIUS_M
-    s -= STRAIGHT_M
-    if s <= 0.0:
-        return 0.0
-    if s < TRANSITION_M:
-        return k * s / TRANSITION_M
-    s -= TRANSITION_M
-    if s < arc_m:
-        return k
-    s -= arc_m
-    if s < TRANSITION_M:
-        return k * (1.0 - s / TRANSITION_M)
-    return 0.0
+class Alignment:
+    """A line from a start pose through pieces (length, curvature at start, at end) of
+    linearly varying curvature: straights, arcs and clothoids. Heading is exact."""
+
+    def __init__(self, pieces, x=0.0, y=0.0, heading=0.0):
+        self.pieces, self.x, self.y, self.heading = pieces, x, y, heading
+
+    def length(self):
+        return sum(length for length, _, _ in self.pieces)
+
+    def turn(self):
+        return sum(0.5 * (k0 + k1) * length for length, k0, k1 in self.pieces)
+
+    def heading_at(self, s):
+        theta = self.heading
+        for length, k0, k1 in self.pieces:
+            t = min(s, length)
+            theta += k0 * t + (k1 - k0) * t * t / (2.0 * length)
+            s -= length
+            if s <= 0.0:
+                break
+        return theta
+
+    def polylines(self, breaks):
+        """Shape points between consecutive arc lengths in breaks (each list holds both ends),
+        at most POINT_SPACING_M apart, by Simpson's rule on the heading."""
+        lines, x, y = [], self.x, self.y
+        for s_start, s_end in zip(breaks, breaks[1:]):
+            count = max(1, math.ceil((s_end - s_start) / POINT_SPACING_M - 1e-9))
+            points = [(x, y)]
+            for i in range(count):
+                s0 = s_start + (s_end - s_start) * i / count
+                s1 = s_start + (s_end - s_start) * (i + 1) / count
+                h = (s1 - s0) / SUBSTEPS
+                for j in range(SUBSTEPS):
+                    a, b = s0 + j * h, s0 + (j + 1) * h
+                    # Simpson's rule on (cos, sin) of the heading: error ~1e-12 m per step.
+                    ta, tm, tb = self.heading_at(a), self.heading_at(0.5 * (a + b)), self.heading_at(b)
+                    x += h / 6.0 * (math.cos(ta) + 4.0 * math.cos(tm) + math.cos(tb))
+                    y += h / 6.0 * (math.sin(ta) + 4.0 * math.sin(tm) + math.sin(tb))
+                points.append((x, y))
+            lines.append(points)
+        return lines
+
+    def points(self):
+        return self.polylines([0.0, self.length()])[0]
 
 
-def curve_length_m():
-    return 2.0 * STRAIGHT_M + CURVE_RADIUS_M * CURVE_SWEEP_RAD + TRANSITION_M
-
-
-def heading_at(s):
-    """Integral of the piecewise-linear curvature (exact: trapezoids on its kinks)."""
-    knots = [0.0, STRAIGHT_M, STRAIGHT_M + TRANSITION_M,
-             STRAIGHT_M + CURVE_RADIUS_M * CURVE_SWEEP_RAD,
-             STRAIGHT_M + CURVE_RADIUS_M * CURVE_SWEEP_RAD + TRANSITION_M]
-    theta, previous = 0.0, 0.0
-    for knot in knots[1:] + [s]:
-        upper = min(knot, s)
-        if upper > previous:
-            theta += 0.5 * (curvature_at(previous) + curvature_at(upper)) * (upper - previous)
-            previous = upper
-    return theta
+def shape_text(points):
+    return " ".join(f"{x:.6f},{y:.6f}" for x, y in points)
 
 
 def curved_edge_shape():
     """Edge centre line: east along y = 0, clothoid, left arc, clothoid, north."""
-    total = curve_length_m()
-    count = math.ceil(total / POINT_SPACING_M)
-    points, x, y = [(0.0, 0.0)], 0.0, 0.0
-    for i in range(count):
-        s0, s1 = total * i / count, total * (i + 1) / count
-        h = (s1 - s0) / SUBSTEPS
-        for j in range(SUBSTEPS):
-            a, b = s0 + j * h, s0 + (j + 1) * h
-            m = 0.5 * (a + b)
-            # Simpson's rule on (cos, sin) of the heading: error ~1e-12 m per step.
-            ta, tm, tb = heading_at(a), heading_at(m), heading_at(b)
-            x += h / 6.0 * (math.cos(ta) + 4.0 * math.cos(tm) + math.cos(tb))
-            y += h / 6.0 * (math.sin(ta) + 4.0 * math.sin(tm) + math.sin(tb))
-        points.append((x, y))
-    return points
+    k = 1.0 / CURVE_RADIUS_M
+    return Alignment([(STRAIGHT_M, 0.0, 0.0), (TRANSITION_M, 0.0, k),
+                      (CURVE_RADIUS_M * CURVE_SWEEP_RAD - TRANSITION_M, k, k), (TRANSITION_M, k, 0.0),
+                      (STRAIGHT_M, 0.0, 0.0)]).points()
 
 
 def write_curved_edges():
     points = curved_edge_shape()
-    shape = " ".join(f"{x:.6f},{y:.6f}" for x, y in points)
+    shape = shape_text(points)
     end_x, end_y = points[-1]
     nodes = f"""<?xml version="1.0" encoding="UTF-8"?>
 <!-- Generated by sumo_scenarios/generate.py: {STRAIGHT_M:g} m east, a {TRANSITION_M:g} m clothoid,
@@ -190,69 +208,11 @@ def vtype(type_id, max_speed, vclass="passenger", length=5.0, width=1.8, keeps_l
             f'maxSpeed="{max_speed:g}" speedFactor="1" speedDev="0" sigma="0"{lane}/>')
 
 
-class Alignment:
-    """A line from a start pose through pieces (length, curvature at start, at end) of
-    linearly varying curvature: straights, arcs and clothoids. Heading is exact."""
-
-    def __init__(self, pieces, x=0.0, y=0.0, heading=0.0):
-        self.pieces, self.x, self.y, self.heading = pieces, x, y, heading
-
-    def length(self):
-        return sum(length for length, _, _ in self.pieces)
-
-    def turn(self):
-        return sum(0.5 * (k0 + k1) * length for length, k0, k1 in self.pieces)
-
-    def heading_at(self, s):
-        theta = self.heading
-        for length, k0, k1 in self.pieces:
-            t = min(s, length)
-            theta += k0 * t + (k1 - k0) * t * t / (2.0 * length)
-            s -= length
-            if s <= 0.0:
-                break
-        return theta
-
-    def curvature_at(self, s):
-        for length, k0, k1 in self.pieces:
-            if s <= length:
-                return k0 + (k1 - k0) * s / length
-            s -= length
-        return self.pieces[-1][2]
-
-    def polylines(self, breaks):
-        """Shape points between consecutive arc lengths in breaks (each list holds both ends),
-        at most POINT_SPACING_M apart, by Simpson's rule on the heading."""
-        lines, x, y = [], self.x, self.y
-        for s_start, s_end in zip(breaks, breaks[1:]):
-            count = max(1, math.ceil((s_end - s_start) / POINT_SPACING_M - 1e-9))
-            points = [(x, y)]
-            for i in range(count):
-                s0 = s_start + (s_end - s_start) * i / count
-                s1 = s_start + (s_end - s_start) * (i + 1) / count
-                h = (s1 - s0) / SUBSTEPS
-                for j in range(SUBSTEPS):
-                    a, b = s0 + j * h, s0 + (j + 1) * h
-                    ta, tm, tb = self.heading_at(a), self.heading_at(0.5 * (a + b)), self.heading_at(b)
-                    x += h / 6.0 * (math.cos(ta) + 4.0 * math.cos(tm) + math.cos(tb))
-                    y += h / 6.0 * (math.sin(ta) + 4.0 * math.sin(tm) + math.sin(tb))
-                points.append((x, y))
-            lines.append(points)
-        return lines
-
-    def points(self):
-        return self.polylines([0.0, self.length()])[0]
-
-
 def ending_at(pieces, x, y, heading):
     """The alignment through pieces that ends at (x, y) with the given heading."""
     probe = Alignment(pieces, 0.0, 0.0, heading - Alignment(pieces).turn())
     end_x, end_y = probe.points()[-1]
     return Alignment(pieces, x - end_x, y - end_y, probe.heading)
-
-
-def shape_text(points):
-    return " ".join(f"{x:.6f},{y:.6f}" for x, y in points)
 
 
 def write_scenario_file(scenario, suffix, text):
@@ -417,6 +377,424 @@ def write_motorway_merge():
 
 
 
+def main_road_cars(lane, speed, gaps_m, first_pos_m, last_pos_m, route, type_id):
+    """Cars on one lane at t = 0 from first_pos_m to last_pos_m, front to front
+    gaps cycling through gaps_m."""
+    lines, pos, i = [], first_pos_m, 0
+    while pos <= last_pos_m:
+        lines.append(f'    <vehicle id="{type_id}_{i:03d}" type="{type_id}" route="{route}" depart="0" '
+                     f'departLane="{lane}" departPos="{pos:g}" departSpeed="{speed:g}"/>')
+        pos += gaps_m[i % len(gaps_m)]
+        i += 1
+    return lines, []
+
+
+DIVERGE_X_M = 2300.0
+
+
+def write_motorway_exit():
+    name = "motorway_exit"
+    k = -1.0 / 400.0
+    turn = math.radians(15.0)
+    exit_pieces = [(30.0, 0.0, 0.0), (80.0, 0.0, k), ((turn + 80.0 * k) / -k, k, k), (80.0, k, 0.0), (150.0, 0.0, 0.0)]
+    # The exit's left border starts 3 lanes right of the motorway's, so its lane
+    # leaves in line with motorway lane 0.
+    exit_road = Alignment(exit_pieces, DIVERGE_X_M, -3 * LANE_WIDTH_M, 0.0)
+    exit_points = exit_road.points()
+    write_nodes(name, "A three-lane motorway east along y = 0 (its left border), an off-ramp to the south-east.", [
+        ("west", 0.0, 0.0, "priority"), ("diverge", DIVERGE_X_M, 0.0, "priority"),
+        ("east", 3000.0, 0.0, "priority"), ("exit_end", *exit_points[-1], "priority")])
+    write_edges(name, f"The exit ({exit_road.length():.0f} m, R = 400 m between 80 m clothoids) leaves from "
+                "motorway lane 0 at 'diverge'.", [
+        ("motorway", "west", "diverge", 3, MOTORWAY_MPS, None, ""),
+        ("motorway_on", "diverge", "east", 3, MOTORWAY_MPS, None, ""),
+        ("exit", "diverge", "exit_end", 1, RAMP_MPS, exit_points, "")])
+    write_connections(name, "Lane 0 leads both on and off; lanes 1 and 2 only on.", [
+        ("motorway", "exit", 0, 0), ("motorway", "motorway_on", 0, 0), ("motorway", "motorway_on", 1, 1),
+        ("motorway", "motorway_on", 2, 2)])
+    end_s = 130.0
+    body = [EGO_VTYPE, vtype("car", 30.0), vtype("truck", 20.0, vclass="truck", length=12.0, width=2.5),
+            '    <route id="exit_route" edges="motorway exit"/>',
+            '    <route id="through" edges="motorway motorway_on"/>',
+            '    <vehicle id="ego" type="ego_car" route="exit_route" depart="0" departLane="0" departPos="20" '
+            'departSpeed="30"/>',
+            '    <vehicle id="truck" type="truck" route="through" depart="0" departLane="0" departPos="132" '
+            'departSpeed="20"/>',
+            '    <vehicle id="car_middle" type="car" route="through" depart="0" departLane="1" departPos="900" '
+            'departSpeed="30"/>',
+            '    <vehicle id="car_left" type="car" route="through" depart="0" departLane="2" departPos="1500" '
+            'departSpeed="30"/>']
+    write_routes(name, "The ego at 30 m/s starts 100 m behind a 20 m/s truck on lane 0; its route leaves by "
+                 f"the exit {DIVERGE_X_M - 20:g} m on.", body)
+    write_run_files(name, end_s,
+        "Overtake, then exit: on a three-lane motorway the ego overtakes a 20 m/s truck through lane 1, returns "
+        f"to lane 0 and leaves by the one-lane off-ramp {DIVERGE_X_M - 20:g} m from its start "
+        f"(R = 400 m with 80 m clothoids, {RAMP_MPS:g} m/s), where its route ends.",
+        {"description": "Target: one overtake (out and back, 2 lane changes), on lane 0 in time for the exit, "
+                        "the exit taken and its speed limit met on a braking curve; smooth geometry.",
+         **ROUTE_CHECKS, "overtakes": 1, "lane_changes": 2, "end_lane": 0, **SMOOTH_COMFORT,
+         "min_lane_change_s": 4, "max_lane_change_s": 9, "min_ttc_s": 4})
+
+
+DROP_X_M = 1000.0
+# Lane 1 beside the ego: gaps (front to front) mostly too short to merge into
+# at a 1 s time gap either side, one in four long enough.
+DROP_GAPS_M = [38.0, 42.0, 36.0, 80.0, 40.0, 37.0, 44.0, 85.0]
+
+
+def write_lane_drop():
+    name = "lane_drop"
+    write_nodes(name, "A road east along y = 0 (its left border): three lanes, then two.", [
+        ("west", 0.0, 0.0, "priority"), ("drop", DROP_X_M, 0.0, "priority"), ("east", 2000.0, 0.0, "priority")])
+    write_edges(name, "Three lanes for 1 km, then two: lane 0 of 'three_lanes' ends at 'drop'.", [
+        ("three_lanes", "west", "drop", 3, RURAL_MPS, None, ""),
+        ("two_lanes", "drop", "east", 2, RURAL_MPS, None, "")])
+    write_connections(name, "Lane 0 ends: no connection onward; lanes 1 and 2 go on as 0 and 1.", [
+        ("three_lanes", "two_lanes", 1, 0), ("three_lanes", "two_lanes", 2, 1)])
+    end_s = 120.0
+    body = [EGO_VTYPE, vtype("car_lane1", 26.0, keeps_lane=True), vtype("car_lane2", 27.5, keeps_lane=True),
+            '    <route id="through" edges="three_lanes two_lanes"/>',
+            '    <vehicle id="ego" type="ego_car" route="through" depart="0" departLane="0" departPos="150" '
+            'departSpeed="24"/>']
+    body += traffic([main_road_cars(1, 26.0, DROP_GAPS_M, 20.0, 990.0, "through", "car_lane1"),
+                     main_road_cars(2, 27.5, [60.0], 5.0, 990.0, "through", "car_lane2"),
+                     # then a flow every 3 s (78 m), its first car 78 m behind the one at 20 m
+                     main_road_flow(1, 26.0, 3.0, 20.0 - 78.0, "through", "car_lane1", end_s)])
+    write_routes(name, "The ego (24 m/s, lane 0, which ends 850 m ahead) beside 26 m/s cars on lane 1 whose gaps "
+                 f"cycle through {', '.join(f'{g:g}' for g in DROP_GAPS_M)} m, and 27.5 m/s cars every 60 m on lane 2.",
+                 body)
+    write_run_files(name, end_s,
+        "Lane drop: three lanes become two after 1 km; the ego starts on lane 0, the lane that ends, beside "
+        "traffic on lanes 1 and 2 whose gaps are mostly too short: it must pick a gap on lane 1 before the lane "
+        "runs out.",
+        {"description": "Target: exactly one (mandatory) lane change, into an acceptable gap of lane 1, before "
+                        "lane 0 ends, ending on lane 0 of the two-lane edge; no overtake (lane 1's traffic is "
+                        "within 1 m/s of the limit); smooth geometry.",
+         **ROUTE_CHECKS, "lane_changes": 1, "overtakes": 0, "end_lane": 0, **SMOOTH_COMFORT,
+         "min_lane_change_s": 4, "max_lane_change_s": 9, "min_ttc_s": 3})
+
+
+def write_single_lane():
+    name = "single_lane"
+    k = 1.0 / 800.0
+    road = Alignment([(800.0, 0.0, 0.0), (100.0, 0.0, k), (200.0, k, k), (100.0, k, 0.0), (900.0, 0.0, 0.0)])
+    breaks = [0.0, 850.0, 1500.0, road.length()]
+    shapes = road.polylines(breaks)
+    ends = [shapes[0][0]] + [shape[-1] for shape in shapes]
+    write_nodes(name, "A one-lane road: 800 m east, a left curve of R = 800 m between 100 m clothoids, 900 m on.",
+                [(f"n{i}", x, y, "priority") for i, (x, y) in enumerate(ends)])
+    write_edges(name, "Three one-lane edges; the first junction lies in the entry clothoid.", [
+        (f"road_{i}", f"n{i}", f"n{i + 1}", 1, RURAL_MPS, shape, "") for i, shape in enumerate(shapes)])
+    end_s = 140.0
+    body = [EGO_VTYPE, vtype("slow_car", 20.0),
+            '    <route id="through" edges="road_0 road_1 road_2"/>',
+            '    <vehicle id="ego" type="ego_car" route="through" depart="0" departLane="0" departPos="10" '
+            'departSpeed="25"/>',
+            '    <vehicle id="slow_leader" type="slow_car" route="through" depart="0" departLane="0" '
+            'departPos="100" departSpeed="20"/>']
+    write_routes(name, "The ego at 25 m/s 85 m behind a 20 m/s leader, on the one lane there is.", body)
+    write_run_files(name, end_s,
+        f"One-lane road ({road.length():.0f} m over three edges, a R = 800 m curve with 100 m clothoids): the ego "
+        "closes on a 20 m/s leader and follows it to the route's end; there is no lane to change to.",
+        {"description": "Target: lane keeping and car following only: no lane change, no error, the route "
+                        "completed behind the leader; smooth geometry.",
+         **ROUTE_CHECKS, "lane_changes": 0, "overtakes": 0, "end_lane": 0, **SMOOTH_COMFORT, "min_ttc_s": 4})
+
+
+RAMP_METER_S_M = 150.0  # along the ramp, where its signal stands
+# Ramp meter cycle: red 30 s, then 10 s of green (the last 3 s yellow).
+RAMP_METER_PHASES = [(30, "r"), (7, "G"), (3, "y")]
+
+
+def write_ramp_meter():
+    name = "ramp_meter"
+    ramp = on_ramp_alignment(MERGE_X_M, 0.0, 2)
+    ramp_in, ramp_out = ramp.polylines([0.0, RAMP_METER_S_M, ramp.length()])
+    accel_end = MERGE_X_M + ACCEL_LANE_M
+    write_nodes(name, "A two-lane motorway east along y = 0 (its left border), an on-ramp from the south-west "
+                "with a signal on it.", [
+        ("west", 0.0, 0.0, "priority"), ("merge", MERGE_X_M, 0.0, "priority"),
+        ("accel_end", accel_end, 0.0, "priority"), ("east", 1700.0, 0.0, "priority"),
+        ("ramp_start", *ramp_in[0], "priority"), ("meter", *ramp_in[-1], "traffic_light")])
+    write_edges(name, f"The ramp: {RAMP_METER_S_M:g} m to the signal 'meter', then {ramp.length() - RAMP_METER_S_M:.0f} m "
+                f"(R = 400 m with 80 m clothoids) into lane 0 of 'accel', a {ACCEL_LANE_M:g} m acceleration lane.", [
+        ("motorway_in", "west", "merge", 2, RURAL_MPS, None, ""),
+        ("ramp_in", "ramp_start", "meter", 1, 16.67, ramp_in, ""),
+        ("ramp_out", "meter", "merge", 1, RAMP_MPS, ramp_out, ""),
+        ("accel", "merge", "accel_end", 3, RURAL_MPS, None, ""),
+        ("motorway_out", "accel_end", "east", 2, RURAL_MPS, None, "")])
+    write_connections(name, "The acceleration lane (accel lane 0) ends: it has no connection onward.", [
+        ("ramp_in", "ramp_out", 0, 0),
+        ("ramp_out", "accel", 0, 0), ("motorway_in", "accel", 0, 1), ("motorway_in", "accel", 1, 2),
+        ("accel", "motorway_out", 1, 0), ("accel", "motorway_out", 2, 1)])
+    phases = "\n".join(f'        <phase duration="{d}" state="{state}"/>' for d, state in RAMP_METER_PHASES)
+    write_scenario_file(name, ".tll.xml", f"""<?xml version="1.0" encoding="UTF-8"?>
+<!-- Generated by sumo_scenarios/generate.py. The ramp meter: red from t = 0 for
+     {RAMP_METER_PHASES[0][0]} s, green {RAMP_METER_PHASES[1][0]} s, yellow {RAMP_METER_PHASES[2][0]} s, and again. -->
+<tlLogics xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/tllogic_file.xsd">
+    <tlLogic id="meter" type="static" programID="0" offset="0">
+{phases}
+    </tlLogic>
+</tlLogics>
+""")
+    end_s = 130.0
+    body = [EGO_VTYPE, vtype("car_lane0", 27.0, keeps_lane=True), vtype("car_lane1", 27.5, keeps_lane=True),
+            '    <route id="ego_route" edges="ramp_in ramp_out accel motorway_out"/>',
+            '    <route id="through" edges="motorway_in accel motorway_out"/>',
+            '    <vehicle id="ego" type="ego_car" route="ego_route" depart="0" departLane="0" departPos="5" '
+            'departSpeed="15"/>']
+    body += traffic([main_road_flow(0, 27.0, 3.0, 560.0, "through", "car_lane0", end_s),
+                     main_road_flow(1, 27.5, 4.0, 590.0, "through", "car_lane1", end_s)])
+    write_routes(name, f"The ego departs on the ramp at 15 m/s, {RAMP_METER_S_M - 5:g} m before the signal, "
+                 "which is red until t = 30 s; motorway traffic as in motorway_merge.", body)
+    write_run_files(name, end_s,
+        f"Ramp meter: the ego's on-ramp has a signal {RAMP_METER_S_M:g} m from its start (red 30 s, green 7 s, "
+        "yellow 3 s, from red at t = 0); the ego reaches it during red, stops, goes at green, and merges through "
+        "a 250 m acceleration lane into a two-lane motorway carrying 27-27.5 m/s traffic.",
+        {"description": "Target: a stop at the red signal (not passed before t = 30 s), then one mandatory "
+                        "lane change (the merge) before the acceleration lane ends, ending on motorway lane 0; "
+                        "smooth geometry.",
+         **ROUTE_CHECKS, "lane_changes": 1, "end_lane": 0, **SMOOTH_COMFORT, "min_ttc_s": 3})
+
+
+
+# long_route: the left border of the carriageway as (length, curvature at
+# start, at end): a left arc of R = 1000 m and one of R = 700 m joined directly
+# to the straights (curvature steps), and a right arc of R = 400 m between
+# 120 m clothoids (A = 219 m).
+LONG_ROUTE_PIECES = [(700.0, 0.0, 0.0), (450.0, 1e-3, 1e-3), (550.0, 0.0, 0.0),
+                     (120.0, 0.0, -1.0 / 400.0), (200.0, -1.0 / 400.0, -1.0 / 400.0), (120.0, -1.0 / 400.0, 0.0),
+                     (560.0, 0.0, 0.0), (350.0, 1.0 / 700.0, 1.0 / 700.0), (750.0, 0.0, 0.0)]
+# Edge boundaries (arc length) and each edge's lane count: 3 -> 2 at 1350 m
+# (lane 0 ends), 2 -> 3 at 2650 m (a lane 0 begins); junctions lie in the
+# R = 1000 m arc (900 m) and in the R = 400 m curve (1800 m); a side road joins at 3450 m.
+LONG_ROUTE_BREAKS = [0.0, 450.0, 900.0, 1350.0, 1800.0, 2250.0, 2650.0, 3100.0, 3450.0, 3800.0]
+LONG_ROUTE_LANES = [3, 3, 3, 2, 2, 2, 3, 3, 3]
+LONG_ROUTE_SIDE_ROAD_AT = 8  # index of the node where the side road joins
+
+
+def write_long_route():
+    name = "long_route"
+    road = Alignment(LONG_ROUTE_PIECES)
+    shapes = road.polylines(LONG_ROUTE_BREAKS)
+    ends = [shapes[0][0]] + [shape[-1] for shape in shapes]
+    # The side road comes up from the right, square to the road, 200 m long,
+    # meeting the right border of the three lanes.
+    join_x, join_y = ends[LONG_ROUTE_SIDE_ROAD_AT]
+    heading = road.heading_at(LONG_ROUTE_BREAKS[LONG_ROUTE_SIDE_ROAD_AT])
+    side_x = join_x + math.sin(heading) * (200.0 + 3 * LANE_WIDTH_M)
+    side_y = join_y - math.cos(heading) * (200.0 + 3 * LANE_WIDTH_M)
+    nodes = [(f"n{i}", x, y, "priority") for i, (x, y) in enumerate(ends)] + [("side_start", side_x, side_y, "priority")]
+    write_nodes(name, f"A {road.length():g} m road over {len(shapes)} edges with priority junctions, and a side road.",
+                nodes)
+    edges = [(f"e{i}", f"n{i}", f"n{i + 1}", lanes, RURAL_MPS, shape, ' priority="3"')
+             for i, (lanes, shape) in enumerate(zip(LONG_ROUTE_LANES, shapes))]
+    edges.append(("side", "side_start", f"n{LONG_ROUTE_SIDE_ROAD_AT}", 1, 13.89, None, ' priority="1"'))
+    write_edges(name, "Lanes 3, 3, 3, 2, 2, 2, 3, 3, 3; curves: R = 1000 m left (no transition), R = 400 m right "
+                "(120 m clothoids), R = 700 m left (no transition); the side road (priority 1) yields to the "
+                "main road (priority 3).", edges)
+    connections = []
+    for i, (before, after) in enumerate(zip(LONG_ROUTE_LANES, LONG_ROUTE_LANES[1:])):
+        # Lanes line up at the median: a lane that ends or begins is lane 0.
+        shift = before - after
+        connections += [(f"e{i}", f"e{i + 1}", lane, lane - shift) for lane in range(max(shift, 0), before)
+                        if lane - shift >= 0]
+    connections.append(("side", f"e{LONG_ROUTE_SIDE_ROAD_AT}", 0, 0))
+    write_connections(name, "Straight on lane by lane; at 1350 m lane 0 ends, at 2650 m a new lane 0 begins "
+                      "(no lane leads into it); the side road joins lane 0.", connections)
+    end_s = 220.0
+    route = " ".join(f"e{i}" for i in range(len(shapes)))
+    truck_route = " ".join(f"e{i}" for i in range(3, len(shapes)))
+    body = [EGO_VTYPE, vtype("truck", 20.0, vclass="truck", length=12.0, width=2.5), vtype("car", 27.0),
+            f'    <route id="through" edges="{route}"/>',
+            f'    <route id="from_two_lanes" edges="{truck_route}"/>',
+            '    <vehicle id="ego" type="ego_car" route="through" depart="0" departLane="0" departPos="20" '
+            'departSpeed="25"/>',
+            '    <vehicle id="car_left" type="car" route="through" depart="0" departLane="2" departPos="400" '
+            'departSpeed="27"/>',
+            '    <vehicle id="truck" type="truck" route="from_two_lanes" depart="40" departLane="0" departPos="0" '
+            'departSpeed="20"/>']
+    write_routes(name, "The ego starts on lane 0 (which ends at 1350 m); a 20 m/s truck enters the two-lane "
+                 "section at t = 40 s, some 200 m ahead of the ego, which catches it near 1600 m.", body)
+    write_run_files(name, end_s,
+        f"Long route: {road.length():g} m over {len(shapes)} edges and priority junctions (one in the R = 1000 m "
+        "arc, one in the R = 400 m curve, one where a side road joins); curves of R = 1000 m and 700 m joined "
+        "to the straights without transition and R = 400 m between 120 m clothoids; lanes 3 -> 2 -> 3 (the ego "
+        "starts on lane 0, which ends at 1350 m); a 20 m/s truck to overtake in the two-lane section.",
+        {"description": "Target: the whole route driven: the mandatory change off the ending lane, an overtake "
+                        "of the truck, no collision; jerk within 0.5 m/s^3 where the geometry is smooth and within "
+                        "1 m/s^3 overall (two curves step their curvature).",
+         **ROUTE_CHECKS, "overtakes": 1, "max_a_lat": 1.0, "max_avg_j_lat": 1.0,
+         "min_lane_change_s": 4, "max_lane_change_s": 9, "min_ttc_s": 3})
+
+
+
+# osm_kinks: a smooth large-radius alignment (left border of a two-lane
+# carriageway) digitised as OpenStreetMap motorways are: vertices every
+# 10-50 m, displaced sideways so the polyline kinks by 1-5 degrees at each
+# (plus the alignment's own turn between them), held within OSM_OFFSET_M of
+# the alignment; edges split every 200-400 m. Seeded: the same net every run.
+OSM_SEED = 11
+OSM_PIECES = [(300.0, 0.0, 0.0), (800.0, 1.0 / 2500.0, 1.0 / 2500.0), (400.0, 0.0, 0.0),
+              (900.0, -1.0 / 3000.0, -1.0 / 3000.0), (600.0, 0.0, 0.0)]
+OSM_VERTEX_SPACING_M = (10.0, 50.0)
+OSM_KINK_DEG = (1.0, 5.0)
+# Within this of the alignment a smooth lane line exists that meets the
+# corridor's 0.25 m tolerance.
+OSM_OFFSET_M = 0.25
+OSM_EDGE_M = (200.0, 400.0)
+OSM_MERGE_AT_M = 1300.0  # the on-ramp joins here (a vertex at or after it)
+OSM_PARALLEL_M = 300.0   # before it, its lane runs beside main lane 0 this long
+OSM_ACCEL_LANE_M = 250.0
+
+
+def kinked_steps(length, rng):
+    """Vertex stations along the alignment and the vertices' sideways offsets.
+    At each vertex the polyline turns (relative to the alignment) by a kink of
+    random size in OSM_KINK_DEG and random side, drawn again until a step in
+    OSM_VERTEX_SPACING_M keeps |offset| <= OSM_OFFSET_M; the step is then drawn
+    from what is left. Big kinks come with short steps, as on digitised roads.
+    (A kink within the range always exists: the slope is at most
+    2 OSM_OFFSET_M / the shortest step, below the largest kink.)"""
+    low, high = (math.radians(a) for a in OSM_KINK_DEG)
+    shortest, longest = OSM_VERTEX_SPACING_M
+    stations, offsets, slope = [0.0], [0.0], 0.0
+    while stations[-1] < length:
+        e = offsets[-1]
+        while True:
+            new_slope = slope + rng.choice((-1.0, 1.0)) * rng.uniform(low, high)
+            bound = math.copysign(OSM_OFFSET_M, new_slope)
+            reach = (bound - e) / new_slope
+            if reach >= shortest:
+                break
+        slope = new_slope
+        step = rng.uniform(shortest, min(longest, reach))
+        stations.append(stations[-1] + step)
+        offsets.append(e + slope * step)
+    # The last vertex on the alignment's end.
+    stations[-1], offsets[-1] = length, 0.0
+    if stations[-1] - stations[-2] < shortest:
+        del stations[-2], offsets[-2]
+    return stations, offsets
+
+
+def offset_polyline(points, distance):
+    """The polyline moved sideways by distance (left positive) with mitred
+    vertices, so each segment stays parallel to its original."""
+    out = []
+    for i, (x, y) in enumerate(points):
+        headings = []
+        if i > 0:
+            headings.append(math.atan2(y - points[i - 1][1], x - points[i - 1][0]))
+        if i + 1 < len(points):
+            headings.append(math.atan2(points[i + 1][1] - y, points[i + 1][0] - x))
+        half_turn = 0.5 * (headings[-1] - headings[0])
+        mean = headings[0] + half_turn
+        scale = distance / math.cos(half_turn)
+        out.append((x - math.sin(mean) * scale, y + math.cos(mean) * scale))
+    return out
+
+
+def kink_degrees(points):
+    headings = [math.atan2(b[1] - a[1], b[0] - a[0]) for a, b in zip(points, points[1:])]
+    return [abs(math.degrees(h1 - h0)) for h0, h1 in zip(headings, headings[1:])]
+
+
+def write_osm_kinks():
+    name = "osm_kinks"
+    rng = random.Random(OSM_SEED)
+    road = Alignment(OSM_PIECES)
+    total = road.length()
+    stations, offsets = kinked_steps(total, rng)
+    smooth = [line[-1] for line in road.polylines(stations)]
+    smooth.insert(0, (road.x, road.y))
+    vertices = []
+    for (x, y), s, e in zip(smooth, stations, offsets):
+        heading = road.heading_at(s)
+        vertices.append((x - math.sin(heading) * e, y + math.cos(heading) * e))
+    # Edge boundaries: vertices 200-400 m apart, the merge and the end of its
+    # acceleration lane among them.
+    merge = next(i for i, s in enumerate(stations) if s >= OSM_MERGE_AT_M)
+    accel_end = next(i for i, s in enumerate(stations) if s >= stations[merge] + OSM_ACCEL_LANE_M)
+    splits = [0]
+    for target in (merge, accel_end, len(stations) - 1):
+        while stations[target] - stations[splits[-1]] > OSM_EDGE_M[1]:
+            wanted = stations[splits[-1]] + rng.uniform(*OSM_EDGE_M)
+            if stations[target] - wanted < OSM_EDGE_M[0]:
+                wanted = 0.5 * (stations[splits[-1]] + stations[target])
+            start = stations[splits[-1]]
+            candidates = [i for i in range(splits[-1] + 1, target) if stations[i] - start <= OSM_EDGE_M[1]]
+            splits.append(min(candidates, key=lambda i: abs(stations[i] - wanted)))
+        splits.append(target)
+    edge_ids = [f"main_{k}" for k in range(len(splits) - 1)]
+    merge_edge = splits.index(merge)  # the edge that starts at the merge: three lanes
+    # The ramp: its lane beside main lane 0 (a lane's width between their
+    # centres) from OSM_PARALLEL_M before the merge, reached by a straight and a
+    # R = 600 m right arc digitised as chords every 20-40 m.
+    first = next(i for i, s in enumerate(stations) if s >= stations[merge] - OSM_PARALLEL_M)
+    parallel = offset_polyline(vertices[first:merge + 1], -2 * LANE_WIDTH_M)
+    join_heading = math.atan2(parallel[1][1] - parallel[0][1], parallel[1][0] - parallel[0][0])
+    k = -1.0 / 600.0
+    approach = ending_at([(150.0, 0.0, 0.0), (math.radians(12.0) / -k, k, k)], *parallel[0], join_heading)
+    chords, s = [0.0], 0.0
+    while s < approach.length() - 40.0:
+        s += rng.uniform(20.0, 40.0)
+        chords.append(s)
+    chords.append(approach.length())
+    ramp_points = [line[0] for line in approach.polylines(chords)] + parallel
+    ramp_length = approach.length() + stations[merge] - stations[first]
+    main_kinks = kink_degrees(vertices)
+    steps = [b - a for a, b in zip(stations, stations[1:])]
+    write_nodes(name, f"An OSM-like two-lane motorway (seed {OSM_SEED}): {len(vertices)} vertices "
+                f"{min(steps):.0f}-{max(steps):.0f} m apart, kinks {min(main_kinks):.2f}-{max(main_kinks):.2f} degrees "
+                f"(median {sorted(main_kinks)[len(main_kinks) // 2]:.2f}), at most {max(map(abs, offsets)):.2f} m off "
+                "the smooth alignment (R = 2500 m left, R = 3000 m right).",
+                [(f"n{k}", *vertices[i], "priority") for k, i in enumerate(splits)] +
+                [("ramp_start", *ramp_points[0], "priority")])
+    edges = []
+    for k, (a, b) in enumerate(zip(splits, splits[1:])):
+        lanes = 3 if k == merge_edge else 2
+        edges.append((edge_ids[k], f"n{k}", f"n{k + 1}", lanes, RURAL_MPS, vertices[a:b + 1], ""))
+    edges.append(("ramp", "ramp_start", f"n{merge_edge}", 1, RAMP_MPS, ramp_points, ""))
+    write_edges(name, f"{len(edge_ids)} carriageway edges {min(stations[b] - stations[a] for a, b in zip(splits, splits[1:])):.0f}-"
+                f"{max(stations[b] - stations[a] for a, b in zip(splits, splits[1:])):.0f} m long; '{edge_ids[merge_edge]}' has "
+                f"three lanes, lane 0 the ramp's {stations[accel_end] - stations[merge]:.0f} m acceleration lane. The ramp "
+                f"({ramp_length:.0f} m) runs with its lane {LANE_WIDTH_M:g} m right of main lane 0's centre, parallel "
+                f"(same kinks), for its last {stations[merge] - stations[first]:.0f} m.", edges)
+    before, accel, after = edge_ids[merge_edge - 1], edge_ids[merge_edge], edge_ids[merge_edge + 1]
+    write_connections(name, "The ramp becomes the acceleration lane (lane 0), which ends without a connection.", [
+        ("ramp", accel, 0, 0), (before, accel, 0, 1), (before, accel, 1, 2), (accel, after, 1, 0), (accel, after, 2, 1)])
+    end_s = 150.0
+    route = " ".join(edge_ids)
+    ramp_route = "ramp " + " ".join(edge_ids[merge_edge:])
+    body = [EGO_VTYPE, vtype("car", 27.5), vtype("ramp_car", 25.0),
+            f'    <route id="through" edges="{route}"/>',
+            f'    <route id="from_ramp" edges="{ramp_route}"/>',
+            '    <vehicle id="ego" type="ego_car" route="through" depart="0" departLane="0" departPos="50" '
+            'departSpeed="27"/>',
+            '    <vehicle id="car_right" type="car" route="through" depart="0" departLane="0" departPos="150" '
+            'departSpeed="27.5"/>',
+            '    <vehicle id="car_left" type="car" route="through" depart="0" departLane="1" departPos="120" '
+            'departSpeed="27.5"/>']
+    # Ramp cars timed to drive beside the ego along the parallel stretch.
+    for n, depart in enumerate((20.0, 24.0, 29.0)):
+        body.append(f'    <vehicle id="ramp_car_{n}" type="ramp_car" route="from_ramp" depart="{depart:g}" '
+                    'departLane="0" departPos="0" departSpeed="22"/>')
+    write_routes(name, "The ego on main lane 0 passes the ramp's parallel stretch while three ramp cars drive "
+                 "beside it there; two cars on the carriageway.", body)
+    write_run_files(name, end_s,
+        f"OSM-like motorway (for the corridor's smoothing and mapping tests): {total:.0f} m of two lanes over "
+        f"{len(edge_ids)} edges, polylines kinking by 1-5 degrees every 10-50 m around a R = 2500 m / 3000 m "
+        f"alignment; an on-ramp whose lane runs right beside main lane 0 (centres {LANE_WIDTH_M:g} m apart) for "
+        f"{stations[merge] - stations[first]:.0f} m before it joins; the ego drives the carriageway through, past "
+        "ramp cars.",
+        {"description": "Target: never mapped onto the ramp's edge (or any lane off the route), the route "
+                        "completed, no collision; vehicle-frame 0.5 s-average jerk within 1 m/s^3 over the "
+                        "kinked polylines (SUMO's own vehicles reach about 2).",
+         **ROUTE_CHECKS, "max_a_lat": 1.0, "max_avg_j_lat": 1.0, "min_ttc_s": 3})
+
+
+
 def netconvert(scenario, extra_inputs=()):
     """Builds <scenario>.net.xml. netconvert stamps the time into the file's
     header comment: a net that differs from the one on disk only there is left
@@ -457,11 +835,20 @@ TRAFFIC_LIGHTS = ("--tllogic-files", ".tll.xml")
 def build_networks():
     for scenario in ("highway_overtake", "lane_change", "curved_highway", "dense_traffic"):
         netconvert(scenario)
-    netconvert("motorway_merge", [CONNECTIONS])
+    for scenario in ("motorway_merge", "motorway_exit", "lane_drop", "long_route", "osm_kinks"):
+        netconvert(scenario, [CONNECTIONS])
+    netconvert("single_lane")
+    netconvert("ramp_meter", [CONNECTIONS, TRAFFIC_LIGHTS])
 
 
 if __name__ == "__main__":
     write_curved_edges()
     write_dense_routes()
     write_motorway_merge()
+    write_motorway_exit()
+    write_lane_drop()
+    write_single_lane()
+    write_ramp_meter()
+    write_long_route()
+    write_osm_kinks()
     build_networks()
