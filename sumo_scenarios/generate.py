@@ -551,7 +551,8 @@ def write_ramp_meter():
         f"Ramp meter: the ego's on-ramp has a signal {RAMP_METER_S_M:g} m from its start (red 30 s, green 7 s, "
         "yellow 3 s, from red at t = 0); the ego reaches it during red, stops, goes at green, and merges through "
         "a 250 m acceleration lane into a two-lane motorway carrying 27-27.5 m/s traffic.",
-        {"description": "Target: a stop at the red signal (not passed before t = 30 s), then one mandatory "
+        {"description": "Target: a stop at the red signal (not passed before t = 30 s; no expect key checks "
+                        "that yet), then one mandatory "
                         "lane change (the merge) before the acceleration lane ends, ending on motorway lane 0; "
                         "smooth geometry.",
          **ROUTE_CHECKS, "lane_changes": 1, "end_lane": 0, **SMOOTH_COMFORT, "min_ttc_s": 3})
@@ -621,10 +622,12 @@ def write_long_route():
         "arc, one in the R = 400 m curve, one where a side road joins); curves of R = 1000 m and 700 m joined "
         "to the straights without transition and R = 400 m between 120 m clothoids; lanes 3 -> 2 -> 3 (the ego "
         "starts on lane 0, which ends at 1350 m); a 20 m/s truck to overtake in the two-lane section.",
-        {"description": "Target: the whole route driven: the mandatory change off the ending lane, an overtake "
-                        "of the truck, no collision; jerk within 0.5 m/s^3 where the geometry is smooth and within "
-                        "1 m/s^3 overall (two curves step their curvature).",
-         **ROUTE_CHECKS, "overtakes": 1, "max_a_lat": 1.0, "max_avg_j_lat": 1.0,
+        {"description": "Target: the whole route driven: the mandatory change off the ending lane before "
+                        "1350 m, one overtake of the truck, no collision; jerk within 0.5 m/s^3 also where an arc "
+                        "meets a straight without transition (a clothoid of L = sqrt(12 R) m shifts the line by "
+                        "0.5 m and keeps v^3/(R L) <= 0.33 m/s^3 at 27.78 m/s). SUMO driving the ego itself: "
+                        "2.2 m/s^3 at those corners.",
+         **ROUTE_CHECKS, "overtakes": 1, **SMOOTH_COMFORT,
          "min_lane_change_s": 4, "max_lane_change_s": 9, "min_ttc_s": 3})
 
 
@@ -790,7 +793,9 @@ def write_osm_kinks():
         "ramp cars.",
         {"description": "Target: never mapped onto the ramp's edge (or any lane off the route), the route "
                         "completed, no collision; vehicle-frame 0.5 s-average jerk within 1 m/s^3 over the "
-                        "kinked polylines (SUMO's own vehicles reach about 2).",
+                        "kinked polylines (SUMO driving the ego itself, which follows them literally: 37 m/s^3 "
+                        "from its fcd heading). A smooth line within 0.25 m of every lane exists: the vertices "
+                        f"lie within {OSM_OFFSET_M:g} m of the alignment.",
          **ROUTE_CHECKS, "max_a_lat": 1.0, "max_avg_j_lat": 1.0, "min_ttc_s": 3})
 
 
