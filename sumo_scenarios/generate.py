@@ -642,9 +642,9 @@ OSM_PIECES = [(300.0, 0.0, 0.0), (800.0, 1.0 / 2500.0, 1.0 / 2500.0), (400.0, 0.
               (900.0, -1.0 / 3000.0, -1.0 / 3000.0), (600.0, 0.0, 0.0)]
 OSM_VERTEX_SPACING_M = (10.0, 50.0)
 OSM_KINK_DEG = (1.0, 5.0)
-# Within this of the alignment a smooth lane line exists that meets the
-# corridor's 0.25 m tolerance.
-OSM_OFFSET_M = 0.25
+# Within this of the alignment (lanes, offset with mitres, within 0.25 m of
+# theirs) a smooth lane line exists that meets the corridor's 0.25 m tolerance.
+OSM_OFFSET_M = 0.24
 OSM_EDGE_M = (200.0, 400.0)
 OSM_MERGE_AT_M = 1300.0  # the on-ramp joins here (a vertex at or after it)
 OSM_PARALLEL_M = 300.0   # before it, its lane runs beside main lane 0 this long
@@ -793,9 +793,9 @@ def write_osm_kinks():
         "ramp cars.",
         {"description": "Target: never mapped onto the ramp's edge (or any lane off the route), the route "
                         "completed, no collision; vehicle-frame 0.5 s-average jerk within 1 m/s^3 over the "
-                        "kinked polylines (SUMO driving the ego itself, which follows them literally: 37 m/s^3 "
-                        "from its fcd heading). A smooth line within 0.25 m of every lane exists: the vertices "
-                        f"lie within {OSM_OFFSET_M:g} m of the alignment.",
+                        "kinked polylines (SUMO driving the ego itself follows them literally: tens of m/s^3, "
+                        "see README). A smooth line within 0.25 m of every lane exists: the vertices lie within "
+                        f"{OSM_OFFSET_M:g} m of the alignment.",
          **ROUTE_CHECKS, "max_a_lat": 1.0, "max_avg_j_lat": 1.0, "min_ttc_s": 3})
 
 

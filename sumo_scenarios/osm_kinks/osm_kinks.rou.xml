@@ -4,8 +4,8 @@
     <vType id="ego_car" vClass="passenger" length="5.0" width="1.8" maxSpeed="36.0" speedFactor="1" speedDev="0" sigma="0"/>
     <vType id="car" vClass="passenger" length="5" width="1.8" maxSpeed="27.5" speedFactor="1" speedDev="0" sigma="0"/>
     <vType id="ramp_car" vClass="passenger" length="5" width="1.8" maxSpeed="25" speedFactor="1" speedDev="0" sigma="0"/>
-    <route id="through" edges="main_0 main_1 main_2 main_3 main_4 main_5 main_6 main_7 main_8 main_9 main_10"/>
-    <route id="from_ramp" edges="ramp main_5 main_6 main_7 main_8 main_9 main_10"/>
+    <route id="through" edges="main_0 main_1 main_2 main_3 main_4 main_5 main_6 main_7 main_8 main_9"/>
+    <route id="from_ramp" edges="ramp main_4 main_5 main_6 main_7 main_8 main_9"/>
     <vehicle id="ego" type="ego_car" route="through" depart="0" departLane="0" departPos="50" departSpeed="27"/>
     <vehicle id="car_right" type="car" route="through" depart="0" departLane="0" departPos="150" departSpeed="27.5"/>
     <vehicle id="car_left" type="car" route="through" depart="0" departLane="1" departPos="120" departSpeed="27.5"/>
