@@ -397,9 +397,9 @@ def write_motorway_exit():
     k = -1.0 / 400.0
     turn = math.radians(15.0)
     exit_pieces = [(30.0, 0.0, 0.0), (80.0, 0.0, k), ((turn + 80.0 * k) / -k, k, k), (80.0, k, 0.0), (150.0, 0.0, 0.0)]
-    # The exit's left border starts 3 lanes right of the motorway's, so its lane
-    # leaves in line with motorway lane 0.
-    exit_road = Alignment(exit_pieces, DIVERGE_X_M, -3 * LANE_WIDTH_M, 0.0)
+    # The exit's left border starts two lanes right of the motorway's, so its
+    # lane leaves in line with motorway lane 0.
+    exit_road = Alignment(exit_pieces, DIVERGE_X_M, -2 * LANE_WIDTH_M, 0.0)
     exit_points = exit_road.points()
     write_nodes(name, "A three-lane motorway east along y = 0 (its left border), an off-ramp to the south-east.", [
         ("west", 0.0, 0.0, "priority"), ("diverge", DIVERGE_X_M, 0.0, "priority"),

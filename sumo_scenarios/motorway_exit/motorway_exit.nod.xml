@@ -4,5 +4,5 @@
     <node id="west" x="0.000000" y="0.000000" type="priority"/>
     <node id="diverge" x="2300.000000" y="0.000000" type="priority"/>
     <node id="east" x="3000.000000" y="0.000000" type="priority"/>
-    <node id="exit_end" x="2657.199804" y="-73.324546" type="priority"/>
+    <node id="exit_end" x="2657.199804" y="-69.824546" type="priority"/>
 </nodes>
