@@ -335,32 +335,49 @@ MERGE_X_M = 600.0
 ACCEL_LANE_M = 250.0
 
 
+def merge_motorway_nodes():
+    accel_end = MERGE_X_M + ACCEL_LANE_M
+    return [("west", 0.0, 0.0, "priority"), ("merge", MERGE_X_M, 0.0, "priority"),
+            ("accel_end", accel_end, 0.0, "priority"), ("east", 1700.0, 0.0, "priority")]
+
+
+def merge_motorway_edges():
+    return [("motorway_in", "west", "merge", 2, RURAL_MPS, None, ""),
+            ("accel", "merge", "accel_end", 3, RURAL_MPS, None, ""),
+            ("motorway_out", "accel_end", "east", 2, RURAL_MPS, None, "")]
+
+
+def merge_connections(ramp_edge):
+    """The ramp's lane becomes the acceleration lane (accel lane 0), which ends."""
+    return [(ramp_edge, "accel", 0, 0), ("motorway_in", "accel", 0, 1), ("motorway_in", "accel", 1, 2),
+            ("accel", "motorway_out", 1, 0), ("accel", "motorway_out", 2, 1)]
+
+
+def merge_routes(end_s, ego_edges, ego_speed):
+    """The ego from the ramp's start; motorway lane 0: 27 m/s cars every 3 s
+    (81 m), lane 1: 27.5 m/s every 4 s."""
+    return [EGO_VTYPE, vtype("car_lane0", 27.0, keeps_lane=True), vtype("car_lane1", 27.5, keeps_lane=True),
+            f'    <route id="ego_route" edges="{ego_edges}"/>',
+            '    <route id="through" edges="motorway_in accel motorway_out"/>',
+            '    <vehicle id="ego" type="ego_car" route="ego_route" depart="0" departLane="0" departPos="5" '
+            f'departSpeed="{ego_speed:g}"/>'] + \
+        traffic([main_road_flow(0, 27.0, 3.0, 560.0, "through", "car_lane0", end_s),
+                 main_road_flow(1, 27.5, 4.0, 590.0, "through", "car_lane1", end_s)])
+
+
 def write_motorway_merge():
     name = "motorway_merge"
     ramp = on_ramp_alignment(MERGE_X_M, 0.0, 2)
     ramp_points = ramp.points()
-    accel_end = MERGE_X_M + ACCEL_LANE_M
-    write_nodes(name, "A two-lane motorway east along y = 0 (its left border), an on-ramp from the south-west.", [
-        ("west", 0.0, 0.0, "priority"), ("merge", MERGE_X_M, 0.0, "priority"),
-        ("accel_end", accel_end, 0.0, "priority"), ("east", 1700.0, 0.0, "priority"),
-        ("ramp_start", *ramp_points[0], "priority")])
+    write_nodes(name, "A two-lane motorway east along y = 0 (its left border), an on-ramp from the south-west.",
+                merge_motorway_nodes() + [("ramp_start", *ramp_points[0], "priority")])
     write_edges(name, f"The ramp ({ramp.length():.0f} m, R = 400 m with 80 m clothoids) joins as lane 0 of "
-                f"'accel', a {ACCEL_LANE_M:g} m acceleration lane beside the motorway's two.", [
-        ("motorway_in", "west", "merge", 2, RURAL_MPS, None, ""),
-        ("ramp", "ramp_start", "merge", 1, RAMP_MPS, ramp_points, ""),
-        ("accel", "merge", "accel_end", 3, RURAL_MPS, None, ""),
-        ("motorway_out", "accel_end", "east", 2, RURAL_MPS, None, "")])
-    write_connections(name, "The acceleration lane (accel lane 0) ends: it has no connection onward.", [
-        ("ramp", "accel", 0, 0), ("motorway_in", "accel", 0, 1), ("motorway_in", "accel", 1, 2),
-        ("accel", "motorway_out", 1, 0), ("accel", "motorway_out", 2, 1)])
+                f"'accel', a {ACCEL_LANE_M:g} m acceleration lane beside the motorway's two.",
+                merge_motorway_edges() + [("ramp", "ramp_start", "merge", 1, RAMP_MPS, ramp_points, "")])
+    write_connections(name, "The acceleration lane (accel lane 0) ends: it has no connection onward.",
+                      merge_connections("ramp"))
     end_s = 100.0
-    body = [EGO_VTYPE, vtype("car_lane0", 27.0, keeps_lane=True), vtype("car_lane1", 27.5, keeps_lane=True),
-            '    <route id="ego_route" edges="ramp accel motorway_out"/>',
-            '    <route id="through" edges="motorway_in accel motorway_out"/>',
-            '    <vehicle id="ego" type="ego_car" route="ego_route" depart="0" departLane="0" departPos="5" '
-            'departSpeed="20"/>']
-    body += traffic([main_road_flow(0, 27.0, 3.0, 560.0, "through", "car_lane0", end_s),
-                     main_road_flow(1, 27.5, 4.0, 590.0, "through", "car_lane1", end_s)])
+    body = merge_routes(end_s, "ramp accel motorway_out", 20.0)
     write_routes(name, "The ego departs on the ramp at 20 m/s; motorway lane 0 carries 27 m/s cars every 3 s "
                  "(81 m), lane 1 27.5 m/s cars every 4 s: gaps a 1 s time gap accepts.", body)
     write_run_files(name, end_s,
@@ -507,23 +524,15 @@ def write_ramp_meter():
     name = "ramp_meter"
     ramp = on_ramp_alignment(MERGE_X_M, 0.0, 2)
     ramp_in, ramp_out = ramp.polylines([0.0, RAMP_METER_S_M, ramp.length()])
-    accel_end = MERGE_X_M + ACCEL_LANE_M
     write_nodes(name, "A two-lane motorway east along y = 0 (its left border), an on-ramp from the south-west "
-                "with a signal on it.", [
-        ("west", 0.0, 0.0, "priority"), ("merge", MERGE_X_M, 0.0, "priority"),
-        ("accel_end", accel_end, 0.0, "priority"), ("east", 1700.0, 0.0, "priority"),
-        ("ramp_start", *ramp_in[0], "priority"), ("meter", *ramp_in[-1], "traffic_light")])
+                "with a signal on it.", merge_motorway_nodes() + [
+                    ("ramp_start", *ramp_in[0], "priority"), ("meter", *ramp_in[-1], "traffic_light")])
     write_edges(name, f"The ramp: {RAMP_METER_S_M:g} m to the signal 'meter', then {ramp.length() - RAMP_METER_S_M:.0f} m "
-                f"(R = 400 m with 80 m clothoids) into lane 0 of 'accel', a {ACCEL_LANE_M:g} m acceleration lane.", [
-        ("motorway_in", "west", "merge", 2, RURAL_MPS, None, ""),
-        ("ramp_in", "ramp_start", "meter", 1, 16.67, ramp_in, ""),
-        ("ramp_out", "meter", "merge", 1, RAMP_MPS, ramp_out, ""),
-        ("accel", "merge", "accel_end", 3, RURAL_MPS, None, ""),
-        ("motorway_out", "accel_end", "east", 2, RURAL_MPS, None, "")])
-    write_connections(name, "The acceleration lane (accel lane 0) ends: it has no connection onward.", [
-        ("ramp_in", "ramp_out", 0, 0),
-        ("ramp_out", "accel", 0, 0), ("motorway_in", "accel", 0, 1), ("motorway_in", "accel", 1, 2),
-        ("accel", "motorway_out", 1, 0), ("accel", "motorway_out", 2, 1)])
+                f"(R = 400 m with 80 m clothoids) into lane 0 of 'accel', a {ACCEL_LANE_M:g} m acceleration lane.",
+                merge_motorway_edges() + [("ramp_in", "ramp_start", "meter", 1, 16.67, ramp_in, ""),
+                                          ("ramp_out", "meter", "merge", 1, RAMP_MPS, ramp_out, "")])
+    write_connections(name, "The acceleration lane (accel lane 0) ends: it has no connection onward.",
+                      [("ramp_in", "ramp_out", 0, 0)] + merge_connections("ramp_out"))
     write_xml(name, ".tll.xml", "tlLogics", "tllogic_file",
               f"The ramp meter: red from t = 0 for {RAMP_METER_PHASES[0][0]} s, green {RAMP_METER_PHASES[1][0]} s, "
               f"yellow {RAMP_METER_PHASES[2][0]} s, and again.",
@@ -531,13 +540,7 @@ def write_ramp_meter():
               [f'        <phase duration="{d}" state="{state}"/>' for d, state in RAMP_METER_PHASES] +
               ["    </tlLogic>"])
     end_s = 130.0
-    body = [EGO_VTYPE, vtype("car_lane0", 27.0, keeps_lane=True), vtype("car_lane1", 27.5, keeps_lane=True),
-            '    <route id="ego_route" edges="ramp_in ramp_out accel motorway_out"/>',
-            '    <route id="through" edges="motorway_in accel motorway_out"/>',
-            '    <vehicle id="ego" type="ego_car" route="ego_route" depart="0" departLane="0" departPos="5" '
-            'departSpeed="15"/>']
-    body += traffic([main_road_flow(0, 27.0, 3.0, 560.0, "through", "car_lane0", end_s),
-                     main_road_flow(1, 27.5, 4.0, 590.0, "through", "car_lane1", end_s)])
+    body = merge_routes(end_s, "ramp_in ramp_out accel motorway_out", 15.0)
     write_routes(name, f"The ego departs on the ramp at 15 m/s, {RAMP_METER_S_M - 5:g} m before the signal, "
                  "which is red until t = 30 s; motorway traffic as in motorway_merge.", body)
     write_run_files(name, end_s,
