@@ -354,14 +354,15 @@ def merge_connections(ramp_edge):
 
 
 def merge_routes(end_s, ego_edges, ego_speed):
-    """The ego from the ramp's start; motorway lane 0: 27 m/s cars every 3 s
-    (81 m), lane 1: 27.5 m/s every 4 s."""
+    """The ego from the ramp's start; motorway lane 0: 27 m/s cars every 3.5 s
+    (94.5 m, front to front: the ego's 1 s time gaps either side need 74 m),
+    lane 1: 27.5 m/s every 4 s."""
     return [EGO_VTYPE, vtype("car_lane0", 27.0, keeps_lane=True), vtype("car_lane1", 27.5, keeps_lane=True),
             f'    <route id="ego_route" edges="{ego_edges}"/>',
             '    <route id="through" edges="motorway_in accel motorway_out"/>',
             '    <vehicle id="ego" type="ego_car" route="ego_route" depart="0" departLane="0" departPos="5" '
             f'departSpeed="{ego_speed:g}"/>'] + \
-        traffic([main_road_flow(0, 27.0, 3.0, 560.0, "through", "car_lane0", end_s),
+        traffic([main_road_flow(0, 27.0, 3.5, 560.0, "through", "car_lane0", end_s),
                  main_road_flow(1, 27.5, 4.0, 590.0, "through", "car_lane1", end_s)])
 
 
@@ -378,8 +379,8 @@ def write_motorway_merge():
                       merge_connections("ramp"))
     end_s = 100.0
     body = merge_routes(end_s, "ramp accel motorway_out", 20.0)
-    write_routes(name, "The ego departs on the ramp at 20 m/s; motorway lane 0 carries 27 m/s cars every 3 s "
-                 "(81 m), lane 1 27.5 m/s cars every 4 s: gaps a 1 s time gap accepts.", body)
+    write_routes(name, "The ego departs on the ramp at 20 m/s; motorway lane 0 carries 27 m/s cars every 3.5 s "
+                 "(94.5 m), lane 1 27.5 m/s cars every 4 s: gaps a 1 s time gap accepts.", body)
     write_run_files(name, end_s,
         f"On-ramp merge: the ego departs on a one-lane {ramp.length():.0f} m on-ramp, enters the {ACCEL_LANE_M:g} m "
         "acceleration lane (lane 0 of 'accel', which ends) and merges into the right lane of a two-lane "
@@ -452,8 +453,10 @@ def write_motorway_exit():
 
 DROP_X_M = 1000.0
 # Lane 1 beside the ego: gaps (front to front) mostly too short to merge into
-# at a 1 s time gap either side, one in four long enough.
-DROP_GAPS_M = [38.0, 42.0, 36.0, 80.0, 40.0, 37.0, 44.0, 85.0]
+# at a 1 s time gap either side (at 27 m/s that needs 74 m with the ego's
+# 5 m minimum gaps), one in four long enough.
+DROP_GAPS_M = [38.0, 42.0, 36.0, 100.0, 40.0, 37.0, 44.0, 95.0]
+DROP_LANE1_MPS = 27.0  # within 1 m/s of the limit: no reason to overtake
 
 
 def write_lane_drop():
@@ -466,15 +469,16 @@ def write_lane_drop():
     write_connections(name, "Lane 0 ends: no connection onward; lanes 1 and 2 go on as 0 and 1.", [
         ("three_lanes", "two_lanes", 1, 0), ("three_lanes", "two_lanes", 2, 1)])
     end_s = 120.0
-    body = [EGO_VTYPE, vtype("car_lane1", 26.0, keeps_lane=True), vtype("car_lane2", 27.5, keeps_lane=True),
+    body = [EGO_VTYPE, vtype("car_lane1", DROP_LANE1_MPS, keeps_lane=True), vtype("car_lane2", 27.5, keeps_lane=True),
             '    <route id="through" edges="three_lanes two_lanes"/>',
             '    <vehicle id="ego" type="ego_car" route="through" depart="0" departLane="0" departPos="150" '
             'departSpeed="24"/>']
-    body += traffic([main_road_cars(1, 26.0, DROP_GAPS_M, 20.0, 990.0, "through", "car_lane1"),
+    body += traffic([main_road_cars(1, DROP_LANE1_MPS, DROP_GAPS_M, 20.0, 990.0, "through", "car_lane1"),
                      main_road_cars(2, 27.5, [60.0], 5.0, 990.0, "through", "car_lane2"),
-                     # then a flow every 3 s (78 m), its first car 78 m behind the one at 20 m
-                     main_road_flow(1, 26.0, 3.0, 20.0 - 78.0, "through", "car_lane1", end_s)])
-    write_routes(name, "The ego (24 m/s, lane 0, which ends 850 m ahead) beside 26 m/s cars on lane 1 whose gaps "
+                     # then a flow every 3.5 s (94.5 m), its first car that far behind the one at 20 m
+                     main_road_flow(1, DROP_LANE1_MPS, 3.5, 20.0 - DROP_LANE1_MPS * 3.5, "through", "car_lane1",
+                                    end_s)])
+    write_routes(name, f"The ego (24 m/s, lane 0, which ends 850 m ahead) beside {DROP_LANE1_MPS:g} m/s cars on lane 1 whose gaps "
                  f"cycle through {', '.join(f'{g:g}' for g in DROP_GAPS_M)} m, and 27.5 m/s cars every 60 m on lane 2.",
                  body)
     write_run_files(name, end_s,

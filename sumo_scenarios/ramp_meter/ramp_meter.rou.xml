@@ -8,18 +8,17 @@
     <route id="through" edges="motorway_in accel motorway_out"/>
     <vehicle id="ego" type="ego_car" route="ego_route" depart="0" departLane="0" departPos="5" departSpeed="15"/>
     <vehicle id="car_lane0_000" type="car_lane0" route="through" depart="0" departLane="0" departPos="560" departSpeed="27"/>
-    <vehicle id="car_lane0_001" type="car_lane0" route="through" depart="0" departLane="0" departPos="479" departSpeed="27"/>
-    <vehicle id="car_lane0_002" type="car_lane0" route="through" depart="0" departLane="0" departPos="398" departSpeed="27"/>
-    <vehicle id="car_lane0_003" type="car_lane0" route="through" depart="0" departLane="0" departPos="317" departSpeed="27"/>
-    <vehicle id="car_lane0_004" type="car_lane0" route="through" depart="0" departLane="0" departPos="236" departSpeed="27"/>
-    <vehicle id="car_lane0_005" type="car_lane0" route="through" depart="0" departLane="0" departPos="155" departSpeed="27"/>
-    <vehicle id="car_lane0_006" type="car_lane0" route="through" depart="0" departLane="0" departPos="74" departSpeed="27"/>
+    <vehicle id="car_lane0_001" type="car_lane0" route="through" depart="0" departLane="0" departPos="465.5" departSpeed="27"/>
+    <vehicle id="car_lane0_002" type="car_lane0" route="through" depart="0" departLane="0" departPos="371" departSpeed="27"/>
+    <vehicle id="car_lane0_003" type="car_lane0" route="through" depart="0" departLane="0" departPos="276.5" departSpeed="27"/>
+    <vehicle id="car_lane0_004" type="car_lane0" route="through" depart="0" departLane="0" departPos="182" departSpeed="27"/>
+    <vehicle id="car_lane0_005" type="car_lane0" route="through" depart="0" departLane="0" departPos="87.5" departSpeed="27"/>
     <vehicle id="car_lane1_000" type="car_lane1" route="through" depart="0" departLane="1" departPos="590" departSpeed="27.5"/>
     <vehicle id="car_lane1_001" type="car_lane1" route="through" depart="0" departLane="1" departPos="480" departSpeed="27.5"/>
     <vehicle id="car_lane1_002" type="car_lane1" route="through" depart="0" departLane="1" departPos="370" departSpeed="27.5"/>
     <vehicle id="car_lane1_003" type="car_lane1" route="through" depart="0" departLane="1" departPos="260" departSpeed="27.5"/>
     <vehicle id="car_lane1_004" type="car_lane1" route="through" depart="0" departLane="1" departPos="150" departSpeed="27.5"/>
     <vehicle id="car_lane1_005" type="car_lane1" route="through" depart="0" departLane="1" departPos="40" departSpeed="27.5"/>
-    <flow id="car_lane0_entry" type="car_lane0" route="through" begin="0.259259" end="130" period="3" departLane="0" departPos="0" departSpeed="27"/>
+    <flow id="car_lane0_entry" type="car_lane0" route="through" begin="0.259259" end="130" period="3.5" departLane="0" departPos="0" departSpeed="27"/>
     <flow id="car_lane1_entry" type="car_lane1" route="through" begin="2.54545" end="130" period="4" departLane="1" departPos="0" departSpeed="27.5"/>
 </routes>
