@@ -452,11 +452,20 @@ def write_motorway_exit():
 
 
 DROP_X_M = 1000.0
-# Lane 1 beside the ego: gaps (front to front) mostly too short to merge into
-# at a 1 s time gap either side (at 27 m/s that needs 74 m with the ego's
-# 5 m minimum gaps), one in four long enough.
-DROP_GAPS_M = [38.0, 42.0, 36.0, 100.0, 40.0, 37.0, 44.0, 95.0]
-DROP_LANE1_MPS = 27.0  # within 1 m/s of the limit: no reason to overtake
+EGO_DROP_POS_M = 150.0
+# Lane 1 beside the ego: 25 m/s cars, front to front gaps mostly too short to
+# merge into (the ego's 5 m + 1 s either side need about 73 m), one in four
+# long enough. The first long gap opens right beside the ego (its lag car at
+# the ego's front): the ego, faster by up to 2.78 m/s, reaches its window
+# (27 m long, 35 m ahead in the traffic's frame) after some 15 s, 450 m before
+# the lane ends; the next one is 200 m further on.
+DROP_GAPS_M = [36.0, 42.0, 38.0, 100.0, 40.0, 37.0, 44.0, 95.0]
+DROP_LANE1_FIRST_M = 34.0  # so that the fourth car (the long gap's lag car) is at EGO_DROP_POS_M
+DROP_LANE1_MPS = 25.0
+# Lane 2: 27.5 m/s every 2 s (55 m), too dense to overtake into, so the ego
+# stays behind lane 1's traffic after its merge.
+DROP_LANE2_MPS = 27.5
+DROP_LANE2_PERIOD_S = 2.0
 
 
 def write_lane_drop():
@@ -469,25 +478,30 @@ def write_lane_drop():
     write_connections(name, "Lane 0 ends: no connection onward; lanes 1 and 2 go on as 0 and 1.", [
         ("three_lanes", "two_lanes", 1, 0), ("three_lanes", "two_lanes", 2, 1)])
     end_s = 120.0
-    body = [EGO_VTYPE, vtype("car_lane1", DROP_LANE1_MPS, keeps_lane=True), vtype("car_lane2", 27.5, keeps_lane=True),
+    lane2_spacing = DROP_LANE2_MPS * DROP_LANE2_PERIOD_S
+    body = [EGO_VTYPE, vtype("car_lane1", DROP_LANE1_MPS, keeps_lane=True),
+            vtype("car_lane2", DROP_LANE2_MPS, keeps_lane=True),
             '    <route id="through" edges="three_lanes two_lanes"/>',
-            '    <vehicle id="ego" type="ego_car" route="through" depart="0" departLane="0" departPos="150" '
-            'departSpeed="24"/>']
-    body += traffic([main_road_cars(1, DROP_LANE1_MPS, DROP_GAPS_M, 20.0, 990.0, "through", "car_lane1"),
-                     main_road_cars(2, 27.5, [60.0], 5.0, 990.0, "through", "car_lane2"),
-                     # then a flow every 3.5 s (94.5 m), its first car that far behind the one at 20 m
-                     main_road_flow(1, DROP_LANE1_MPS, 3.5, 20.0 - DROP_LANE1_MPS * 3.5, "through", "car_lane1",
-                                    end_s)])
-    write_routes(name, f"The ego (24 m/s, lane 0, which ends 850 m ahead) beside {DROP_LANE1_MPS:g} m/s cars on lane 1 whose gaps "
-                 f"cycle through {', '.join(f'{g:g}' for g in DROP_GAPS_M)} m, and 27.5 m/s cars every 60 m on lane 2.",
-                 body)
+            '    <vehicle id="ego" type="ego_car" route="through" depart="0" departLane="0" '
+            f'departPos="{EGO_DROP_POS_M:g}" departSpeed="24"/>']
+    body += traffic([main_road_cars(1, DROP_LANE1_MPS, DROP_GAPS_M, DROP_LANE1_FIRST_M, 990.0, "through",
+                                    "car_lane1"),
+                     # behind them a flow every 3.5 s, its first car that far behind the first
+                     main_road_flow(1, DROP_LANE1_MPS, 3.5, DROP_LANE1_FIRST_M - DROP_LANE1_MPS * 3.5, "through",
+                                    "car_lane1", end_s),
+                     main_road_flow(2, DROP_LANE2_MPS, DROP_LANE2_PERIOD_S, 990.0, "through", "car_lane2", end_s)])
+    write_routes(name, f"The ego (24 m/s, lane 0, which ends {DROP_X_M - EGO_DROP_POS_M:g} m ahead) beside "
+                 f"{DROP_LANE1_MPS:g} m/s cars on lane 1 whose gaps cycle through "
+                 f"{', '.join(f'{g:g}' for g in DROP_GAPS_M)} m, and {DROP_LANE2_MPS:g} m/s cars every "
+                 f"{lane2_spacing:g} m on lane 2.", body)
     write_run_files(name, end_s,
         "Lane drop: three lanes become two after 1 km; the ego starts on lane 0, the lane that ends, beside "
-        "traffic on lanes 1 and 2 whose gaps are mostly too short: it must pick a gap on lane 1 before the lane "
-        "runs out.",
+        f"{DROP_LANE1_MPS:g} m/s traffic on lane 1 whose gaps are mostly too short (one in four long enough, the "
+        f"first reached after some 15 s) and dense {DROP_LANE2_MPS:g} m/s traffic on lane 2: it must pick a gap on "
+        "lane 1 before its lane runs out.",
         {"description": "Target: exactly one (mandatory) lane change, into an acceptable gap of lane 1, before "
-                        "lane 0 ends, ending on lane 0 of the two-lane edge; no overtake (lane 1's traffic is "
-                        "within 1 m/s of the limit); smooth geometry.",
+                        "lane 0 ends, ending on lane 0 of the two-lane edge; no overtake (lane 2 is too dense "
+                        "to change into); smooth geometry.",
          **ROUTE_CHECKS, "lane_changes": 1, "overtakes": 0, "end_lane": 0, **SMOOTH_COMFORT,
          "min_lane_change_s": 4, "max_lane_change_s": 9, "min_ttc_s": 3})
 
