@@ -353,17 +353,25 @@ def merge_connections(ramp_edge):
             ("accel", "motorway_out", 1, 0), ("accel", "motorway_out", 2, 1)]
 
 
+# Motorway traffic at the merges. Lane 0: 25 m/s cars every 4 s (100 m front to
+# front; the ego's 5 m + 1 s either side need about 70 m, so a 30 m window in
+# every gap, and the ego, up to 2.78 m/s faster, can reach one ahead or drop
+# back to one). Lane 1: 27.5 m/s every 2 s (55 m), too dense to change into, so
+# after its merge the ego stays on lane 0.
+MERGE_LANE0 = (25.0, 4.0)
+MERGE_LANE1 = (27.5, 2.0)
+
+
 def merge_routes(end_s, ego_edges, ego_speed):
-    """The ego from the ramp's start; motorway lane 0: 27 m/s cars every 3.5 s
-    (94.5 m, front to front: the ego's 1 s time gaps either side need 74 m),
-    lane 1: 27.5 m/s every 4 s."""
-    return [EGO_VTYPE, vtype("car_lane0", 27.0, keeps_lane=True), vtype("car_lane1", 27.5, keeps_lane=True),
+    """The ego from the ramp's start and the motorway's traffic."""
+    (speed0, period0), (speed1, period1) = MERGE_LANE0, MERGE_LANE1
+    return [EGO_VTYPE, vtype("car_lane0", speed0, keeps_lane=True), vtype("car_lane1", speed1, keeps_lane=True),
             f'    <route id="ego_route" edges="{ego_edges}"/>',
             '    <route id="through" edges="motorway_in accel motorway_out"/>',
             '    <vehicle id="ego" type="ego_car" route="ego_route" depart="0" departLane="0" departPos="5" '
             f'departSpeed="{ego_speed:g}"/>'] + \
-        traffic([main_road_flow(0, 27.0, 3.5, 560.0, "through", "car_lane0", end_s),
-                 main_road_flow(1, 27.5, 4.0, 590.0, "through", "car_lane1", end_s)])
+        traffic([main_road_flow(0, speed0, period0, 560.0, "through", "car_lane0", end_s),
+                 main_road_flow(1, speed1, period1, 590.0, "through", "car_lane1", end_s)])
 
 
 def write_motorway_merge():
@@ -379,15 +387,17 @@ def write_motorway_merge():
                       merge_connections("ramp"))
     end_s = 100.0
     body = merge_routes(end_s, "ramp accel motorway_out", 20.0)
-    write_routes(name, "The ego departs on the ramp at 20 m/s; motorway lane 0 carries 27 m/s cars every 3.5 s "
-                 "(94.5 m), lane 1 27.5 m/s cars every 4 s: gaps a 1 s time gap accepts.", body)
+    write_routes(name, "The ego departs on the ramp at 20 m/s; motorway lane 0 carries 25 m/s cars every 4 s "
+                 "(100 m: gaps a 1 s time gap accepts), lane 1 27.5 m/s cars every 2 s.", body)
     write_run_files(name, end_s,
         f"On-ramp merge: the ego departs on a one-lane {ramp.length():.0f} m on-ramp, enters the {ACCEL_LANE_M:g} m "
         "acceleration lane (lane 0 of 'accel', which ends) and merges into the right lane of a two-lane "
-        "motorway carrying 27-27.5 m/s traffic, then drives on to the route's end (1.5 km in all).",
-        {"description": "Target: one mandatory lane change (the merge, into a gap of the 27 m/s lane-0 "
-                        "traffic, matching its speed) before the acceleration lane ends, ending on motorway lane 0; "
-                        "smooth geometry, so the comfort bounds of the straight scenarios.",
+        "motorway (lane 0: 25 m/s cars 100 m apart; lane 1: 27.5 m/s cars 55 m apart), then drives on to the route's "
+        "end (1.5 km in all).",
+        {"description": "Target: one mandatory lane change (the merge, into a gap of the 25 m/s lane-0 "
+                        "traffic, matching its speed) before the acceleration lane ends, ending on motorway lane 0 "
+                        "(lane 1 is too dense to overtake into); smooth geometry, so the comfort bounds of the "
+                        "straight scenarios.",
          **ROUTE_CHECKS, "lane_changes": 1, "end_lane": 0, **SMOOTH_COMFORT, "min_ttc_s": 3})
 
 
@@ -564,7 +574,7 @@ def write_ramp_meter():
     write_run_files(name, end_s,
         f"Ramp meter: the ego's on-ramp has a signal {RAMP_METER_S_M:g} m from its start (red 30 s, green 7 s, "
         "yellow 3 s, from red at t = 0); the ego reaches it during red, stops, goes at green, and merges through "
-        "a 250 m acceleration lane into a two-lane motorway carrying 27-27.5 m/s traffic.",
+        "a 250 m acceleration lane into a two-lane motorway carrying traffic as in motorway_merge.",
         {"description": "Target: a stop at the red signal (not passed before t = 30 s; no expect key checks "
                         "that yet), then one mandatory "
                         "lane change (the merge) before the acceleration lane ends, ending on motorway lane 0; "
