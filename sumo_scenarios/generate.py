@@ -297,7 +297,6 @@ ROUTE_CHECKS = {"route_completed": True, "stays_on_route": True, "collisions": 0
 SMOOTH_COMFORT = {"max_a_lat": 1.0, "max_avg_j_lat": 0.5}
 
 
-
 def on_ramp_alignment(end_x, end_y, lanes_right_of_shape):
     """A one-lane on-ramp's shape (its left border) ending heading east beside a
     carriageway whose left border is y = end_y: 200 m straight at 15 degrees, a
@@ -399,7 +398,6 @@ def write_motorway_merge():
                         "(lane 1 is too dense to overtake into); smooth geometry, so the comfort bounds of the "
                         "straight scenarios.",
          **ROUTE_CHECKS, "lane_changes": 1, "end_lane": 0, **SMOOTH_COMFORT, "min_ttc_s": 3})
-
 
 
 def main_road_cars(lane, speed, gaps_m, first_pos_m, last_pos_m, route, type_id):
@@ -582,7 +580,6 @@ def write_ramp_meter():
          **ROUTE_CHECKS, "lane_changes": 1, "end_lane": 0, **SMOOTH_COMFORT, "min_ttc_s": 3})
 
 
-
 # long_route: the left border of the carriageway as (length, curvature at
 # start, at end): a left arc of R = 1000 m and one of R = 700 m joined directly
 # to the straights (curvature steps), and a right arc of R = 400 m between
@@ -655,7 +652,6 @@ def write_long_route():
          "min_lane_change_s": 4, "max_lane_change_s": 9, "min_ttc_s": 3})
 
 
-
 # osm_kinks: a smooth large-radius alignment (left border of a two-lane
 # carriageway) digitised as OpenStreetMap motorways are: vertices every
 # 10-50 m, displaced sideways so the polyline kinks by 1-5 degrees at each
@@ -681,8 +677,8 @@ def kinked_steps(length, rng):
     random size in OSM_KINK_DEG and random side, drawn again until a step in
     OSM_VERTEX_SPACING_M keeps |offset| <= OSM_OFFSET_M; the step is then drawn
     from what is left. Big kinks come with short steps, as on digitised roads.
-    (A kink within the range always exists: the slope is at most
-    2 OSM_OFFSET_M / the shortest step, below the largest kink.)"""
+    (A kink that allows a step always exists, as |slope| <= 2 OSM_OFFSET_M /
+    the shortest step = 2.75 degrees < the largest kink; 300 seeds checked.)"""
     low, high = (math.radians(a) for a in OSM_KINK_DEG)
     shortest, longest = OSM_VERTEX_SPACING_M
     stations, offsets, slope = [0.0], [0.0], 0.0
@@ -821,7 +817,6 @@ def write_osm_kinks():
                         "see README). A smooth line within 0.25 m of every lane exists: the vertices lie within "
                         f"{OSM_OFFSET_M:g} m of the alignment.",
          **ROUTE_CHECKS, "max_a_lat": 1.0, "max_avg_j_lat": 1.0, "min_ttc_s": 3})
-
 
 
 def netconvert(scenario, extra_inputs=()):
