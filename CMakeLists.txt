@@ -65,3 +65,7 @@ endforeach()
 target_link_libraries(test_sumo PRIVATE PNG::PNG)  # reads replay screenshots
 add_test(NAME sumo.Gui COMMAND xvfb-run -a -s "-screen 0 1280x800x24" $<TARGET_FILE:test_sumo> --gtest_filter=Gui.*)
 set_tests_properties(sumo.Gui PROPERTIES LABELS sumo ENVIRONMENT "SUMO_HOME=/usr/share/sumo")
+
+# Sweeps on a real one-node Slurm (scripts/slurm-local.sh, root): fails, not skips, where Slurm cannot run.
+add_test(NAME slurm.SweepOnSlurm COMMAND bash ${PROJECT_SOURCE_DIR}/tests/slurm/sweep_on_slurm.sh $<TARGET_FILE:ccpilot>)
+set_tests_properties(slurm.SweepOnSlurm PROPERTIES LABELS slurm TIMEOUT 1800 ENVIRONMENT "SUMO_HOME=/usr/share/sumo")

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Installs every Debian package ccpilot needs to build, test, plot and replay.
+# Installs every Debian package ccpilot needs to build, test (slurm-wlm and munge: the
+# one-node Slurm of scripts/slurm-local.sh), plot and replay.
 # Safe to re-run: apt-get skips what is already installed.
 set -euo pipefail
 packages=(
@@ -9,6 +10,7 @@ packages=(
   sumo sumo-tools
   python3 python3-matplotlib python3-numpy python3-mpmath
   xvfb xauth libpng-dev
+  slurm-wlm munge
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -4,8 +4,10 @@
 
 #include "ccpilot/app/cli.hpp"
 #include "ccpilot/app/commands.hpp"
+#include "ccpilot/sumo/slurm.hpp"
 #include "ccpilot/sumo/sweep.hpp"
 #include "child_run_options.hpp"
+#include "sweep_slurm.hpp"
 
 namespace ccpilot::app {
 
@@ -17,6 +19,7 @@ void addSweepCommand(CLI::App& parent, CommandAction& run) {
     ChildRunArgs runs;
     long long index = -1;
     bool collect = false, list = false;
+    SweepSlurmArgs slurm;
   };
   auto a = std::make_shared<Args>();
   std::string names;
@@ -25,15 +28,18 @@ void addSweepCommand(CLI::App& parent, CommandAction& run) {
   cmd->add_option("scenario", a->scenario, "scenario directory (one .sumocfg) or .sumocfg file")->required();
   cmd->add_option("--set", a->sets, "NAME=V1,V2,... (repeatable; the first varies slowest); NAME one of " + names)
       ->required();
-  cmd->add_option("--out", a->out, "output directory: runs/<index>/, sweep.csv, sweep_<NAME>.png (required but with --list)");
+  cmd->add_option("--out", a->out,
+                  "output directory: runs/<index>/, sweep.csv, sweep_<NAME>.png (required but with --list; with "
+                  "--slurm on a filesystem every node shares)");
   addJobsOption(*cmd, a->runs.jobs);
   cmd->add_option("--index", a->index, "run only combination INDEX (0-based; e.g. $SLURM_ARRAY_TASK_ID)")
       ->check(CLI::NonNegativeNumber);
   cmd->add_flag("--collect", a->collect, "run nothing: write sweep.csv and the plots from OUT/runs/");
   cmd->add_flag("--list", a->list, "print each combination's index and values and exit");
   addEndOption(*cmd, a->runs.end_s);
-  cmd->callback([a, &run] {
-    run = [a] {
+  addSweepSlurmOptions(*cmd, a->slurm);
+  cmd->callback([a, cmd, &run] {
+    run = [a, cmd] {
       sumo::SweepOptions o;
       o.scenario = a->scenario;
       o.out_dir = a->out;
@@ -56,6 +62,7 @@ void addSweepCommand(CLI::App& parent, CommandAction& run) {
         }
         if (a->out.empty()) throw std::invalid_argument("--out is required");
         if (!std::filesystem::exists(o.scenario)) throw std::invalid_argument("scenario '" + a->scenario + "' does not exist");
+        if (a->slurm.slurm) return submitSweepToSlurm(*cmd, a->slurm, o);
         r = sumo::runSweep(o);
       } catch (const std::logic_error& e) {  // bad --set, --index out of range
         std::cerr << "ccpilot sweep: " << e.what() << "\n";
@@ -71,6 +78,9 @@ void addSweepCommand(CLI::App& parent, CommandAction& run) {
                 << " not ok\noutputs: " << r.csv.string();
       for (const auto& p : r.plots) std::cout << ", " << p.string();
       std::cout << "\n";
+      if (!r.not_ok.empty())
+        std::cout << "no result or a failed run: " << sumo::indexRanges(r.not_ok)
+                  << " (resubmit just these with --slurm --only-missing)\n";
       return r.failed ? kExitFailure : kExitOk;
     };
   });

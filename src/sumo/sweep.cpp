@@ -1,6 +1,7 @@
 #include "ccpilot/sumo/sweep.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <fstream>
 #include <iomanip>
@@ -137,6 +138,33 @@ fs::path sweepRunDir(const fs::path& out_dir, std::size_t index) {
   return out_dir / "runs" / name.str();
 }
 
+std::vector<std::size_t> combinationsWithoutResult(const fs::path& out_dir, std::size_t combinations) {
+  std::vector<std::size_t> indices;
+  for (std::size_t i = 0; i < combinations; ++i)
+    if (!readRunFigures(sweepRunDir(out_dir, i)).ok) indices.push_back(i);
+  return indices;
+}
+
+namespace {
+/// "42s", "3m05s", "2h07m".
+std::string duration(double seconds) {
+  const long s = std::lround(std::max(0.0, seconds));
+  std::ostringstream out;
+  out << std::setfill('0');
+  if (s < 60) out << s << "s";
+  else if (s < 3600) out << s / 60 << "m" << std::setw(2) << s % 60 << "s";
+  else out << s / 3600 << "h" << std::setw(2) << s / 60 % 60 << "m";
+  return out.str();
+}
+}  // namespace
+
+std::string sweepProgressLine(std::size_t done, std::size_t total, std::size_t failed, double elapsed_s) {
+  std::string line = "sweep " + progressBar(done, total) + " runs, " + std::to_string(failed) + " failed, " +
+                     duration(elapsed_s) + " elapsed, ";
+  if (done == 0) return line + "? left";
+  return line + "~" + duration(elapsed_s / double(done) * double(total - done)) + " left";
+}
+
 SweepResult runSweep(const SweepOptions& options) {
   SweepResult result;
   result.combinations = combinationCount(options.parameters);
@@ -160,9 +188,13 @@ SweepResult runSweep(const SweepOptions& options) {
     jobs.push_back({args, dir / "run.log"});
   }
   std::size_t done = 0, failed_runs = 0;
+  const auto started = std::chrono::steady_clock::now();
   const auto show = [&] {
+    const double elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    // Padded: a shorter line must not leave the end of the last one behind the \r.
     if (options.progress)
-      std::cerr << "\rsweep " << progressBar(done, jobs.size()) << " runs, " << failed_runs << " failed" << std::flush;
+      std::cerr << "\r" << std::left << std::setw(78) << sweepProgressLine(done, jobs.size(), failed_runs, elapsed_s)
+                << std::flush;
   };
   if (!jobs.empty()) show();
   runProcesses(options.executable, jobs, options.jobs, [&](std::size_t, const ProcessOutcome& outcome) {
@@ -185,7 +217,10 @@ SweepResult runSweep(const SweepOptions& options) {
   csv << "," << figuresCsvHeader() << "\n";
   for (std::size_t i = 0; i < result.combinations; ++i) {
     const RunFigures figures = readRunFigures(sweepRunDir(options.out_dir, i));
-    if (!figures.ok) ++result.failed;
+    if (!figures.ok) {
+      ++result.failed;
+      result.not_ok.push_back(i);
+    }
     csv << i;
     for (const auto& value : combinationValues(options.parameters, i)) csv << "," << csvCell(value);
     csv << "," << figuresCsvCells(figures) << "\n";

@@ -78,6 +78,15 @@ TEST(SweepCombinations, RepeatedOrNoParameterIsRejected) {
   EXPECT_EQ(sweepRunDir("out", 12345), fs::path("out/runs/12345"));
 }
 
+TEST(SweepProgress, DoneTotalFailuresElapsedAndRemainingAtThePaceSoFar) {
+  EXPECT_EQ(sweepProgressLine(0, 4, 0, 0.4), "sweep [------------------------------] 0/4 runs, 0 failed, 0s elapsed, ? left");
+  EXPECT_EQ(sweepProgressLine(1, 4, 1, 30.0),
+            "sweep [#######-----------------------] 1/4 runs, 1 failed, 30s elapsed, ~1m30s left");
+  EXPECT_EQ(sweepProgressLine(3, 4, 0, 7250.0),
+            "sweep [######################--------] 3/4 runs, 0 failed, 2h00m elapsed, ~40m17s left");
+  EXPECT_EQ(sweepProgressLine(4, 4, 0, 65.0), "sweep [##############################] 4/4 runs, 0 failed, 1m05s elapsed, ~0s left");
+}
+
 TEST(SweepRun, IndexRunsOneCombinationAndCollectTabulatesWhatIsThere) {
   SweepOptions o;
   o.scenario = kScenarios / "lane_change";
@@ -107,6 +116,8 @@ TEST(SweepRun, IndexRunsOneCombinationAndCollectTabulatesWhatIsThere) {
   const SweepResult collected = runSweep(o);
   EXPECT_EQ(collected.runs_started, 0u);
   EXPECT_EQ(collected.failed, 3u);
+  EXPECT_EQ(collected.not_ok, (std::vector<std::size_t>{0, 1, 3}));
+  EXPECT_EQ(combinationsWithoutResult(o.out_dir, 4), (std::vector<std::size_t>{0, 1, 3}));
   EXPECT_TRUE(collected.plot_warning.empty()) << collected.plot_warning;
   const Strings lines = csvLines(collected.csv);
   ASSERT_EQ(lines.size(), 5u);

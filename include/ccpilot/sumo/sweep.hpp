@@ -59,10 +59,18 @@ struct SweepResult {
   std::size_t combinations = 0;
   std::size_t runs_started = 0;
   std::size_t failed = 0;   ///< runs whose summary is missing or not "ok"
+  std::vector<std::size_t> not_ok;  ///< their indices (not with `index`)
   std::filesystem::path csv;  ///< empty with `index`
   std::vector<std::filesystem::path> plots;
   std::string plot_warning;
 };
+
+/// Combinations of the sweep in out_dir with no result or a failed run (summary missing or not "ok").
+std::vector<std::size_t> combinationsWithoutResult(const std::filesystem::path& out_dir, std::size_t combinations);
+
+/// "sweep [####------] 3/10 runs, 1 failed, 1m05s elapsed, ~2m32s left": the remaining
+/// time at the pace so far (elapsed per finished run), "?" before the first finishes.
+std::string sweepProgressLine(std::size_t done, std::size_t total, std::size_t failed, double elapsed_s);
 
 /// Runs (or, collect_only, only collects) the sweep and writes DIR/sweep.csv:
 /// index, one column per parameter, then the comparison figures (comparison.hpp),
