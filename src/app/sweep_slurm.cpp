@@ -52,7 +52,8 @@ void addSweepSlurmOptions(CLI::App& sweep, SweepSlurmArgs& args) {
       "--slurm", args.slurm,
       "submit to Slurm instead of running here: an array job, one task a combination (--array=0-(N-1)), and a "
       "collecting job after it (--dependency=afterany) that writes sweep.csv; prints both job ids and returns. "
-      "OUT must be on a filesystem the nodes share; the jobs start in this directory");
+      "OUT must be on a filesystem the nodes share; the jobs start in the current directory. --jobs does not apply "
+      "(see --slurm-max-running)");
   sweep.add_option("--slurm-opt", args.sbatch_options,
                    "extra sbatch options for both jobs, split at spaces (repeatable), e.g. \"--partition=short --time=0:30:00\"")
       ->needs(slurm);
@@ -95,7 +96,7 @@ int submitSweepToSlurm(const CLI::App& sweep, const SweepSlurmArgs& args, const 
   std::cout << "ccpilot sweep: submitted " << s.indices.size() << " of " << count << " combinations to Slurm\n"
             << "array job " << jobs.array_job << ": --array=" << sumo::slurmArraySpec(s.indices, s.max_running)
             << ", task K runs combination K into " << sumo::sweepRunDir(options.out_dir, 0).parent_path().string()
-            << "/<K>/ (stdout " << jobs.array_output.string() << ")\n"
+            << "/<K>/ (stdout " << jobs.array_output.string() << ", %a = K)\n"
             << "collecting job " << jobs.collect_job << ": after every task, writes "
             << (options.out_dir / "sweep.csv").string() << " and the plots (stdout " << jobs.collect_output.string()
             << ", %j = " << jobs.collect_job << ")\n"

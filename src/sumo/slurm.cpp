@@ -120,8 +120,6 @@ SlurmSweepJobs submitSweepToSlurm(const SlurmSweepOptions& options) {
   SlurmSweepJobs jobs;
   jobs.array_script = absolute_dir / "array.sh";
   jobs.collect_script = absolute_dir / "collect.sh";
-  jobs.array_output = absolute_dir / "%A_%a.out";
-  jobs.collect_output = absolute_dir / "collect-%j.out";
   writeScript(jobs.array_script, "array task K runs combination K", options.sweep_command,
               "--index \"$SLURM_ARRAY_TASK_ID\"");
   writeScript(jobs.collect_script, "after the array, sweep.csv and the plots", options.sweep_command, "--collect");
@@ -132,7 +130,7 @@ SlurmSweepJobs submitSweepToSlurm(const SlurmSweepOptions& options) {
     args.insert(args.end(), options.sbatch_args.begin(), options.sbatch_args.end());
     return args;
   };
-  auto array_args = sbatchArgs("ccpilot-sweep", jobs.array_output);
+  auto array_args = sbatchArgs("ccpilot-sweep", absolute_dir / "%A_%a.out");
   array_args.insert(array_args.end(), {"--hold", "--array=" + slurmArraySpec(options.indices, options.max_running),
                                        jobs.array_script.string()});
   jobs.array_job = submit(sbatch, array_args, absolute_dir / "sbatch-array.log", "array job");
@@ -146,7 +144,7 @@ SlurmSweepJobs submitSweepToSlurm(const SlurmSweepOptions& options) {
                             : "(could not cancel job " + list + ": " + r.output + "; run scancel " + list + ")";
   };
   try {
-    auto collect_args = sbatchArgs("ccpilot-sweep-collect", jobs.collect_output);
+    auto collect_args = sbatchArgs("ccpilot-sweep-collect", absolute_dir / "collect-%j.out");
     collect_args.insert(collect_args.end(), {"--dependency=afterany:" + jobs.array_job, jobs.collect_script.string()});
     jobs.collect_job = submit(sbatch, collect_args, absolute_dir / "sbatch-collect.log", "collecting job");
   } catch (const SlurmError& e) {
@@ -156,6 +154,8 @@ SlurmSweepJobs submitSweepToSlurm(const SlurmSweepOptions& options) {
   if (released.exit_code != 0)
     throw SlurmError("scontrol release " + jobs.array_job + " failed (exit " + std::to_string(released.exit_code) +
                      "):\n" + released.output + "\n" + cancel({jobs.array_job, jobs.collect_job}));
+  jobs.array_output = absolute_dir / (jobs.array_job + "_%a.out");
+  jobs.collect_output = absolute_dir / ("collect-" + jobs.collect_job + ".out");
   return jobs;
 }
 

@@ -11,7 +11,7 @@ set -euo pipefail
 ccpilot=$1
 source_dir=$(cd "$(dirname "$0")/../.." && pwd)
 cluster_script=$source_dir/scripts/slurm-local.sh
-wait_limit_s=900  # both jobs of a sweep of four runs; a run takes ~15 s of one core
+wait_limit_s=900  # both jobs of the four runs took 10-12 s on this 2-core machine
 
 fail() {
   echo "FAIL: $*" >&2
@@ -68,8 +68,10 @@ $(squeue --jobs="$array_job,$collect_job")"
     waited=$((waited + 2))
   done
   echo "jobs $array_job,$collect_job done after ~${waited} s"
+  grep -q "^ccpilot sweep: combination .* done" "$work/slurm/slurm/${array_job}_"*.out ||
+    fail "no array task's stdout in $work/slurm/slurm/ says its run is done"
   scontrol show job "$collect_job" | grep -q 'JobState=COMPLETED' ||
-    fail "collecting job $collect_job did not complete: $(scontrol show job "$collect_job"; cat "$work"/slurm/slurm/collect-*.out)"
+    fail "collecting job $collect_job did not complete: $(scontrol show job "$collect_job"; cat "$work/slurm/slurm/collect-$collect_job.out")"
 }
 
 same_as_local() {

@@ -74,6 +74,8 @@ TEST(SlurmSubmit, HeldArrayThenCollectorAfterItThenRelease) {
                 "sbatch --parsable --job-name=ccpilot-sweep-collect --output=" + (slurm / "collect-%j.out").string() +
                 " --partition=short --dependency=afterany:101 " + (slurm / "collect.sh").string() + "\n" +
                 "scontrol release 101\n");
+  EXPECT_EQ(jobs.array_output, slurm / "101_%a.out");
+  EXPECT_EQ(jobs.collect_output, slurm / "collect-102.out");
   const std::string run = "exec '/opt/ccpilot' 'sweep' 'scenario dir' '--set' 'seed=1,2' '--out' '" +
                           (dir.path() / "out").string() + "'";
   EXPECT_NE(readFile(jobs.array_script).find(run + " --index \"$SLURM_ARRAY_TASK_ID\"\n"), std::string::npos)

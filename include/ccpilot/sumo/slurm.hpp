@@ -39,7 +39,7 @@ struct SlurmSweepOptions {
 struct SlurmSweepJobs {
   std::string array_job, collect_job;  ///< Slurm job ids
   std::filesystem::path array_script, collect_script;
-  std::filesystem::path array_output;    ///< pattern of the tasks' stdout (%A job, %a task)
+  std::filesystem::path array_output;    ///< the tasks' stdout, "%a" standing for the task (sbatch's pattern)
   std::filesystem::path collect_output;  ///< the collecting job's stdout
 };
 
