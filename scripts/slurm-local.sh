@@ -109,7 +109,7 @@ start() {
   stop  # whatever an earlier start in this DIR left running
   rm -rf "$dir"/{munge,run,log,ctld,spool} "$conf"
   mkdir -p "$dir"/{munge,run,log,ctld,spool}
-  chmod 0700 "$dir" "$dir/munge"
+  chmod 0711 "$dir" "$dir/munge"  # the socket's directory must let every user reach it; the key is 0400
 
   dd if=/dev/urandom of="$dir/munge/munge.key" bs=1024 count=1 status=none
   chmod 0400 "$dir/munge/munge.key"
@@ -137,6 +137,7 @@ TaskPlugin=task/none
 JobAcctGatherType=jobacct_gather/none
 AccountingStorageType=accounting_storage/none
 MpiDefault=none
+MailProg=/bin/true
 SwitchType=switch/none
 SchedulerType=sched/backfill
 SelectType=select/cons_tres
@@ -156,7 +157,7 @@ PartitionName=local Nodes=$host Default=YES MaxTime=INFINITE State=UP
 EOF
 
   slurmctld -f "$conf" || fail "slurmctld did not start"
-  slurmd -f "$conf" || fail "slurmd did not start"
+  slurmd -f "$conf" -N "$host" || fail "slurmd did not start"
   for _ in $(seq 60); do
     if [ "$(timeout 5 sinfo --noheader --Node --format=%T 2>/dev/null)" = idle ]; then
       echo "slurm-local: one-node cluster up in $dir"
