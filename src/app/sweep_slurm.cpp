@@ -55,7 +55,8 @@ void addSweepSlurmOptions(CLI::App& sweep, SweepSlurmArgs& args) {
       "OUT must be on a filesystem the nodes share; the jobs start in the current directory. --jobs does not apply "
       "(see --slurm-max-running)");
   sweep.add_option("--slurm-opt", args.sbatch_options,
-                   "extra sbatch options for both jobs, split at spaces (repeatable), e.g. \"--partition=short --time=0:30:00\"")
+                   "extra sbatch options for both jobs, split at spaces (repeatable), "
+                   "e.g. \"--partition=short --time=0:30:00\"")
       ->needs(slurm);
   sweep.add_option("--slurm-max-running", args.max_running, "at most K array tasks at a time (--array=…%K)")
       ->check(CLI::PositiveNumber)

@@ -56,7 +56,8 @@ void writeScript(const fs::path& file, const std::string& purpose, const std::ve
 std::string submit(const fs::path& sbatch, const std::vector<std::string>& args, const fs::path& log,
                    const std::string& what) {
   const ToolOutcome r = runTool(sbatch, args, log);
-  const std::string last = r.output.substr(r.output.find_last_of('\n') == std::string::npos ? 0 : r.output.find_last_of('\n') + 1);
+  const auto newline = r.output.find_last_of('\n');
+  const std::string last = newline == std::string::npos ? r.output : r.output.substr(newline + 1);
   std::smatch id;
   if (r.exit_code != 0 || !std::regex_match(last, id, std::regex(R"(([0-9]+)(;.*)?)")))
     throw SlurmError("sbatch rejected the " + what + " (exit " + std::to_string(r.exit_code) + "):\n" +
