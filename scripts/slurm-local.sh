@@ -26,10 +26,11 @@ daemons=(slurmd slurmctld munged)  # stop order: the node, the controller, then 
 export SLURM_CONF=$conf
 
 pid_of() { cat "$dir/run/$1.pid" 2>/dev/null || true; }
+# Running, and ours: a pid file outliving its daemon may name an unrelated process by now.
 alive() {
   local pid
   pid=$(pid_of "$1")
-  [ -n "$pid" ] && kill -0 "$pid" 2>/dev/null
+  [ -n "$pid" ] && kill -0 "$pid" 2>/dev/null && tr '\0' ' ' <"/proc/$pid/cmdline" 2>/dev/null | grep -qF "$dir/"
 }
 
 stop() {
