@@ -109,4 +109,11 @@ TEST(SweepCommand, SlurmOptionsNeedSlurmAndExcludeIndexAndCollect) {
   }
 }
 
+TEST(SweepCommand, HelpSaysOutMustBeSharedWithTheNodes) {
+  const auto r = runCcpilot("sweep --help");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("OUT must be on a filesystem the nodes share"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("--slurm-max-running"), std::string::npos) << r.out;
+}
+
 }  // namespace
