@@ -68,3 +68,7 @@ set_tests_properties(sumo.Gui PROPERTIES LABELS sumo ENVIRONMENT "SUMO_HOME=/usr
 # The shipped scenarios regenerate byte-identically and run to their ends under SUMO alone.
 add_test(NAME scenarios.SumoAlone COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/sumo_scenarios/check.py)
 set_tests_properties(scenarios.SumoAlone PROPERTIES LABELS sumo ENVIRONMENT "SUMO_HOME=/usr/share/sumo")
+
+# Sweeps on a real one-node Slurm (scripts/slurm-local.sh, root): fails, not skips, where Slurm cannot run.
+add_test(NAME slurm.SweepOnSlurm COMMAND bash ${PROJECT_SOURCE_DIR}/tests/slurm/sweep_on_slurm.sh $<TARGET_FILE:ccpilot>)
+set_tests_properties(slurm.SweepOnSlurm PROPERTIES LABELS slurm TIMEOUT 1800 ENVIRONMENT "SUMO_HOME=/usr/share/sumo")
