@@ -21,6 +21,14 @@ geometry::CurvatureBounds speedAwareBounds(double speed_mps, const ComfortLimits
   return b;
 }
 
+geometry::CurvatureBounds manoeuvreBounds(double speed_mps, const ComfortLimits& limits, double kappa_a,
+                                          double kappa_b) {
+  geometry::CurvatureBounds b = speedAwareBounds(speed_mps, limits);
+  const double lane = std::max(std::abs(kappa_a), std::abs(kappa_b));
+  b.kappa_max = std::max(std::min(limits.curvature_max, b.kappa_max + lane), lane * (1 + 1e-9));
+  return b;
+}
+
 double purePursuitCurvature(const geometry::Configuration& q, double target_x, double target_y,
                             double kappa_max) {
   const double dx = target_x - q.x, dy = target_y - q.y;

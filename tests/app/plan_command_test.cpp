@@ -4,10 +4,12 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
 #include <nlohmann/json.hpp>
 #include <random>
 #include <sstream>
@@ -318,6 +320,106 @@ TEST(PlanCommand, BatchSurvivesGarbageOnStdin) {
   EXPECT_GT(answers[2], 0);
 }
 
+// ---- road users: bounds from a speed, the lane change `run` drives ------
+// A 3.5 m lane change over 180 m at 25 m/s, as on a highway.
+constexpr double kRoadSpeed = 25.0;                        // [m/s]
+constexpr double kJerkMax = 0.4, kAccelerationMax = 0.8;  // [m/s³], [m/s²]
+const std::string kRoadQuery = "plan --start 0,0,0,0 --goal 180,3.5,0,0 --speed 25 --j-lat-max 0.4 --a-lat-max 0.8";
+
+/// The largest |κ| and |σ| of a plan's segments (κ at both ends of each).
+std::pair<double, double> peakCurvatureAndSharpness(const json& plan) {
+  double kappa = 0.0, sigma = 0.0;
+  for (const json& seg : plan.at("segments")) {
+    const double k0 = seg.at("kappa").get<double>(), s = seg.at("sigma").get<double>();
+    kappa = std::max({kappa, std::abs(k0), std::abs(k0 + s * seg.at("length").get<double>())});
+    sigma = std::max(sigma, std::abs(s));
+  }
+  return {kappa, sigma};
+}
+
+TEST(PlanCommand, SpeedDerivesTheBoundsAsRunDoes) {
+  const ToolRun run = runCcpilot(kRoadQuery + " --alpha 1");  // at alpha 0.5 DCC finds no path
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const json plan = json::parse(run.out);
+  ASSERT_EQ(plan.at("status"), "ok") << plan.at("message");
+  EXPECT_EQ(plan.at("planner"), "dcc");
+  // σmax = j/v³, κmax = a/v² (straight ends), σmin run's 1e-6.
+  const json& bounds = plan.at("bounds");
+  EXPECT_DOUBLE_EQ(bounds.at("sigma_max").get<double>(), kJerkMax / (kRoadSpeed * kRoadSpeed * kRoadSpeed));
+  EXPECT_DOUBLE_EQ(bounds.at("kappa_max").get<double>(), kAccelerationMax / (kRoadSpeed * kRoadSpeed));
+  EXPECT_DOUBLE_EQ(bounds.at("sigma_min").get<double>(), 1e-6);
+  const auto [kappa, sigma] = peakCurvatureAndSharpness(plan);
+  EXPECT_LE(kRoadSpeed * kRoadSpeed * kappa, kAccelerationMax * (1 + 1e-9));
+  EXPECT_LE(kRoadSpeed * kRoadSpeed * kRoadSpeed * sigma, kJerkMax * (1 + 1e-9));
+
+  // Curved ends: a bounds what the manoeuvre adds to the lane's own curvature.
+  const ToolRun curved = runCcpilot("plan --start 0,0,0,0.001 --goal 180,20,0.18,0.001 --speed 25 --a-lat-max 0.8");
+  ASSERT_EQ(curved.exit_code, 0) << curved.err;
+  EXPECT_DOUBLE_EQ(json::parse(curved.out).at("bounds").at("kappa_max").get<double>(),
+                   kAccelerationMax / (kRoadSpeed * kRoadSpeed) + 0.001);
+  // Without --speed the bounds are the ones given.
+  const json given = json::parse(runCcpilot("plan --start 0,0,0,0 --goal 10,2,0,0 --kappa-max 0.5").out);
+  EXPECT_EQ(given.at("bounds"), (json{{"kappa_max", 0.5}, {"sigma_min", 0.1}, {"sigma_max", 1.0}}));
+}
+
+TEST(PlanCommand, LaneChangePlansTheLineFreeProfileRunDrives) {
+  const ToolRun dcc = runCcpilot(kRoadQuery + " --alpha 1");  // its clothoids at sigma_max
+  const ToolRun lane_change = runCcpilot(kRoadQuery + " --lane-change --sample 1");
+  ASSERT_EQ(dcc.exit_code, 0) << dcc.err;
+  ASSERT_EQ(lane_change.exit_code, 0) << lane_change.err;
+  const json with_line = json::parse(dcc.out), line_free = json::parse(lane_change.out);
+  // The paper's DCC puts a straight between its two turns (38.6 m here).
+  double longest_line = 0.0;
+  for (const json& seg : with_line.at("segments"))
+    if (seg.at("sigma") == 0.0 && seg.at("kappa") == 0.0) longest_line = std::max(longest_line, seg.at("length").get<double>());
+  EXPECT_GT(longest_line, 1.0) << with_line.at("segments");
+  ASSERT_EQ(line_free.at("status"), "ok") << line_free.at("message");
+  EXPECT_EQ(line_free.at("planner"), "lane_change");
+  EXPECT_EQ(line_free.at("bounds"), with_line.at("bounds"));
+  // Four clothoids of one sharpness, no line, inside the derived bounds, ending at the goal.
+  const json& segments = line_free.at("segments");
+  ASSERT_EQ(segments.size(), 4u) << segments;
+  for (const json& seg : segments) {
+    EXPECT_NEAR(std::abs(seg.at("sigma").get<double>()), std::abs(segments[0].at("sigma").get<double>()), 1e-15) << seg;
+    EXPECT_NE(seg.at("sigma").get<double>(), 0.0) << seg;
+  }
+  expectConsistentSegments(line_free, 0.0);
+  const auto [kappa, sigma] = peakCurvatureAndSharpness(line_free);
+  EXPECT_LE(kRoadSpeed * kRoadSpeed * kappa, kAccelerationMax * (1 + 1e-9));
+  EXPECT_LE(kRoadSpeed * kRoadSpeed * kRoadSpeed * sigma, kJerkMax * (1 + 1e-9));
+  const json& last = line_free.at("points").back();
+  EXPECT_NEAR(last.at("x").get<double>(), 180, kEndTolerance);
+  EXPECT_NEAR(last.at("y").get<double>(), 3.5, kEndTolerance);
+  EXPECT_NEAR(last.at("theta").get<double>(), 0, kEndTolerance);
+
+  // In a curve the two turns meet at the lane's curvature (--lane-kappa), not at 0.
+  // Lane of radius 500 m about (0, 500), 3.5 m to the inner lane over 0.4 rad (200 m).
+  constexpr double kRadius = 500.0, kTarget = kRadius - 3.5, kTurn = 0.4;
+  std::ostringstream curved_query;
+  curved_query << std::setprecision(17) << "plan --start 0,0,0," << 1 / kRadius << " --goal " << kTarget * std::sin(kTurn)
+               << "," << kRadius - kTarget * std::cos(kTurn) << "," << kTurn << "," << 1 / kTarget
+               << " --speed 25 --lane-change --lane-kappa " << 1 / kRadius;
+  const ToolRun curved = runCcpilot(curved_query.str());
+  ASSERT_EQ(curved.exit_code, 0) << curved.err;
+  const json curved_plan = json::parse(curved.out);
+  ASSERT_EQ(curved_plan.at("status"), "ok") << curved_plan.at("message");
+  EXPECT_NEAR(curved_plan.at("segments")[2].at("kappa").get<double>(), 1 / kRadius, 1e-12) << curved_plan.at("segments");
+
+  // Batch queries go to the same planner.
+  const ToolRun batch = runCcpilot("plan --batch - --speed 25 --lane-change", "0 0 0 0 180 3.5 0 0\n");
+  ASSERT_EQ(batch.exit_code, 0) << batch.err;
+  EXPECT_EQ(json::parse(batch.lines().at(0)).at("planner"), "lane_change");
+}
+
+TEST(PlanCommand, RoadOptionsThatContradictEachOtherAreUsageErrors) {
+  for (const char* args : {"--speed 25 --kappa-max 0.1", "--speed 25 --sigma-max 0.1", "--j-lat-max 0.5",
+                           "--a-lat-max 1", "--lane-change --alpha 0.2", "--lane-kappa 0.01", "--speed 0"}) {
+    const ToolRun run = runCcpilot(std::string("plan --start 0,0,0,0 --goal 180,3.5,0,0 ") + args);
+    EXPECT_EQ(run.exit_code, 2) << args << "\n" << run.out;
+    EXPECT_FALSE(run.err.empty()) << args;
+  }
+}
+
 // ---- arguments ----------------------------------------------------------
 TEST(PlanCommand, RejectsBadArgumentsWithAClearMessage) {
   const ToolRun unknown = runCcpilot("plan --start 0,0,0,0 --goal 10,2,0,0 --bogus");
@@ -356,7 +458,8 @@ TEST(PlanCommand, HelpListsTheOptions) {
   const ToolRun run = runCcpilot("plan --help");
   EXPECT_EQ(run.exit_code, 0);
   for (const char* option :
-       {"--start", "--goal", "--kappa-max", "--sigma-min", "--sigma-max", "--alpha", "--sample", "--batch"})
+       {"--start", "--goal", "--kappa-max", "--sigma-min", "--sigma-max", "--alpha", "--sample", "--batch", "--speed",
+        "--j-lat-max", "--a-lat-max", "--lane-change", "--lane-kappa", "planLaneChange", "sigma_max = j/v^3"})
     EXPECT_NE(run.out.find(option), std::string::npos) << option;
 }
 

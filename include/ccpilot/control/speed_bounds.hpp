@@ -15,6 +15,13 @@ struct ComfortLimits {
 /// κmax(v) = min(κmech, a_max/v²), σmax(v) = j_max/v³, and σmin is capped at σmax.
 geometry::CurvatureBounds speedAwareBounds(double speed_mps, const ComfortLimits& limits);
 
+/// speedAwareBounds for a manoeuvre between configurations of curvature κa and
+/// κb: a_max bounds what the manoeuvre adds to the lane's own curvature (UN R79
+/// counts a lane change's added lateral acceleration), κmax = min(κmech, a_max/v²
+/// + max(|κa|, |κb|)); a lane curving more than κmech is still followed.
+geometry::CurvatureBounds manoeuvreBounds(double speed_mps, const ComfortLimits& limits, double kappa_a,
+                                          double kappa_b);
+
 /// Pure pursuit (the paper's baseline): κ = 2 sin(α)/LA toward the look-ahead
 /// point, α measured from the heading, clipped to ±kappa_max. No sharpness bound.
 double purePursuitCurvature(const geometry::Configuration& q, double target_x, double target_y,
