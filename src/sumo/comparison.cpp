@@ -50,6 +50,20 @@ std::vector<std::string> controllerRunArgs(const std::string& controller) {
   throw std::invalid_argument("unknown controller '" + controller + "' (known: " + joined(knownControllers(), ", ") + ")");
 }
 
+std::vector<std::string> sumoOptionArgs(const std::string& text) {
+  const auto equals = text.find('=');
+  const std::string name = text.substr(0, equals);
+  const auto bad = [&](const std::string& why) {
+    throw std::invalid_argument("SUMO option '" + text + "': " + why + " (expected NAME=VALUE, e.g. step-length=0.2)");
+  };
+  if (equals == std::string::npos) bad("no '='");
+  if (name.empty()) bad("no name");
+  if (name.front() == '-') bad("give the name without dashes");
+  if (name.find_first_of(" \t\n") != std::string::npos) bad("white space in the name");
+  if (equals + 1 == text.size()) bad("no value");
+  return {"--" + name, text.substr(equals + 1)};
+}
+
 RunFigures runFigures(const json& summary) {
   RunFigures f;
   std::string entry = "status";

@@ -287,6 +287,7 @@ RunResult runWith(const Scenario& scenario, const RunOptions& options) {
       args.insert(args.end(), {"--lanechange.duration", "3"});
     if (options.driver == EgoDriver::sumo && options.sumo_lane_change == SumoLaneChange::sl2015)
       args.insert(args.end(), {"--lateral-resolution", "0.8"});
+    args.insert(args.end(), options.extra_sumo_args.begin(), options.extra_sumo_args.end());
     // Live view: sumo-gui in real time, closing when the run ends (replay shows it again).
     std::optional<GuiView> view;
     if (options.gui) view.emplace(/*quit_at_end=*/true);

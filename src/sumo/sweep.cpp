@@ -23,11 +23,30 @@ const std::vector<SweepParameterInfo>& sweepParameters() {
       {"end", "--end", "number > 0 [s]"},
       {"seed", "--seed", "integer"},
       {"controller", "--controller/--sumo-lc", "dcc, pp, sumo-instant, sumo-duration or sumo-sl2015"},
+      {std::string(kSumoPrefix) + "NAME", "--sumo-opt NAME=VALUE", "any value SUMO's option --NAME takes"},
   };
   return parameters;
 }
 
 namespace {
+
+/// The SUMO option a "sumo:NAME" parameter passes through, or nullopt for ccpilot's own parameters.
+std::optional<std::string> sumoOptionName(const std::string& parameter) {
+  if (parameter.rfind(kSumoPrefix, 0) != 0) return std::nullopt;
+  return parameter.substr(kSumoPrefix.size());
+}
+
+/// `run --sumo-opt NAME=VALUE` for "sumo:NAME"; the syntax is checked here, the
+/// name and value by SUMO when the run starts (its error is in the run's summary).
+std::vector<std::string> sumoParameterRunArgs(const std::string& option, const std::string& value) {
+  const std::string text = option + "=" + value;
+  try {
+    sumoOptionArgs(text);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string("--set ") + std::string(kSumoPrefix) + option + ": " + e.what());
+  }
+  return {"--sumo-opt", text};
+}
 
 const SweepParameterInfo& parameterInfo(const std::string& name) {
   const auto& known = sweepParameters();
@@ -68,6 +87,7 @@ void validateValue(const SweepParameterInfo& info, const std::string& value) {
 }
 
 std::vector<std::string> valueRunArgs(const std::string& name, const std::string& value) {
+  if (const auto option = sumoOptionName(name)) return sumoParameterRunArgs(*option, value);
   if (name == "controller") return controllerRunArgs(value);
   return {parameterInfo(name).run_option, value};
 }
@@ -83,11 +103,13 @@ SweepParameter parseSweepSet(const std::string& text) {
   if (equals == std::string::npos || equals == 0)
     throw std::invalid_argument("--set: expected NAME=V1,V2,..., got '" + text + "'");
   SweepParameter p{text.substr(0, equals), {}};
-  const SweepParameterInfo& info = parameterInfo(p.name);
+  const auto sumo_option = sumoOptionName(p.name);
+  const SweepParameterInfo* info = sumo_option ? nullptr : &parameterInfo(p.name);
   std::stringstream values(text.substr(equals + 1));
   for (std::string value; std::getline(values, value, ',');) {
     if (value.empty()) throw std::invalid_argument("--set " + p.name + ": empty value in '" + text + "'");
-    validateValue(info, value);
+    if (info) validateValue(*info, value);
+    else sumoParameterRunArgs(*sumo_option, value);
     p.values.push_back(value);
   }
   if (p.values.empty() || text.back() == ',')

@@ -67,6 +67,25 @@ TEST(Controllers, UnknownNameIsRejectedWithTheKnownOnes) {
   }
 }
 
+TEST(SumoOptions, NameEqualsValueBecomesSumosArguments) {
+  using Strings = std::vector<std::string>;
+  EXPECT_EQ(sumoOptionArgs("step-length=0.2"), (Strings{"--step-length", "0.2"}));
+  EXPECT_EQ(sumoOptionArgs("additional-files=a.xml,b.xml"), (Strings{"--additional-files", "a.xml,b.xml"}));
+  EXPECT_EQ(sumoOptionArgs("device.rerouting.probability=0.5=x"), (Strings{"--device.rerouting.probability", "0.5=x"}));
+  for (const auto& [text, why] :
+       {std::pair{"step-length", "no '='"}, std::pair{"=1", "no name"},
+        std::pair{"--step-length=1", "give the name without dashes"}, std::pair{"step length=1", "white space"},
+        std::pair{"step-length=", "no value"}}) {
+    try {
+      sumoOptionArgs(text);
+      ADD_FAILURE() << text << ": no exception";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find(std::string("SUMO option '") + text + "': " + why), std::string::npos)
+          << e.what();
+    }
+  }
+}
+
 TEST(RunFigures, ReadsEveryTableFigureFromTheSummary) {
   const RunFigures f = runFigures(okSummary(0.59));
   EXPECT_TRUE(f.ok);

@@ -54,6 +54,19 @@ TEST(SweepParameters, BadNamesAndValuesAreNamed) {
   EXPECT_NE(setError("j_lat_max").find("expected NAME=V1,V2"), std::string::npos);
 }
 
+TEST(SweepParameters, SumoOptionsPassThroughAsRunOptions) {
+  const SweepParameter p = parseSweepSet("sumo:step-length=0.1,0.2");
+  EXPECT_EQ(p.name, "sumo:step-length");
+  EXPECT_EQ(p.values, (Strings{"0.1", "0.2"}));
+  const std::vector<SweepParameter> params{parseSweepSet("seed=1,2"), p};
+  EXPECT_EQ(combinationRunArgs(params, 3), (Strings{"--seed", "2", "--sumo-opt", "step-length=0.2"}));
+  // Whether SUMO knows the name is SUMO's to say when the run starts; the form is checked here.
+  EXPECT_EQ(parseSweepSet("sumo:no-such-option=x").values, Strings{"x"});
+  EXPECT_NE(setError("sumo:=1").find("--set sumo:: SUMO option '=1': no name"), std::string::npos) << setError("sumo:=1");
+  EXPECT_NE(setError("sumo:--seed=1").find("give the name without dashes"), std::string::npos);
+  EXPECT_NE(setError("sumo:step-length=0.1,,0.2").find("empty value"), std::string::npos);
+}
+
 TEST(SweepCombinations, CrossProductWithTheFirstParameterSlowest) {
   const std::vector<SweepParameter> params{parseSweepSet("j_lat_max=0.25,0.5,1"), parseSweepSet("controller=dcc,pp")};
   ASSERT_EQ(combinationCount(params), 6u);

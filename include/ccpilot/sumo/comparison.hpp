@@ -23,6 +23,12 @@ const std::vector<std::string>& knownControllers();
 /// Throws std::invalid_argument naming the controller and listing the known ones.
 std::vector<std::string> controllerRunArgs(const std::string& controller);
 
+/// A SUMO option "NAME=VALUE" (`run --sumo-opt`) as SUMO's arguments {"--NAME", "VALUE"}.
+/// Throws std::invalid_argument when there is no '=', NAME is empty, starts with
+/// '-' or holds white space, or VALUE is empty; whether SUMO knows NAME and
+/// takes VALUE, SUMO says when it starts.
+std::vector<std::string> sumoOptionArgs(const std::string& name_equals_value);
+
 /// What one run achieved, read from its summary.json.
 struct RunFigures {
   bool ok = false;

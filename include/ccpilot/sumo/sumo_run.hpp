@@ -43,6 +43,9 @@ struct RunOptions {
   bool gui = false;
   control::HighwayParams params;
   std::vector<control::CommandedChange> commands;
+  /// Appended to SUMO's command line as given, e.g. {"--step-length", "0.2"}
+  /// (`run --sumo-opt step-length=0.2`); SUMO reports a name it does not know.
+  std::vector<std::string> extra_sumo_args;
 };
 
 struct RunResult {

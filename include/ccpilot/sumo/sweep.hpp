@@ -12,11 +12,15 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace ccpilot::sumo {
 
-/// A parameter `ccpilot sweep --set NAME=…` may vary.
+/// "sumo:NAME" sweeps SUMO's own option --NAME (passed through as `run --sumo-opt NAME=VALUE`).
+inline constexpr std::string_view kSumoPrefix = "sumo:";
+
+/// A parameter `ccpilot sweep --set NAME=…` may vary: ccpilot's own, or sumo:NAME.
 struct SweepParameterInfo {
   std::string name;
   std::string run_option;  ///< the `ccpilot run` option it sets
@@ -30,7 +34,8 @@ struct SweepParameter {
 };
 
 /// Parses "name=v1,v2,…". Throws std::invalid_argument naming the parameter and
-/// the value when the name is unknown, a value is empty or out of range.
+/// the value when the name is unknown, a value is empty or out of range. A
+/// sumo:NAME value is checked by SUMO when its run starts.
 SweepParameter parseSweepSet(const std::string& text);
 
 /// Product of the value counts; std::invalid_argument on no parameters or a repeated name.
