@@ -42,6 +42,13 @@ target_compile_definitions(ccpilot_app PRIVATE
 add_executable(ccpilot apps/ccpilot_main.cpp)
 target_link_libraries(ccpilot PRIVATE ccpilot_app)
 
+# `cmake --install build --prefix P`: P/bin/ccpilot finds the scenarios and the
+# plot scripts in P/share/ccpilot (src/app/shipped_files.cpp), from any directory.
+install(TARGETS ccpilot RUNTIME DESTINATION bin)
+install(DIRECTORY sumo_scenarios DESTINATION share/ccpilot)
+file(GLOB plot_scripts CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scripts/plot_*.py)
+install(PROGRAMS ${plot_scripts} DESTINATION share/ccpilot/scripts)
+
 file(GLOB bench_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/bench/*.cpp)
 add_executable(ccpilot_bench ${bench_sources})
 target_link_libraries(ccpilot_bench PRIVATE ccpilot_sumo benchmark::benchmark)
@@ -63,5 +70,6 @@ foreach(layer geometry control sumo app)
   endif()
 endforeach()
 target_link_libraries(test_sumo PRIVATE PNG::PNG)  # reads replay screenshots
+target_compile_definitions(test_app PRIVATE CCPILOT_BUILD_DIR="${CMAKE_BINARY_DIR}")  # installs it in a scratch prefix
 add_test(NAME sumo.Gui COMMAND xvfb-run -a -s "-screen 0 1280x800x24" $<TARGET_FILE:test_sumo> --gtest_filter=Gui.*)
 set_tests_properties(sumo.Gui PROPERTIES LABELS sumo ENVIRONMENT "SUMO_HOME=/usr/share/sumo")

@@ -1,6 +1,7 @@
 #pragma once
 // The options of the commands that start each run as its own `ccpilot run`
-// process (compare, sweep): how many at a time and the end time they all get.
+// process (compare, sweep): how many at a time, the end time and the ego id
+// they all get.
 #include <algorithm>
 #include <filesystem>
 #include <string>
@@ -9,12 +10,14 @@
 #include <CLI/CLI.hpp>
 
 #include "ccpilot/sumo/run_processes.hpp"
+#include "shipped_files.hpp"
 
 namespace ccpilot::app {
 
 struct ChildRunArgs {
   int jobs = int(std::max(1u, std::thread::hardware_concurrency()));
   double end_s = -1.0;  ///< not given (≤ 0): each scenario's own end time
+  std::string ego;      ///< not given (empty): each scenario's own ego
 };
 
 inline void addJobsOption(CLI::App& cmd, int& jobs) {
@@ -26,14 +29,22 @@ inline void addEndOption(CLI::App& cmd, double& end_s) {
       ->check(CLI::PositiveNumber);
 }
 
+/// --ego for compare, sweep and test: passed on to every run; `defaults` says who decides without it.
+inline void addEgoOption(CLI::App& cmd, std::string& ego,
+                         const std::string& defaults = "the scenario's ccpilot.json, else 'ego'") {
+  cmd.add_option("--ego", ego, "ego vehicle id for every run (default: " + defaults + ")");
+}
+
 /// Sets the fields sumo::CompareOptions and sumo::SweepOptions share: the runs
-/// at a time, this binary to start, the plot scripts, and --end for every run.
+/// at a time, this binary to start, the plot scripts, and --end and --ego for every run.
 template <class Options>
 void setChildRuns(const ChildRunArgs& args, Options& options) {
   options.jobs = args.jobs;
   options.executable = sumo::currentExecutable();
-  options.scripts_dir = std::filesystem::path(CCPILOT_SOURCE_DIR) / "scripts";
-  if (args.end_s > 0) options.run_args = {"--end", std::to_string(args.end_s)};
+  options.scripts_dir = shippedScriptsDir();
+  options.run_args.clear();
+  if (args.end_s > 0) options.run_args.insert(options.run_args.end(), {"--end", std::to_string(args.end_s)});
+  if (!args.ego.empty()) options.run_args.insert(options.run_args.end(), {"--ego", args.ego});
 }
 
 }  // namespace ccpilot::app

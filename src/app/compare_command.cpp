@@ -21,27 +21,26 @@ void addCompareCommand(CLI::App& parent, CommandAction& run) {
   auto a = std::make_shared<Args>();
   for (const auto& c : sumo::knownControllers()) a->controllers += (a->controllers.empty() ? "" : ",") + c;
   CLI::App* cmd = parent.add_subcommand("compare", "Run one scenario with each controller and tabulate what SUMO executed");
-  cmd->add_option("scenario", a->scenario, "scenario directory (one .sumocfg) or .sumocfg file")->capture_default_str();
+  cmd->add_option("scenario", a->scenario,
+                  "scenario directory (one .sumocfg) or .sumocfg file, or a shipped scenario's name")
+      ->capture_default_str();
   cmd->add_option("--out", a->out, "output directory: <controller>/ runs, comparison.csv/.md, overlay PNGs")->required();
   cmd->add_option("--controllers", a->controllers, "comma-separated: dcc, pp, sumo-instant, sumo-duration, sumo-sl2015")
       ->capture_default_str();
   addJobsOption(*cmd, a->runs.jobs);
   addEndOption(*cmd, a->runs.end_s);
+  addEgoOption(*cmd, a->runs.ego);
   cmd->callback([a, &run] {
     run = [a] {
       sumo::CompareOptions o;
-      o.scenario = a->scenario;
       o.out_dir = a->out;
       o.controllers.clear();
       std::stringstream list(a->controllers);
       for (std::string c; std::getline(list, c, ',');) o.controllers.push_back(c);
       setChildRuns(a->runs, o);
-      if (!std::filesystem::exists(o.scenario)) {
-        std::cerr << "ccpilot compare: scenario '" << a->scenario << "' does not exist\n";
-        return kExitUsage;
-      }
       sumo::Comparison c;
       try {
+        o.scenario = resolveScenario(a->scenario);
         c = sumo::compareControllers(o);
       } catch (const std::invalid_argument& e) {
         std::cerr << "ccpilot compare: " << e.what() << "\n";

@@ -7,6 +7,7 @@
 #include "ccpilot/app/cli.hpp"
 #include "ccpilot/app/commands.hpp"
 #include "ccpilot/control/paper_experiments.hpp"
+#include "shipped_files.hpp"
 
 namespace ccpilot::app {
 namespace {
@@ -35,7 +36,7 @@ const CLI::Validator kPositive(
     "> 0");
 
 control::PlotTool plotTool() {
-  return {"/usr/bin/python3", std::string(CCPILOT_SOURCE_DIR) + "/scripts/plot_paper.py"};
+  return {"/usr/bin/python3", (shippedScriptsDir() / "plot_paper.py").string()};
 }
 
 }  // namespace

@@ -10,6 +10,7 @@
 #include "ccpilot/sumo/comparison.hpp"
 #include "ccpilot/sumo/replay.hpp"
 #include "ccpilot/sumo/sumo_run.hpp"
+#include "shipped_files.hpp"
 
 namespace ccpilot::app {
 namespace {
@@ -25,6 +26,7 @@ struct RunArgs {
   bool gui = false;
   bool no_overtaking = false, no_keep_right = false, quiet = false;
   std::vector<std::string> lane_changes;
+  std::vector<std::string> sumo_options;
   double j_lat = 0.5, a_lat = 1.0;
   double pp_lookahead = control::HighwayParams{}.pure_pursuit_lookahead_time;
   bool no_plots = false;
@@ -49,7 +51,10 @@ control::CommandedChange parseLaneChange(const std::string& text) {
 void addRunCommand(CLI::App& parent, CommandAction& run) {
   auto a = std::make_shared<RunArgs>();
   CLI::App* cmd = parent.add_subcommand("run", "Run a SUMO scenario headless with the ego driven by ccpilot or SUMO");
-  cmd->add_option("scenario", a->scenario, "scenario directory (one .sumocfg) or .sumocfg file")->capture_default_str();
+  cmd->add_option("scenario", a->scenario,
+                  "scenario directory (one .sumocfg) or .sumocfg file; a relative one not found here names a shipped "
+                  "scenario (e.g. lane_change)")
+      ->capture_default_str();
   cmd->add_option("--ego", a->ego, "ego vehicle id (default: the scenario's ccpilot.json, else 'ego')");
   cmd->add_option("--controller", a->controller, "who drives the ego: dcc, pp (pure pursuit) or sumo")
       ->check(CLI::IsMember({"dcc", "pp", "sumo"}))->capture_default_str();
@@ -61,6 +66,9 @@ void addRunCommand(CLI::App& parent, CommandAction& run) {
   cmd->add_option("--end", a->end, "simulation end time [s] (default: the scenario's)")->check(CLI::PositiveNumber);
   cmd->add_option("--seed", a->seed, "SUMO random seed")->capture_default_str();
   cmd->add_option("--lane-change", a->lane_changes, "commanded lane change TIME:left|right (repeatable)");
+  cmd->add_option("--sumo-opt", a->sumo_options,
+                  "NAME=VALUE: pass --NAME VALUE to SUMO (repeatable; any option SUMO takes, e.g. step-length=0.2; "
+                  "not one ccpilot sets itself: seed, end, fcd-output, ...)");
   cmd->add_option("--j-lat-max", a->j_lat, "lateral jerk bound [m/s^3] (sigma_max = j/v^3)")
       ->check(CLI::PositiveNumber)->capture_default_str();
   cmd->add_option("--a-lat-max", a->a_lat,
@@ -74,10 +82,26 @@ void addRunCommand(CLI::App& parent, CommandAction& run) {
   cmd->add_flag("--no-plots", a->no_plots, "do not draw the PNG plots (scripts/plot_run.py)");
   cmd->add_flag("--quiet", a->quiet, "no progress line");
   cmd->add_flag("--gui", a->gui, "run in a sumo-gui window in real time (quits at the end; see `ccpilot replay`)");
+  cmd->footer(
+      "ccpilot.json (optional, in the scenario directory beside its .sumocfg): a JSON object with\n"
+      "  \"sumocfg\"      the .sumocfg to run, relative to the directory (needed when it holds several)\n"
+      "  \"ego\"          the ego vehicle's id (default \"ego\"; --ego overrides it)\n"
+      "  \"end\"          simulation end time [s] (default 60; --end overrides it)\n"
+      "  \"description\"  free text, ignored\n"
+      "e.g. {\"sumocfg\": \"my.sumocfg\", \"ego\": \"car7\", \"end\": 90, \"description\": \"merge\"}");
   cmd->callback([a, &run] {
     std::vector<control::CommandedChange> commands;
     for (const auto& text : a->lane_changes) commands.push_back(parseLaneChange(text));
-    run = [a, commands] {
+    std::vector<std::string> sumo_args;
+    for (const auto& text : a->sumo_options) {
+      try {
+        const auto more = sumo::sumoOptionArgs(text);
+        sumo_args.insert(sumo_args.end(), more.begin(), more.end());
+      } catch (const std::invalid_argument& e) {
+        throw CLI::ValidationError("--sumo-opt", e.what());
+      }
+    }
+    run = [a, commands, sumo_args] {
       if (a->gui && !sumo::displayAvailable()) {
         std::cerr << "ccpilot run: --gui needs an X display (DISPLAY is not set); run headless and replay with\n"
                      "  xvfb-run -a -s \"-screen 0 1280x800x24\" ccpilot replay OUTDIR --screenshots DIR\n";
@@ -85,7 +109,7 @@ void addRunCommand(CLI::App& parent, CommandAction& run) {
       }
       sumo::Scenario scenario;
       try {
-        scenario = sumo::loadScenario(a->scenario);
+        scenario = sumo::loadScenario(resolveScenario(a->scenario));
       } catch (const std::exception& e) {
         std::cerr << "ccpilot run: " << e.what() << "\n";
         return kExitUsage;
@@ -104,6 +128,7 @@ void addRunCommand(CLI::App& parent, CommandAction& run) {
       o.progress = !a->quiet;
       o.gui = a->gui;
       o.commands = commands;
+      o.extra_sumo_args = sumo_args;
       o.params.overtaking = !a->no_overtaking;
       o.params.keep_right = !a->no_keep_right;
       o.params.comfort.lateral_jerk_max = a->j_lat;
@@ -135,7 +160,7 @@ void addRunCommand(CLI::App& parent, CommandAction& run) {
                 << "/ (fcd.xml, collisions.xml, ego.csv, summary.json, lanes.json, plans.jsonl, series.csv)\n";
       if (!a->no_plots) {
         try {  // a plot that fails is a warning: the run itself succeeded
-          for (const auto& png : sumo::plotRun(r.out_dir, std::filesystem::path(CCPILOT_SOURCE_DIR) / "scripts"))
+          for (const auto& png : sumo::plotRun(r.out_dir, shippedScriptsDir()))
             std::cout << "plot: " << png.string() << "\n";
         } catch (const std::exception& e) {
           std::cerr << "ccpilot run: warning: no plots: " << e.what() << "\n";

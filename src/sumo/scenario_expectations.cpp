@@ -21,6 +21,7 @@ const std::vector<ExpectationKey>& expectationKeys() {
   static const std::vector<ExpectationKey> keys{
       {"description", "string", "free text, ignored"},
       {"controller", "dcc | pp | sumo-instant | sumo-duration | sumo-sl2015", "who drives the ego (default dcc)"},
+      {"ego", "string", "ego vehicle id (--ego; default: the scenario's ccpilot.json, else 'ego'; `test --ego` overrides it)"},
       {"commands", "[{\"t\": number >= 0, \"to\": \"left\" | \"right\"}, ...]", "commanded lane changes (--lane-change)"},
       {"end", "number > 0", "simulation end [s] (default: the scenario's)"},
       {"seed", "integer", "SUMO random seed (default 42)"},
@@ -90,6 +91,13 @@ class Parser {
 
 std::string figure(double value) { return formatFigure(value); }
 
+/// JUnit's time attribute in seconds to the millisecond (pugixml writes a double with 17 digits).
+std::string junitSeconds(double seconds) {
+  std::ostringstream text;
+  text << std::fixed << std::setprecision(3) << seconds;
+  return text.str();
+}
+
 /// The summary entry at `path` (keys), or nullptr when absent.
 const json* entry(const json& summary, std::initializer_list<const char*> path) {
   const json* node = &summary;
@@ -120,6 +128,11 @@ ScenarioExpectations parseExpectations(const json& expect, const std::string& so
     } catch (const std::invalid_argument& error) {
       throw ExpectationError(source + ": 'controller': " + error.what());
     }
+  }
+  if (expect.contains("ego")) {
+    if (!expect["ego"].is_string() || expect["ego"].get<std::string>().empty())
+      p.fail("ego", "must be a vehicle id (a non-empty string)");
+    e.ego = expect["ego"].get<std::string>();
   }
   if (expect.contains("commands")) {
     const json& commands = expect["commands"];
@@ -179,6 +192,7 @@ ScenarioExpectations loadExpectations(const fs::path& scenario_dir) {
 
 std::vector<std::string> expectationRunArgs(const ScenarioExpectations& e) {
   std::vector<std::string> args = controllerRunArgs(e.controller);
+  if (e.ego) args.insert(args.end(), {"--ego", *e.ego});
   for (const auto& c : e.commands) {
     std::ostringstream text;
     text << std::setprecision(10) << c.t << ':' << (c.left ? "left" : "right");
@@ -334,12 +348,12 @@ void writeJUnit(const fs::path& file, const std::vector<ScenarioVerdict>& verdic
   suite.append_attribute("tests") = static_cast<long long>(verdicts.size());
   suite.append_attribute("failures") = static_cast<long long>(failures);
   suite.append_attribute("errors") = 0;
-  suite.append_attribute("time") = total;
+  suite.append_attribute("time") = junitSeconds(total).c_str();
   for (const auto& v : verdicts) {
     auto testcase = suite.append_child("testcase");
     testcase.append_attribute("classname") = "ccpilot.scenarios";
     testcase.append_attribute("name") = v.scenario.c_str();
-    testcase.append_attribute("time") = v.wall_s;
+    testcase.append_attribute("time") = junitSeconds(v.wall_s).c_str();
     std::string all;
     for (const auto& c : v.checks) all += std::string(c.passed ? "pass: " : "FAIL: ") + c.detail + "\n";
     if (v.passed()) {
@@ -356,7 +370,10 @@ void writeJUnit(const fs::path& file, const std::vector<ScenarioVerdict>& verdic
 std::vector<ScenarioVerdict> testScenarios(const TestOptions& options) {
   if (options.jobs < 1) throw std::invalid_argument("jobs must be at least 1, got " + std::to_string(options.jobs));
   std::vector<ScenarioExpectations> expectations;
-  for (const auto& dir : options.scenarios) expectations.push_back(loadExpectations(dir));
+  for (const auto& dir : options.scenarios) {
+    expectations.push_back(loadExpectations(dir));
+    if (!options.ego_id.empty()) expectations.back().ego = options.ego_id;
+  }
   std::vector<ScenarioVerdict> verdicts;
   std::vector<ProcessJob> jobs;
   std::map<std::string, int> name_uses;

@@ -7,12 +7,14 @@
 #include <sstream>
 #include <vector>
 
+#include "../support/scenario_copy.hpp"
 #include "../support/tool_run.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 using ccpilot::testing::readFile;
+using ccpilot::testing::renamedEgoScenario;
 using ccpilot::testing::runCcpilot;
 using ccpilot::testing::ScratchDir;
 
@@ -74,6 +76,34 @@ TEST(CompareCommand, WritesEveryFileAndPrintsTheTable) {
   EXPECT_GE(std::stod(table["sumo-instant"]["peak_avg_j_lat_0_5s"]), kInstantOverDccAtLeast * dcc);
   // A one-step lane change lasts one step.
   EXPECT_EQ(table["sumo-instant"]["mean_lane_change_s"], "0.1");
+}
+
+TEST(CompareCommand, EgoOptionReachesEveryRun) {
+  const ScratchDir dir;
+  const fs::path scenario = renamedEgoScenario(dir.path(), "car7");
+  const std::string args = "compare '" + scenario.string() + "' --controllers dcc,sumo-instant --end 3 --jobs 2 --out '" +
+                           (dir.path() / "cmp").string() + "'";
+  const auto unnamed = runCcpilot(args);
+  EXPECT_EQ(unnamed.exit_code, 1) << unnamed.out << unnamed.err;
+  EXPECT_NE(unnamed.err.find("unknown ego id 'ego'"), std::string::npos) << unnamed.err;
+  const auto named = runCcpilot(args + " --ego car7");
+  ASSERT_EQ(named.exit_code, 0) << named.out << named.err;
+  for (const char* c : {"dcc", "sumo-instant"})
+    EXPECT_NE(readFile(dir.path() / "cmp" / c / "summary.json").find("\"car7\""), std::string::npos) << c;
+}
+
+TEST(CompareCommand, ProgressComesBeforeTheTable) {
+  const ScratchDir dir;
+  // stderr into stdout, in the order written.
+  const auto r = runCcpilot("compare sumo_scenarios/lane_change --controllers dcc,sumo-instant --end 3 --jobs 2 --out '" +
+                                dir.path().string() + "'",
+                            R"(sh -c 'exec "$0" "$@" 2>&1')");
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  const auto progress = r.out.rfind("compare [");
+  const auto table = r.out.find("| controller |");
+  ASSERT_NE(progress, std::string::npos) << r.out;
+  ASSERT_NE(table, std::string::npos) << r.out;
+  EXPECT_LT(progress, table) << r.out;
 }
 
 TEST(CompareCommand, UnknownControllerIsAUsageErrorNamingIt) {

@@ -2,30 +2,23 @@
 // scenarios that pass, a deliberately impossible expectation, bad expect.json.
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
 #include <pugixml.hpp>
 
 #include <filesystem>
 #include <fstream>
 
+#include "../support/scenario_copy.hpp"
 #include "../support/tool_run.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
+using ccpilot::testing::copyScenario;
+using ccpilot::testing::readFile;
+using ccpilot::testing::renamedEgoScenario;
 using ccpilot::testing::runCcpilot;
 using ccpilot::testing::ScratchDir;
-
-const fs::path kScenarios = fs::path(CCPILOT_SOURCE_DIR) / "sumo_scenarios";
-
-/// A copy of a shipped scenario under `parent`, its expect.json replaced by `expect` (none if empty).
-fs::path copyScenario(const std::string& name, const fs::path& parent, const std::string& expect) {
-  const fs::path dir = parent / name;
-  fs::create_directories(dir);
-  for (const auto& entry : fs::directory_iterator(kScenarios / name))
-    if (entry.path().filename() != "expect.json") fs::copy(entry.path(), dir / entry.path().filename());
-  if (!expect.empty()) std::ofstream(dir / "expect.json") << expect;
-  return dir;
-}
 
 // Without a scenario argument: every scenario under sumo_scenarios/.
 TEST(TestCommand, ShippedScenariosPass) {
@@ -82,10 +75,39 @@ TEST(TestCommand, BadValueAndMissingExpectationsAreUsageErrors) {
   EXPECT_NE(missing.err.find("expect.json: cannot be read"), std::string::npos) << missing.err;
 }
 
+// One left change by 8 s; short, so three runs stay quick.
+constexpr const char* kShortExpect = R"({"commands": [{"t": 1, "to": "left"}], "end": 8, "keep_right": false,
+                                         "lane_changes": 1, "end_lane": 1)";
+
+TEST(TestCommand, EgoFromExpectJsonOrTheCommandLine) {
+  const ScratchDir dir;
+  const std::string runs = " --out '" + (dir.path() / "runs").string() + "'";
+  // Not told the id: the run looks for 'ego' and says which vehicles there are.
+  const fs::path unnamed = renamedEgoScenario(dir.path() / "unnamed", "car7", std::string(kShortExpect) + "}");
+  const auto unknown = runCcpilot("test '" + unnamed.string() + "'" + runs);
+  EXPECT_EQ(unknown.exit_code, 1) << unknown.out << unknown.err;
+  EXPECT_NE(unknown.out.find("FAIL lane_change (dcc): did not finish: unknown ego id 'ego' (vehicles loaded at start: "
+                             "car7)"),
+            std::string::npos)
+      << unknown.out;
+  // --ego names it for every scenario.
+  const auto told = runCcpilot("test '" + unnamed.string() + "' --ego car7" + runs);
+  EXPECT_EQ(told.exit_code, 0) << told.out << told.err;
+  EXPECT_NE(told.out.find("PASS lane_change (dcc, 2 checks"), std::string::npos) << told.out;
+  EXPECT_EQ(nlohmann::json::parse(readFile(dir.path() / "runs" / "lane_change" / "summary.json")).at("ego"), "car7");
+  // expect.json names it.
+  const fs::path named =
+      renamedEgoScenario(dir.path() / "named", "car7", std::string(kShortExpect) + R"(, "ego": "car7"})");
+  const auto from_expect = runCcpilot("test '" + named.string() + "'" + runs);
+  EXPECT_EQ(from_expect.exit_code, 0) << from_expect.out << from_expect.err;
+  EXPECT_NE(from_expect.out.find("PASS lane_change (dcc, 2 checks"), std::string::npos) << from_expect.out;
+}
+
 TEST(TestCommand, KeysListsTheKeySet) {
   const auto r = runCcpilot("test --keys");
   EXPECT_EQ(r.exit_code, 0);
-  for (const char* key : {"overtakes", "collisions", "max_a_lat", "max_avg_j_lat", "end_lane", "within_s", "commands"})
+  for (const char* key : {"overtakes", "collisions", "max_a_lat", "max_avg_j_lat", "end_lane", "within_s", "commands",
+                          "ego"})
     EXPECT_NE(r.out.find(std::string(key) + "  ("), std::string::npos) << key;
 }
 

@@ -51,6 +51,7 @@ std::vector<CheckResult> check(const json& expect, const json& s = summary()) {
 TEST(Expectations, ParsesEveryKey) {
   const json expect = {{"description", "overtake the truck"},
                        {"controller", "pp"},
+                       {"ego", "car7"},
                        {"commands", {{{"t", 5}, {"to", "left"}}, {{"t", 20.5}, {"to", "right"}}}},
                        {"end", 30},
                        {"seed", 7},
@@ -73,6 +74,7 @@ TEST(Expectations, ParsesEveryKey) {
   ASSERT_EQ(expect.size(), expectationKeys().size()) << "every documented key is exercised";
   const ScenarioExpectations e = parseExpectations(expect, "expect.json");
   EXPECT_EQ(e.controller, "pp");
+  EXPECT_EQ(e.ego, "car7");
   ASSERT_EQ(e.commands.size(), 2u);
   EXPECT_EQ(e.commands[1].t, 20.5);
   EXPECT_FALSE(e.commands[1].left);
@@ -83,9 +85,9 @@ TEST(Expectations, ParsesEveryKey) {
   EXPECT_EQ(e.max_avg_j_lat, 0.6);
   EXPECT_EQ(e.end_lane, 1);
   EXPECT_EQ(e.enters_forbidden_lane, false);
-  EXPECT_EQ(expectationRunArgs(e), (std::vector<std::string>{"--controller", "pp", "--lane-change", "5:left",
-                                                              "--lane-change", "20.5:right", "--end", "30", "--seed", "7",
-                                                              "--no-overtaking", "--no-keep-right"}));
+  EXPECT_EQ(expectationRunArgs(e), (std::vector<std::string>{"--controller", "pp", "--ego", "car7", "--lane-change",
+                                                              "5:left", "--lane-change", "20.5:right", "--end", "30",
+                                                              "--seed", "7", "--no-overtaking", "--no-keep-right"}));
 }
 
 TEST(Expectations, UnknownKeyIsNamedWithTheKnownOnes) {
@@ -107,6 +109,8 @@ TEST(Expectations, BadValuesNameTheKeyAndValue) {
       {{{"overtakes", 1}, {"controller", "lc2013"}}, "'controller': unknown controller 'lc2013'"},
       {{{"overtakes", 1}, {"commands", {{{"t", 5}, {"to", "up"}}}}}, "'commands[0]' must be"},
       {{{"overtakes", 1}, {"end", "soon"}}, "'end' must be a number > 0, got \"soon\""},
+      {{{"overtakes", 1}, {"ego", 7}}, "'ego' must be a vehicle id (a non-empty string), got 7"},
+      {{{"overtakes", 1}, {"ego", ""}}, "'ego' must be a vehicle id (a non-empty string), got \"\""},
       {{{"max_a_lat", 1}, {"within_s", 40}}, "'within_s' needs 'overtakes' or 'lane_changes'"},
       {{{"min_lane_change_s", 9}, {"max_lane_change_s", 4}}, "'min_lane_change_s' must not exceed"},
       {{{"description", "only words"}}, "no check"},
@@ -176,7 +180,7 @@ TEST(Expectations, MissingSummaryEntryFailsItsCheck) {
 
 TEST(Expectations, VerdictLineAndJUnit) {
   const ScenarioVerdict pass{"highway_overtake", "dcc", check({{"overtakes", 1}, {"collisions", 0}}), 0.42};
-  const ScenarioVerdict fail{"curved_highway", "dcc", check({{"max_a_lat", 0.5}, {"end_lane", 0}}), 1.5};
+  const ScenarioVerdict fail{"curved_highway", "dcc", check({{"max_a_lat", 0.5}, {"end_lane", 0}}), 1.50049};
   EXPECT_TRUE(pass.passed());
   EXPECT_FALSE(fail.passed());
   EXPECT_EQ(verdictLine(pass), "PASS highway_overtake (dcc, 2 checks, 0.420 s)");
@@ -189,11 +193,15 @@ TEST(Expectations, VerdictLineAndJUnit) {
   const auto suite = doc.child("testsuites").child("testsuite");
   EXPECT_EQ(suite.attribute("tests").as_int(), 2);
   EXPECT_EQ(suite.attribute("failures").as_int(), 1);
+  // Times to the millisecond, not a double's 17 digits (0.41999999999999998).
+  EXPECT_STREQ(suite.attribute("time").value(), "1.920");
   const auto first = suite.child("testcase");
   EXPECT_STREQ(first.attribute("name").value(), "highway_overtake");
+  EXPECT_STREQ(first.attribute("time").value(), "0.420");
   EXPECT_TRUE(first.child("failure").empty());
   const auto second = first.next_sibling("testcase");
   EXPECT_STREQ(second.attribute("name").value(), "curved_highway");
+  EXPECT_STREQ(second.attribute("time").value(), "1.500");
   EXPECT_EQ(std::string(second.child("failure").attribute("message").value()), verdictLine(fail));
   fs::remove(file);
 }

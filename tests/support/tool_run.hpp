@@ -44,14 +44,15 @@ class ScratchDir {
   std::filesystem::path path_;
 };
 
-/// Runs `ccpilot <args>` (args shell-quoted where needed) from the source
-/// directory, as a user would, and collects exit code, stdout and stderr.
-/// `launcher` is a command to start it under, e.g. "env -u DISPLAY".
-inline ToolRun runCcpilot(const std::string& args, const std::string& launcher = "") {
+/// Runs `program <args>` (args shell-quoted where needed) from `directory` and
+/// collects exit code, stdout and stderr. `launcher` is a command to start it
+/// under, e.g. "env -u DISPLAY".
+inline ToolRun runProgramIn(const std::filesystem::path& directory, const std::filesystem::path& program,
+                            const std::string& args, const std::string& launcher = "") {
   const ScratchDir io("_io");
   const auto out = io.path() / "stdout", err = io.path() / "stderr";
-  const std::string command = "cd '" CCPILOT_SOURCE_DIR "' && SUMO_HOME=/usr/share/sumo " + launcher +
-                              " '" CCPILOT_BINARY "' " + args + " < /dev/null > '" + out.string() + "' 2> '" +
+  const std::string command = "cd '" + directory.string() + "' && SUMO_HOME=/usr/share/sumo " + launcher + " '" +
+                              program.string() + "' " + args + " < /dev/null > '" + out.string() + "' 2> '" +
                               err.string() + "'";
   const int status = std::system(command.c_str());
   ToolRun run;
@@ -59,6 +60,12 @@ inline ToolRun runCcpilot(const std::string& args, const std::string& launcher =
   run.out = readFile(out);
   run.err = readFile(err);
   return run;
+}
+
+/// Runs `ccpilot <args>` from `directory` (default: the source directory, as a user would).
+inline ToolRun runCcpilot(const std::string& args, const std::string& launcher = "",
+                          const std::filesystem::path& directory = CCPILOT_SOURCE_DIR) {
+  return runProgramIn(directory, CCPILOT_BINARY, args, launcher);
 }
 
 }  // namespace ccpilot::testing

@@ -33,6 +33,7 @@ const std::vector<ExpectationKey>& expectationKeys();
 struct ScenarioExpectations {
   // How to run the scenario.
   std::string controller = "dcc";  ///< see comparison.hpp knownControllers()
+  std::optional<std::string> ego;  ///< the ego vehicle's id (default: the scenario's)
   struct Command {
     double t = 0.0;  ///< [s]
     bool left = true;
@@ -59,7 +60,7 @@ ScenarioExpectations parseExpectations(const nlohmann::json& expect, const std::
 /// Reads scenario_dir/expect.json (ExpectationError when missing or not JSON).
 ScenarioExpectations loadExpectations(const std::filesystem::path& scenario_dir);
 
-/// The `ccpilot run` options the expectations ask for (controller, commands, end, seed).
+/// The `ccpilot run` options the expectations ask for (controller, ego, commands, end, seed).
 std::vector<std::string> expectationRunArgs(const ScenarioExpectations& expectations);
 
 struct CheckResult {
@@ -91,6 +92,7 @@ struct TestOptions {
   std::filesystem::path out_dir;                 ///< runs go to out_dir/<scenario>/
   int jobs = 2;
   std::filesystem::path executable;  ///< the ccpilot binary to start
+  std::string ego_id;                ///< non-empty: every run's ego, over what expect.json names
 };
 
 /// Loads every expect.json first (ExpectationError before anything runs), then
