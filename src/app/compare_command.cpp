@@ -34,6 +34,7 @@ void addCompareCommand(CLI::App& parent, CommandAction& run) {
     run = [a] {
       sumo::CompareOptions o;
       o.out_dir = a->out;
+      o.progress = &std::cout;  // ahead of the table on the same stream
       o.controllers.clear();
       std::stringstream list(a->controllers);
       for (std::string c; std::getline(list, c, ',');) o.controllers.push_back(c);

@@ -4,7 +4,6 @@
 #include <cmath>
 #include <fstream>
 #include <iomanip>
-#include <iostream>
 #include <numeric>
 #include <set>
 #include <sstream>
@@ -223,13 +222,15 @@ Comparison compareControllers(const CompareOptions& options) {
     jobs.push_back({args, dir / "run.log"});
   }
   std::size_t done = 0;
-  std::cerr << "compare " << progressBar(0, jobs.size()) << std::flush;
+  if (options.progress) *options.progress << "compare " << progressBar(0, jobs.size()) << std::flush;
   runProcesses(options.executable, jobs, options.jobs, [&](std::size_t index, const ProcessOutcome& outcome) {
-    std::cerr << "\rcompare " << progressBar(++done, jobs.size()) << "  " << options.controllers[index]
-              << (outcome.exit_code == 0 ? " ok" : " failed (exit " + std::to_string(outcome.exit_code) + ")")
-              << "          " << std::flush;
+    ++done;
+    if (!options.progress) return;
+    *options.progress << "\rcompare " << progressBar(done, jobs.size()) << "  " << options.controllers[index]
+                      << (outcome.exit_code == 0 ? " ok" : " failed (exit " + std::to_string(outcome.exit_code) + ")")
+                      << "          " << std::flush;
   });
-  std::cerr << "\n";
+  if (options.progress) *options.progress << "\n";
 
   Comparison result;
   for (const auto& c : options.controllers) {

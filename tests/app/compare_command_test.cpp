@@ -61,7 +61,11 @@ TEST(CompareCommand, WritesEveryFileAndPrintsTheTable) {
   }
   for (const char* file : {"comparison.csv", "comparison.md", "compare_lateral.png", "compare_peaks.png"})
     EXPECT_TRUE(fs::exists(dir.path() / file)) << file;
-  EXPECT_EQ(readFile(dir.path() / "comparison.md") + "\n", r.out.substr(0, r.out.find("outputs:")));
+  // stdout: the progress line, the table, where the outputs are.
+  const auto markdown = r.out.find("**highway_overtake**");
+  ASSERT_NE(markdown, std::string::npos) << r.out;
+  EXPECT_EQ(r.out.rfind("compare [", 0), 0u) << r.out;  // starts with the progress line
+  EXPECT_EQ(readFile(dir.path() / "comparison.md") + "\n", r.out.substr(markdown, r.out.find("outputs:") - markdown));
 
   auto table = readTable(dir.path() / "comparison.csv");
   ASSERT_EQ(table.size(), kControllers.size());
@@ -94,16 +98,19 @@ TEST(CompareCommand, EgoOptionReachesEveryRun) {
 
 TEST(CompareCommand, ProgressComesBeforeTheTable) {
   const ScratchDir dir;
-  // stderr into stdout, in the order written.
-  const auto r = runCcpilot("compare sumo_scenarios/lane_change --controllers dcc,sumo-instant --end 3 --jobs 2 --out '" +
-                                dir.path().string() + "'",
-                            R"(sh -c 'exec "$0" "$@" 2>&1')");
-  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
-  const auto progress = r.out.rfind("compare [");
-  const auto table = r.out.find("| controller |");
-  ASSERT_NE(progress, std::string::npos) << r.out;
-  ASSERT_NE(table, std::string::npos) << r.out;
-  EXPECT_LT(progress, table) << r.out;
+  const std::string args = "compare sumo_scenarios/lane_change --controllers dcc,sumo-instant --end 3 --jobs 2 --out '" +
+                           dir.path().string() + "'";
+  // On one stream, and when a tool shows stdout and stderr apart: both on stdout.
+  for (const char* launcher : {"", R"(sh -c 'exec "$0" "$@" 2>&1')"}) {
+    const auto r = runCcpilot(args, launcher);
+    ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+    const auto progress = r.out.rfind("compare [##############################] 2/2");
+    const auto table = r.out.find("| controller |");
+    ASSERT_NE(progress, std::string::npos) << launcher << "\n" << r.out;
+    ASSERT_NE(table, std::string::npos) << r.out;
+    EXPECT_LT(progress, table) << r.out;
+    EXPECT_EQ(r.err.find("compare ["), std::string::npos) << r.err;
+  }
 }
 
 TEST(CompareCommand, UnknownControllerIsAUsageErrorNamingIt) {

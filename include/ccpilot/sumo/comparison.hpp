@@ -9,6 +9,7 @@
 // comfort is in the road frame (derivatives of the offset from the lane centre).
 #include <filesystem>
 #include <optional>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -74,6 +75,9 @@ struct CompareOptions {
   std::filesystem::path executable;   ///< the ccpilot binary to start
   std::filesystem::path scripts_dir;  ///< holds plot_run.py and plot_compare.py
   std::vector<std::string> run_args;  ///< passed to every run (e.g. --end 20)
+  /// Receives the progress line (`ccpilot compare`: stdout, so it stands before
+  /// the table however stdout and stderr are captured); none when null.
+  std::ostream* progress = nullptr;
 };
 
 struct Comparison {
