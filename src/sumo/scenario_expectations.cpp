@@ -21,7 +21,8 @@ const std::vector<ExpectationKey>& expectationKeys() {
   static const std::vector<ExpectationKey> keys{
       {"description", "string", "free text, ignored"},
       {"controller", "dcc | pp | sumo-instant | sumo-duration | sumo-sl2015", "who drives the ego (default dcc)"},
-      {"ego", "string", "ego vehicle id (--ego; default: the scenario's ccpilot.json, else 'ego'; `test --ego` overrides it)"},
+      {"ego", "string",
+       "ego vehicle id (--ego; default: the scenario's ccpilot.json, else 'ego'; `test --ego` overrides it)"},
       {"commands", "[{\"t\": number >= 0, \"to\": \"left\" | \"right\"}, ...]", "commanded lane changes (--lane-change)"},
       {"end", "number > 0", "simulation end [s] (default: the scenario's)"},
       {"seed", "integer", "SUMO random seed (default 42)"},

@@ -371,7 +371,8 @@ TEST(PlanCommand, LaneChangePlansTheLineFreeProfileRunDrives) {
   // The paper's DCC puts a straight between its two turns (38.6 m here).
   double longest_line = 0.0;
   for (const json& seg : with_line.at("segments"))
-    if (seg.at("sigma") == 0.0 && seg.at("kappa") == 0.0) longest_line = std::max(longest_line, seg.at("length").get<double>());
+    if (seg.at("sigma") == 0.0 && seg.at("kappa") == 0.0)
+      longest_line = std::max(longest_line, seg.at("length").get<double>());
   EXPECT_GT(longest_line, 1.0) << with_line.at("segments");
   ASSERT_EQ(line_free.at("status"), "ok") << line_free.at("message");
   EXPECT_EQ(line_free.at("planner"), "lane_change");

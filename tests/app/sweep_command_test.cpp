@@ -64,8 +64,8 @@ TEST(SweepCommand, AnOptionSumoRefusesFailsWithSumosMessage) {
 TEST(SweepCommand, EgoOptionReachesEveryRun) {
   const ScratchDir dir;
   const fs::path scenario = renamedEgoScenario(dir.path(), "car7");
-  const std::string args =
-      "sweep '" + scenario.string() + "' --set j_lat_max=0.5,1 --end 3 --jobs 2 --out '" + (dir.path() / "s").string() + "'";
+  const std::string args = "sweep '" + scenario.string() + "' --set j_lat_max=0.5,1 --end 3 --jobs 2 --out '" +
+                           (dir.path() / "s").string() + "'";
   const auto unnamed = runCcpilot(args);
   EXPECT_EQ(unnamed.exit_code, 1) << unnamed.out << unnamed.err;
   EXPECT_NE(unnamed.err.find("unknown ego id 'ego'"), std::string::npos) << unnamed.err;
