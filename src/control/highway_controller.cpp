@@ -83,14 +83,7 @@ CurveProjection HighwayController::onLane(std::size_t lane, const Eigen::Vector2
 }
 
 geometry::CurvatureBounds HighwayController::boundsFor(double kappa_a, double kappa_b, double speed) const {
-  geometry::CurvatureBounds b = speedAwareBounds(std::max(speed, 1.0), params_.comfort);
-  // a_max bounds what a manoeuvre adds to the lane's own curvature (UN R79
-  // counts a lane change's added lateral acceleration); the speed law keeps
-  // the lane's own v²κ within a_max. A lane curving more than the steering
-  // limit is still followed; the excess shows in the measured figures.
-  const double lane = std::max(std::abs(kappa_a), std::abs(kappa_b));
-  b.kappa_max = std::max(std::min(params_.comfort.curvature_max, b.kappa_max + lane), lane * (1 + 1e-9));
-  return b;
+  return manoeuvreBounds(std::max(speed, 1.0), params_.comfort, kappa_a, kappa_b);
 }
 
 double HighwayController::laneChangeLength(double lateral_distance, double speed) const {

@@ -4,7 +4,6 @@
 #include <cmath>
 #include <fstream>
 #include <iomanip>
-#include <iostream>
 #include <numeric>
 #include <set>
 #include <sstream>
@@ -48,6 +47,20 @@ std::vector<std::string> controllerRunArgs(const std::string& controller) {
     if (model == "instant" || model == "duration" || model == "sl2015") return {"--controller", "sumo", "--sumo-lc", model};
   }
   throw std::invalid_argument("unknown controller '" + controller + "' (known: " + joined(knownControllers(), ", ") + ")");
+}
+
+std::vector<std::string> sumoOptionArgs(const std::string& text) {
+  const auto equals = text.find('=');
+  const std::string name = text.substr(0, equals);
+  const auto bad = [&](const std::string& why) {
+    throw std::invalid_argument("SUMO option '" + text + "': " + why + " (expected NAME=VALUE, e.g. step-length=0.2)");
+  };
+  if (equals == std::string::npos) bad("no '='");
+  if (name.empty()) bad("no name");
+  if (name.front() == '-') bad("give the name without dashes");
+  if (name.find_first_of(" \t\n") != std::string::npos) bad("white space in the name");
+  if (equals + 1 == text.size()) bad("no value");
+  return {"--" + name, text.substr(equals + 1)};
 }
 
 RunFigures runFigures(const json& summary) {
@@ -209,13 +222,15 @@ Comparison compareControllers(const CompareOptions& options) {
     jobs.push_back({args, dir / "run.log"});
   }
   std::size_t done = 0;
-  std::cerr << "compare " << progressBar(0, jobs.size()) << std::flush;
+  if (options.progress) *options.progress << "compare " << progressBar(0, jobs.size()) << std::flush;
   runProcesses(options.executable, jobs, options.jobs, [&](std::size_t index, const ProcessOutcome& outcome) {
-    std::cerr << "\rcompare " << progressBar(++done, jobs.size()) << "  " << options.controllers[index]
-              << (outcome.exit_code == 0 ? " ok" : " failed (exit " + std::to_string(outcome.exit_code) + ")")
-              << "          " << std::flush;
+    ++done;
+    if (!options.progress) return;
+    *options.progress << "\rcompare " << progressBar(done, jobs.size()) << "  " << options.controllers[index]
+                      << (outcome.exit_code == 0 ? " ok" : " failed (exit " + std::to_string(outcome.exit_code) + ")")
+                      << "          " << std::flush;
   });
-  std::cerr << "\n";
+  if (options.progress) *options.progress << "\n";
 
   Comparison result;
   for (const auto& c : options.controllers) {

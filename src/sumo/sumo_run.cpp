@@ -363,6 +363,7 @@ std::vector<std::string> sumoCommand(const Scenario& scenario, const RunOptions&
     args.insert(args.end(), {"--lanechange.duration", "3"});
   if (options.driver == EgoDriver::sumo && options.sumo_lane_change == SumoLaneChange::sl2015)
     args.insert(args.end(), {"--lateral-resolution", "0.8"});
+  args.insert(args.end(), options.extra_sumo_args.begin(), options.extra_sumo_args.end());
   return args;
 }
 

@@ -7,12 +7,14 @@
 #include <sstream>
 #include <vector>
 
+#include "../support/scenario_copy.hpp"
 #include "../support/tool_run.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 using ccpilot::testing::readFile;
+using ccpilot::testing::renamedEgoScenario;
 using ccpilot::testing::runCcpilot;
 using ccpilot::testing::ScratchDir;
 
@@ -59,7 +61,11 @@ TEST(CompareCommand, WritesEveryFileAndPrintsTheTable) {
   }
   for (const char* file : {"comparison.csv", "comparison.md", "compare_lateral.png", "compare_peaks.png"})
     EXPECT_TRUE(fs::exists(dir.path() / file)) << file;
-  EXPECT_EQ(readFile(dir.path() / "comparison.md") + "\n", r.out.substr(0, r.out.find("outputs:")));
+  // stdout: the progress line, the table, where the outputs are.
+  const auto markdown = r.out.find("**highway_overtake**");
+  ASSERT_NE(markdown, std::string::npos) << r.out;
+  EXPECT_EQ(r.out.rfind("compare [", 0), 0u) << r.out;  // starts with the progress line
+  EXPECT_EQ(readFile(dir.path() / "comparison.md") + "\n", r.out.substr(markdown, r.out.find("outputs:") - markdown));
 
   auto table = readTable(dir.path() / "comparison.csv");
   ASSERT_EQ(table.size(), kControllers.size());
@@ -74,6 +80,37 @@ TEST(CompareCommand, WritesEveryFileAndPrintsTheTable) {
   EXPECT_GE(std::stod(table["sumo-instant"]["peak_avg_j_lat_0_5s"]), kInstantOverDccAtLeast * dcc);
   // A one-step lane change lasts one step.
   EXPECT_EQ(table["sumo-instant"]["mean_lane_change_s"], "0.1");
+}
+
+TEST(CompareCommand, EgoOptionReachesEveryRun) {
+  const ScratchDir dir;
+  const fs::path scenario = renamedEgoScenario(dir.path(), "car7");
+  const std::string args = "compare '" + scenario.string() + "' --controllers dcc,sumo-instant --end 3 --jobs 2 --out '" +
+                           (dir.path() / "cmp").string() + "'";
+  const auto unnamed = runCcpilot(args);
+  EXPECT_EQ(unnamed.exit_code, 1) << unnamed.out << unnamed.err;
+  EXPECT_NE(unnamed.err.find("unknown ego id 'ego'"), std::string::npos) << unnamed.err;
+  const auto named = runCcpilot(args + " --ego car7");
+  ASSERT_EQ(named.exit_code, 0) << named.out << named.err;
+  for (const char* c : {"dcc", "sumo-instant"})
+    EXPECT_NE(readFile(dir.path() / "cmp" / c / "summary.json").find("\"car7\""), std::string::npos) << c;
+}
+
+TEST(CompareCommand, ProgressComesBeforeTheTable) {
+  const ScratchDir dir;
+  const std::string args = "compare sumo_scenarios/lane_change --controllers dcc,sumo-instant --end 3 --jobs 2 --out '" +
+                           dir.path().string() + "'";
+  // On one stream, and when a tool shows stdout and stderr apart: both on stdout.
+  for (const char* launcher : {"", R"(sh -c 'exec "$0" "$@" 2>&1')"}) {
+    const auto r = runCcpilot(args, launcher);
+    ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+    const auto progress = r.out.rfind("compare [##############################] 2/2");
+    const auto table = r.out.find("| controller |");
+    ASSERT_NE(progress, std::string::npos) << launcher << "\n" << r.out;
+    ASSERT_NE(table, std::string::npos) << r.out;
+    EXPECT_LT(progress, table) << r.out;
+    EXPECT_EQ(r.err.find("compare ["), std::string::npos) << r.err;
+  }
 }
 
 TEST(CompareCommand, UnknownControllerIsAUsageErrorNamingIt) {

@@ -9,6 +9,7 @@
 // comfort is in the road frame (derivatives of the offset from the lane centre).
 #include <filesystem>
 #include <optional>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,12 @@ namespace ccpilot::sumo {
 const std::vector<std::string>& knownControllers();
 /// Throws std::invalid_argument naming the controller and listing the known ones.
 std::vector<std::string> controllerRunArgs(const std::string& controller);
+
+/// A SUMO option "NAME=VALUE" (`run --sumo-opt`) as SUMO's arguments {"--NAME", "VALUE"}.
+/// Throws std::invalid_argument when there is no '=', NAME is empty, starts with
+/// '-' or holds white space, or VALUE is empty; whether SUMO knows NAME and
+/// takes VALUE, SUMO says when it starts.
+std::vector<std::string> sumoOptionArgs(const std::string& name_equals_value);
 
 /// What one run achieved, read from its summary.json.
 struct RunFigures {
@@ -68,6 +75,9 @@ struct CompareOptions {
   std::filesystem::path executable;   ///< the ccpilot binary to start
   std::filesystem::path scripts_dir;  ///< holds plot_run.py and plot_compare.py
   std::vector<std::string> run_args;  ///< passed to every run (e.g. --end 20)
+  /// Receives the progress line (`ccpilot compare`: stdout, so it stands before
+  /// the table however stdout and stderr are captured); none when null.
+  std::ostream* progress = nullptr;
 };
 
 struct Comparison {
