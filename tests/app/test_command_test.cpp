@@ -6,6 +6,8 @@
 #include <pugixml.hpp>
 
 #include <filesystem>
+#include <string>
+#include <vector>
 #include <fstream>
 
 #include "../support/scenario_copy.hpp"
@@ -27,16 +29,18 @@ TEST(TestCommand, ShippedScenariosPass) {
   const auto r = runCcpilot("test --jobs 2 --out '" + (dir.path() / "runs").string() + "' --junit '" +
                             junit.string() + "'");
   EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
-  for (const char* line : {"PASS curved_highway (dcc, 9 checks", "PASS dense_traffic (dcc, 8 checks",
-                           "PASS highway_overtake (dcc, 12 checks", "PASS lane_change (dcc, 9 checks",
-                           "4 passed, 0 failed"})
-    EXPECT_NE(r.out.find(line), std::string::npos) << line << "\n" << r.out;
+  const std::vector<std::string> scenarios{"curved_highway", "dense_traffic", "highway_overtake", "lane_change",
+                                           "lane_drop",      "long_route",    "motorway_exit",    "motorway_merge",
+                                           "osm_kinks",      "ramp_meter",    "single_lane"};
+  for (const auto& scenario : scenarios)
+    EXPECT_NE(r.out.find("PASS " + scenario + " (dcc, "), std::string::npos) << scenario << "\n" << r.out;
+  EXPECT_NE(r.out.find("11 passed, 0 failed"), std::string::npos) << r.out;
   pugi::xml_document doc;
   ASSERT_TRUE(doc.load_file(junit.c_str())) << junit;
   const auto suite = doc.child("testsuites").child("testsuite");
-  EXPECT_EQ(suite.attribute("tests").as_int(), 4);
+  EXPECT_EQ(suite.attribute("tests").as_int(), 11);
   EXPECT_EQ(suite.attribute("failures").as_int(), 0);
-  for (const char* scenario : {"curved_highway", "dense_traffic", "highway_overtake", "lane_change"})
+  for (const auto& scenario : scenarios)
     EXPECT_TRUE(fs::exists(dir.path() / "runs" / scenario / "summary.json")) << scenario;
 }
 

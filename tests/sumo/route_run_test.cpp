@@ -1,0 +1,164 @@
+// `ccpilot run` over whole routes (issue 11) with real SUMO, headless: lanes
+// that end, signals, one-lane roads, and a ramp beside the carriageway onto
+// which SUMO must never map the ego. Figures from SUMO's own outputs.
+#include <gtest/gtest.h>
+#include <libsumo/libsumo.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "ccpilot/sumo/fcd_reader.hpp"
+#include "ccpilot/sumo/sumo_frame.hpp"
+#include "ccpilot/sumo/sumo_run.hpp"
+#include "sumo_test_support.hpp"
+
+namespace ccpilot::sumo {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::HeadlessSumo;
+
+const fs::path kScenarios = fs::path(CCPILOT_SOURCE_DIR) / "sumo_scenarios";
+
+RunResult run(const std::string& scenario, RunOptions options = {}) {
+  options.out_dir = fs::temp_directory_path() / ("ccpilot_route_" + scenario + "_" + std::to_string(::getpid()));
+  fs::remove_all(options.out_dir);
+  options.progress = false;
+  return runScenario(loadScenario(kScenarios / scenario), options);
+}
+
+void expectCompletedOnRoute(const nlohmann::json& s) {
+  EXPECT_EQ(s["route_completed"], true);
+  EXPECT_EQ(s["route"]["stays_on_route"], true) << s["route"].dump();
+  EXPECT_EQ(s["route"]["off_route_steps"], 0);
+  EXPECT_EQ(s["collisions"], 0);
+  EXPECT_EQ(s["footprint_overlaps"], 0);
+}
+
+TEST(RouteRun, LaneDropIsLeftInTimeByAMandatoryChange) {
+  const RunResult r = run("lane_drop");
+  ASSERT_TRUE(r.ok) << r.message;
+  expectCompletedOnRoute(r.summary);
+  ASSERT_EQ(r.summary["mandatory_changes"].size(), 1u) << r.summary["mandatory_changes"].dump();
+  const auto& change = r.summary["mandatory_changes"][0];
+  EXPECT_EQ(change["from_lane"], "three_lanes_0");
+  // Begun with room to spare: the change itself takes about 150 m.
+  EXPECT_GT(change["lane_left_m"].get<double>(), 200.0);
+  ASSERT_EQ(r.summary["lane_changes"].size(), 1u);
+  EXPECT_LE(r.summary["lane_changes"][0]["peak_over_floor"].get<double>(), 1.2);
+}
+
+TEST(RouteRun, OnRampMergesThroughItsAccelerationLane) {
+  const RunResult r = run("motorway_merge");
+  ASSERT_TRUE(r.ok) << r.message;
+  expectCompletedOnRoute(r.summary);
+  ASSERT_EQ(r.summary["mandatory_changes"].size(), 1u);
+  EXPECT_EQ(r.summary["mandatory_changes"][0]["from_lane"], "accel_0");
+  EXPECT_LE(r.summary["vehicle_frame"]["peak_avg_j_lat_0_5s"].get<double>(), 0.5);
+}
+
+TEST(RouteRun, RampMeterRedIsStoppedAtAndGreenGoneOn) {
+  const RunResult r = run("ramp_meter");
+  ASSERT_TRUE(r.ok) << r.message;
+  expectCompletedOnRoute(r.summary);
+  // The meter is red for 0-30 s: the ego stands at its stop line, then goes.
+  const FcdData fcd = readFcd(r.out_dir / "fcd.xml");
+  double stood_s = 0.0, moved_while_red = 0.0;
+  const auto& ego = fcd.vehicle("ego");
+  for (std::size_t i = 1; i < ego.size(); ++i) {
+    const double step = std::hypot(ego[i].x - ego[i - 1].x, ego[i].y - ego[i - 1].y);
+    if (ego[i].speed_mps < 0.01) stood_s += ego[i].t - ego[i - 1].t;
+    if (ego[i].t > 20.0 && ego[i].t < 30.0) moved_while_red += step;
+  }
+  EXPECT_GT(stood_s, 10.0);
+  EXPECT_LT(moved_while_red, 0.01);
+  EXPECT_GT(ego.back().t, 60.0);
+}
+
+TEST(RouteRun, OneLaneRoadIsFollowedBehindItsLeader) {
+  const RunResult r = run("single_lane");
+  ASSERT_TRUE(r.ok) << r.message;
+  expectCompletedOnRoute(r.summary);
+  EXPECT_EQ(r.summary["lane_changes_started"], 0);
+  EXPECT_GT(r.summary["fcd"]["min_gap_m"].get<double>(), 5.0);
+}
+
+TEST(RouteRun, KinkedPolylinesAreDrivenSmoothlyAndNeverOffRoute) {
+  const RunResult r = run("osm_kinks");
+  ASSERT_TRUE(r.ok) << r.message;
+  expectCompletedOnRoute(r.summary);
+  // The issue's target on OSM-like nets, from SUMO's fcd, vehicle frame.
+  EXPECT_LE(r.summary["vehicle_frame"]["peak_avg_j_lat_0_5s"].get<double>(), 1.0);
+  for (const auto& lane : r.summary["lanes_used"]) EXPECT_NE(lane.get<std::string>().rfind("ramp", 0), 0u) << lane;
+}
+
+TEST(RouteRun, UnreachableRouteIsAClearError) {
+  // long_route's ego given a route whose edges do not connect.
+  const fs::path dir = fs::temp_directory_path() / ("ccpilot_route_broken_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  for (const auto& entry : fs::directory_iterator(kScenarios / "osm_kinks"))
+    fs::copy_file(entry.path(), dir / entry.path().filename());
+  std::ifstream in(dir / "osm_kinks.rou.xml");
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string routes = text.str();
+  const std::string through = R"(edges="main_0 main_1 main_2)";
+  ASSERT_NE(routes.find(through), std::string::npos);
+  routes.replace(routes.find(through), through.size(), R"(edges="main_0 main_2)");
+  std::ofstream(dir / "osm_kinks.rou.xml") << routes;
+  RunOptions o;
+  o.out_dir = dir / "out";
+  o.progress = false;
+  const RunResult r = runScenario(loadScenario(dir), o);
+  EXPECT_FALSE(r.ok);
+  EXPECT_TRUE(fs::exists(r.out_dir / "summary.json"));
+  // SUMO itself refuses a disconnected route, or the corridor names the edges.
+  EXPECT_TRUE(r.message.find("main_0") != std::string::npos || r.message.find("main_2") != std::string::npos)
+      << r.message;
+}
+
+// Where the ramp runs beside main lane 0: a pose 2 m from the main lane's
+// centre toward the ramp (1.5 m from the ramp's).
+libsumo::TraCIPosition besideTheRamp() {
+  const auto ramp = libsumo::Lane::getShape("ramp_0").value;
+  EXPECT_GE(ramp.size(), 2u);
+  // The parallel stretch ends where the ramp does: 100 m before its end.
+  const double length = libsumo::Lane::getLength("ramp_0");
+  const auto p = libsumo::Simulation::convert2D("ramp", length - 100.0, 0);
+  const auto q = libsumo::Simulation::convert2D("ramp", length - 99.0, 0);
+  const double heading = std::atan2(q.y - p.y, q.x - p.x);
+  libsumo::TraCIPosition pose;
+  pose.x = p.x - 1.5 * std::sin(heading);
+  pose.y = p.y + 1.5 * std::cos(heading);
+  pose.z = heading;
+  return pose;
+}
+
+TEST(RouteOnRealNets, ExactPoseOnRouteIsNeverMappedOntoTheRampBeside) {
+  HeadlessSumo sumo("osm_kinks");
+  sumo.stepUntilInserted("ego");
+  HeadlessSumo::takeControl("ego");
+  const auto pose = besideTheRamp();
+  libsumo::Vehicle::moveToXY("ego", "", -1, pose.x, pose.y, toSumoAngleDeg(pose.z), kMoveToXYExactPoseOnRoute);
+  libsumo::Simulation::step();
+  EXPECT_EQ(libsumo::Vehicle::getRoadID("ego").rfind("main_", 0), 0u) << libsumo::Vehicle::getRoadID("ego");
+}
+
+TEST(RouteOnRealNets, ExactPoseAloneWouldMapTheEgoOntoTheRamp) {
+  // Why the run places with kMoveToXYExactPoseOnRoute: the same pose with
+  // keepRoute 2 lands on the nearest lane, the ramp's, off the route.
+  HeadlessSumo sumo("osm_kinks");
+  sumo.stepUntilInserted("ego");
+  HeadlessSumo::takeControl("ego");
+  const auto pose = besideTheRamp();
+  libsumo::Vehicle::moveToXY("ego", "", -1, pose.x, pose.y, toSumoAngleDeg(pose.z), kMoveToXYKeepExactPose);
+  libsumo::Simulation::step();
+  EXPECT_EQ(libsumo::Vehicle::getRoadID("ego"), "ramp");
+}
+
+}  // namespace
+}  // namespace ccpilot::sumo
