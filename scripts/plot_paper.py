@@ -10,12 +10,19 @@ figure is one of
   {"kind": "paths", "output": F, "title": T, "groups": [{"title", "runs"}]}:
       one column per group (DCC, pure pursuit): paths over the reference, κ(s);
   {"kind": "sweep", "output": F, "title": T, "series": [{"label", "x",
-      "overshoot", "settling"}]}: overshoot and settling distance against LA.
+      "overshoot", "settling"}]}: overshoot and settling distance against LA;
+  {"kind": "bounds", "output": F, "title": T, "kappa_max": [..], "sigma_max":
+      [..], "extent": [[D]], "claims": [{"title", "holds": [[bool]]}],
+      "chosen": [κ, σ]}: one holds/fails map per claim over κmax × σmax (rows
+      κmax, columns σmax), each cell labelled with 2D;
+  {"kind": "extent", "output": F, "title": T, "panels": [{"title", "points":
+      [{"two_d", "la", "holds"}]}]}: per panel, holds/fails at each (2D, LA).
 Arc length s is the distance driven, v·t.
 """
 import csv
 import json
 import sys
+import textwrap
 
 import matplotlib
 
@@ -169,8 +176,65 @@ def sweep_figure(spec):
     save(fig, spec["output"])
 
 
+HOLDS, FAILS = "#4caf50", "#e57373"
+
+
+def wrapped(text, width=48):
+    return "\n".join(textwrap.wrap(text, width))
+
+
+def bounds_figure(spec):
+    from matplotlib.colors import ListedColormap
+    kappas, sigmas, claims = spec["kappa_max"], spec["sigma_max"], spec["claims"]
+    columns = 3
+    rows = (len(claims) + columns - 1) // columns
+    fig, axes = plt.subplots(rows, columns, figsize=(5.2 * columns, 4.4 * rows), squeeze=False)
+    colours = ListedColormap([FAILS, HOLDS])
+    chosen = (kappas.index(spec["chosen"][0]), sigmas.index(spec["chosen"][1]))
+    for index, ax in enumerate(axes.flat):
+        if index >= len(claims):
+            ax.axis("off")
+            continue
+        claim = claims[index]
+        ax.imshow([[1 if h else 0 for h in row] for row in claim["holds"]], cmap=colours, vmin=0, vmax=1,
+                  origin="lower", aspect="auto")
+        for k, row in enumerate(spec["extent"]):
+            for j, extent in enumerate(row):
+                ax.text(j, k, f"{2 * extent:.2f}", ha="center", va="center", fontsize=7)
+        ax.add_patch(plt.Rectangle((chosen[1] - 0.5, chosen[0] - 0.5), 1, 1, fill=False, lw=2, ec="black"))
+        ax.set_xticks(range(len(sigmas)), [f"{s:g}" for s in sigmas])
+        ax.set_yticks(range(len(kappas)), [f"{k:g}" for k in kappas])
+        ax.set_xlabel("σmax [1/m²]")
+        ax.set_ylabel("κmax [1/m]")
+        ax.set_title(wrapped(claim["title"]), fontsize=8)
+    fig.suptitle(spec["title"] + " (green: holds, red: fails; box: figures 7 and 8 redrawn there)", fontsize=10)
+    save(fig, spec["output"])
+
+
+def extent_figure(spec):
+    panels = spec["panels"]
+    fig, axes = plt.subplots(1, len(panels), figsize=(5.2 * len(panels), 4.6), squeeze=False)
+    for ax, panel in zip(axes[0], panels):
+        for holds, colour, label in ((True, HOLDS, "holds"), (False, FAILS, "fails")):
+            points = [p for p in panel["points"] if p["holds"] == holds]
+            ax.scatter([p["two_d"] for p in points], [p["la"] for p in points], c=colour, s=22,
+                       edgecolors="0.3", linewidths=0.4, label=label)
+        low = min(min(p["two_d"] for p in panel["points"]), min(p["la"] for p in panel["points"]))
+        high = max(max(p["two_d"] for p in panel["points"]), max(p["la"] for p in panel["points"]))
+        ax.plot([low, high], [low, high], "--", color="0.4", lw=1, label="LA = 2D")
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        ax.set_xlabel("2D(κmax, σmax) [m]")
+        ax.set_ylabel("LA [m]")
+        ax.set_title(wrapped(panel["title"]), fontsize=9)
+        ax.grid(True, alpha=0.3)
+        ax.legend(fontsize=7, loc="best")
+    fig.suptitle(spec["title"], fontsize=10)
+    save(fig, spec["output"])
+
+
 DRAW = {"run": lambda spec: run_figures(spec["dir"]), "overview": overview_figure,
-        "paths": paths_figure, "sweep": sweep_figure}
+        "paths": paths_figure, "sweep": sweep_figure, "bounds": bounds_figure, "extent": extent_figure}
 
 
 def main():

@@ -13,6 +13,8 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <stdexcept>
+#include <tuple>
+#include <utility>
 
 #include "ccpilot/geometry/planner.hpp"
 
@@ -27,10 +29,8 @@ using nlohmann::json;
 namespace fs = std::filesystem;
 
 // ------------------------------------------------------------ the cases
-// The paper's bounds (§3, line following); the square's are not stated there, so
-// every case uses these. α = 1 makes every clothoid's sharpness σmax (eq. 2–5):
-// the paper's fig. 6 compares "paths with different sharpness" σmax = 0.25, 0.5, 1.
-const geometry::CurvatureBounds kPaperBounds{1.0, 0.1, 1.0};
+// α = 1 makes every clothoid's sharpness σmax (eq. 2–5): the paper's fig. 6
+// compares "paths with different sharpness" σmax = 0.25, 0.5, 1.
 const geometry::ClothoidAlphas kSharpest{1.0, 1.0, 1.0, 1.0};
 constexpr double kPeriod = 0.1;  // [s], the paper's control period
 
@@ -81,13 +81,15 @@ std::vector<Point2> paperSquareTwoLaps() {
   return points;
 }
 
-ControllerSettings paperSettings(ControllerKind kind, double speed_mps, double lookahead_m) {
+ControllerSettings paperSettings(ControllerKind kind, double speed_mps, double lookahead_m,
+                                 const PaperSetup& setup) {
   ControllerSettings s;
   s.kind = kind;
+  s.target = setup.target;
   s.speed_mps = speed_mps;
   s.lookahead_m = lookahead_m;
   s.period_s = kPeriod;
-  s.bounds = kPaperBounds;
+  s.bounds = setup.bounds;
   s.alphas = kSharpest;
   return s;
 }
@@ -191,7 +193,24 @@ std::optional<PaperCase> paperCaseFromString(std::string_view name) {
   return std::nullopt;
 }
 
-std::vector<PaperRun> paperRuns(PaperCase which) {
+namespace {
+
+bool isPaperSetup(const PaperSetup& setup) {
+  const geometry::CurvatureBounds& b = setup.bounds;
+  return b.kappa_max == kPaperBounds.kappa_max && b.sigma_min == kPaperBounds.sigma_min &&
+         b.sigma_max == kPaperBounds.sigma_max && setup.target == DccTarget::shortest;
+}
+
+void requirePaperSetupOutsideTheSquare(PaperCase which, const PaperSetup& setup) {
+  if ((which == PaperCase::line || which == PaperCase::waypoints) && !isPaperSetup(setup))
+    throw std::invalid_argument("the " + std::string(toString(which)) +
+                                " case keeps the paper's bounds and target; only square and lookahead take others");
+}
+
+}  // namespace
+
+std::vector<PaperRun> paperRuns(PaperCase which, const PaperSetup& setup) {
+  requirePaperSetupOutsideTheSquare(which, setup);
   std::vector<PaperRun> runs;
   switch (which) {
     case PaperCase::line:
@@ -209,22 +228,24 @@ std::vector<PaperRun> paperRuns(PaperCase which) {
     case PaperCase::square:
       for (ControllerKind kind : {ControllerKind::dcc, ControllerKind::pure_pursuit})
         for (double v : kSquareSpeeds)
-          for (double la : kSquareLookaheads) runs.push_back(makeRun(which, paperSettings(kind, v, la)));
+          for (double la : kSquareLookaheads) runs.push_back(makeRun(which, paperSettings(kind, v, la, setup)));
       break;
     case PaperCase::lookahead:
       for (ControllerKind kind : {ControllerKind::dcc, ControllerKind::pure_pursuit})
-        for (double la : kSweepLookaheads) runs.push_back(makeRun(which, paperSettings(kind, kSweepSpeed, la)));
+        for (double la : kSweepLookaheads)
+          runs.push_back(makeRun(which, paperSettings(kind, kSweepSpeed, la, setup)));
       break;
   }
   return runs;
 }
 
 PaperRun paperRun(PaperCase which, ControllerKind kind, std::optional<double> speed_mps,
-                  std::optional<double> lookahead_m) {
+                  std::optional<double> lookahead_m, const PaperSetup& setup) {
   if (which == PaperCase::lookahead)
     throw std::invalid_argument("the lookahead case is a sweep; a single run takes line, waypoints or square");
+  requirePaperSetupOutsideTheSquare(which, setup);
   const ControllerSettings settings =
-      paperSettings(kind, speed_mps.value_or(kCaseSpeed), lookahead_m.value_or(caseLookahead(which)));
+      paperSettings(kind, speed_mps.value_or(kCaseSpeed), lookahead_m.value_or(caseLookahead(which)), setup);
   validate(settings);
   return makeRun(which, settings);
 }
@@ -235,6 +256,8 @@ RunMetrics measureRun(const ClosedLoopRun& run, const ReferencePath& reference, 
   for (const ExecutedStep& step : run.steps) {
     m.overshoot_m = std::max(m.overshoot_m, -step.nearest.cross_track);
     m.max_kappa_jump = std::max(m.max_kappa_jump, step.kappa_jump());
+    m.max_target_distance_m = std::max(m.max_target_distance_m, step.target_distance_m);
+    if (step.source == CommandSource::planned && step.target_distance_m > settings.lookahead_m) ++m.stretched_steps;
     for (const geometry::Segment& seg : step.driven.segments()) {
       m.max_abs_kappa = std::max({m.max_abs_kappa, std::abs(seg.kappa), std::abs(seg.kappa + seg.sigma * seg.length)});
       if (seg.length > 0.0) m.max_abs_sigma = std::max(m.max_abs_sigma, std::abs(seg.sigma));
@@ -296,6 +319,7 @@ json paramsJson(const PaperRun& run) {
   for (const Point2& p : run.reference_points) points.push_back({p.x, p.y});
   return {{"case", toString(run.which)},
           {"controller", toString(s.kind)},
+          {"target", toString(s.target)},
           {"speed_mps", s.speed_mps},
           {"lookahead_m", s.lookahead_m},
           {"period_s", s.period_s},
@@ -340,6 +364,8 @@ json summaryJson(const PaperRun& run, const ClosedLoopRun& closed, const RunMetr
             {"farther_target", m.farther_target_steps},
             {"unwind", m.unwind_steps},
             {"pure_pursuit", m.pure_pursuit_steps}}},
+          {"stretched_steps", m.stretched_steps},
+          {"max_target_distance_m", m.max_target_distance_m},
           {"fallbacks", fallbacks},
           {"params", paramsJson(run)}};
 }
@@ -404,9 +430,16 @@ std::vector<const Outcome*> select(const std::vector<Outcome>& outcomes,
 
 bool isDcc(const PaperRun& r) { return r.settings.kind == ControllerKind::dcc; }
 
+// "κmax 1 1/m, σ 0.1–1 1/m², shortest DCC": what a square run's DCC was given.
+std::string setupText(const ControllerSettings& s) {
+  return "κmax " + number(s.bounds.kappa_max) + " 1/m, σ " + number(s.bounds.sigma_min) + "–" +
+         number(s.bounds.sigma_max) + " 1/m², " + std::string(toString(s.target)) + " DCC";
+}
+
 // The overview figures of a case (file name → manifest entry), drawn next to its runs.
 json caseFigures(PaperCase which, const std::vector<Outcome>& outcomes, const fs::path& dir) {
   json figures = json::array();
+  const std::string setup = outcomes.empty() ? std::string() : "\n" + setupText(outcomes.front().run.settings);
   const auto paths_figure = [&](const std::string& file, const std::string& title,
                                 const std::function<bool(const PaperRun&)>& keep) {
     json groups = json::array();
@@ -429,11 +462,11 @@ json caseFigures(PaperCase which, const std::vector<Outcome>& outcomes, const fs
       break;
     case PaperCase::square:
       for (double la : kSquareLookaheads)
-        paths_figure("paths_la" + number(la) + ".png", "Square, two laps, LA = " + number(la) + " m",
+        paths_figure("paths_la" + number(la) + ".png", "Square, two laps, LA = " + number(la) + " m" + setup,
                      [la](const PaperRun& r) { return r.settings.lookahead_m == la; });
       break;
     case PaperCase::lookahead: {
-      paths_figure("paths.png", "Square, v = " + number(kSweepSpeed) + " m/s, look-ahead sweep",
+      paths_figure("paths.png", "Square, v = " + number(kSweepSpeed) + " m/s, look-ahead sweep" + setup,
                    [](const PaperRun&) { return true; });
       json series = json::array();
       for (bool dcc : {true, false}) {
@@ -448,7 +481,7 @@ json caseFigures(PaperCase which, const std::vector<Outcome>& outcomes, const fs
       }
       figures.push_back({{"kind", "sweep"},
                          {"output", (dir / "sweep.png").string()},
-                         {"title", "Square, v = " + number(kSweepSpeed) + " m/s: overshoot and settling vs LA"},
+                         {"title", "Square, v = " + number(kSweepSpeed) + " m/s: overshoot and settling vs LA" + setup},
                          {"series", series}});
       break;
     }
@@ -459,34 +492,34 @@ json caseFigures(PaperCase which, const std::vector<Outcome>& outcomes, const fs
 std::string runsCsv(const std::vector<Outcome>& outcomes) {
   std::ostringstream out;
   out.precision(8);
-  out << "name,controller,speed_mps,lookahead_m,sigma_max,overshoot_m,settling_distance_m,max_kappa_jump,"
-         "max_abs_kappa,max_abs_sigma,path_length_m,final_cross_track_m,reached_end,previous_plan_steps,"
-         "farther_target_steps,unwind_steps\n";
+  out << "name,controller,target,speed_mps,lookahead_m,kappa_max,sigma_min,sigma_max,overshoot_m,"
+         "settling_distance_m,max_kappa_jump,max_abs_kappa,max_abs_sigma,path_length_m,final_cross_track_m,"
+         "reached_end,previous_plan_steps,farther_target_steps,unwind_steps,stretched_steps,max_target_distance_m\n";
   for (const Outcome& o : outcomes) {
     const RunMetrics& m = o.metrics;
     const ControllerSettings& s = o.run.settings;
-    out << o.run.name << ',' << toString(s.kind) << ',' << s.speed_mps << ',' << s.lookahead_m << ','
+    out << o.run.name << ',' << toString(s.kind) << ',' << (isDcc(o.run) ? toString(s.target) : "") << ','
+        << s.speed_mps << ',' << s.lookahead_m << ',' << s.bounds.kappa_max << ',' << s.bounds.sigma_min << ','
         << s.bounds.sigma_max << ',' << m.overshoot_m << ',';
     if (m.settling_distance_m) out << *m.settling_distance_m;
     out << ',' << m.max_kappa_jump << ',' << m.max_abs_kappa << ',' << m.max_abs_sigma << ',' << m.path_length_m
         << ',' << m.final_cross_track_m << ',' << (m.reached_end ? "true" : "false") << ','
-        << m.previous_plan_steps << ',' << m.farther_target_steps << ',' << m.unwind_steps << '\n';
+        << m.previous_plan_steps << ',' << m.farther_target_steps << ',' << m.unwind_steps << ','
+        << m.stretched_steps << ',' << m.max_target_distance_m << '\n';
   }
   return out.str();
 }
 
-std::vector<Outcome> simulateCase(PaperCase which, const fs::path& dir, std::ostream& log) {
+std::vector<Outcome> simulateCase(PaperCase which, const PaperSetup& setup, const fs::path& dir, std::ostream& log) {
   std::vector<Outcome> outcomes;
-  for (const PaperRun& run : paperRuns(which)) {
+  for (const PaperRun& run : paperRuns(which, setup)) {
     const fs::path run_dir = dir / run.name;
     const RunMetrics m = writeRun(run, run_dir);
     log << toString(which) << "/" << run.name << ": overshoot " << m.overshoot_m << " m, settling "
         << (m.settling_distance_m ? number(*m.settling_distance_m) + " m" : std::string("not settled"))
         << ", max kappa jump " << m.max_kappa_jump << " 1/m"
-        << (m.fallback_steps() > 0
-                ? ", fallbacks " + std::to_string(m.fallback_steps())
-                : std::string())
-        << "\n";
+        << (m.fallback_steps() > 0 ? ", fallbacks " + std::to_string(m.fallback_steps()) : std::string())
+        << (m.stretched_steps > 0 ? ", stretched " + std::to_string(m.stretched_steps) : std::string()) << "\n";
     outcomes.push_back({run, m, run_dir});
   }
   writeText(dir / "runs.csv", runsCsv(outcomes));
@@ -526,12 +559,6 @@ const Outcome& find(const std::vector<Outcome>& outcomes, ControllerKind kind, d
   throw std::logic_error("missing run " + std::string(toString(kind)) + " v " + number(v) + " la " + number(la));
 }
 
-struct Claim {
-  std::string statement;
-  bool holds = false;
-  std::string evidence;
-};
-
 std::string verdict(bool holds) { return holds ? "**holds**" : "**fails**"; }
 
 // Monotone overshoot in LA for one controller at speed v: the steps that break it.
@@ -555,8 +582,8 @@ std::string joined(const std::vector<std::string>& items, std::size_t limit = 6)
   return out;
 }
 
-std::vector<Claim> squareClaims(const std::vector<Outcome>& square, const std::vector<Outcome>& sweep) {
-  std::vector<Claim> claims;
+std::vector<ClaimVerdict> squareClaims(const std::vector<Outcome>& square, const std::vector<Outcome>& sweep) {
+  std::vector<ClaimVerdict> claims;
   std::vector<std::string> overshooting, dcc_worse, dcc_slower;
   std::size_t cells = 0;
   double worst_dcc = 0.0;
@@ -579,16 +606,19 @@ std::vector<Claim> squareClaims(const std::vector<Outcome>& square, const std::v
                     overshooting.empty(),
                     overshooting.empty() ? "largest DCC overshoot " + metres(worst_dcc) + " m"
                                          : std::to_string(overshooting.size()) + " of " + std::to_string(cells) +
-                                               " runs overshoot: " + joined(overshooting)});
+                                               " runs overshoot: " + joined(overshooting),
+                    "over_damped"});
   claims.push_back({"DCC's overshoot is at most pure pursuit's at every v and LA", dcc_worse.empty(),
                     dcc_worse.empty() ? "all " + std::to_string(cells) + " cells"
                                       : std::to_string(dcc_worse.size()) + " of " + std::to_string(cells) +
-                                            " cells fail: " + joined(dcc_worse)});
+                                            " cells fail: " + joined(dcc_worse),
+                    "overshoot_vs_pp"});
   claims.push_back({"DCC settles in a shorter distance than pure pursuit at every v and LA (worst window)",
                     dcc_slower.empty(),
                     dcc_slower.empty() ? "all " + std::to_string(cells) + " cells"
                                        : std::to_string(dcc_slower.size()) + " of " + std::to_string(cells) +
-                                             " cells fail: " + joined(dcc_slower)});
+                                             " cells fail: " + joined(dcc_slower),
+                    "settling_vs_pp"});
   std::vector<std::string> dcc_breaks, pp_breaks;
   for (double v : kSquareSpeeds) {
     for (const auto& b : monotoneBreaks(square, ControllerKind::dcc, v, kSquareLookaheads, true)) dcc_breaks.push_back(b);
@@ -598,18 +628,20 @@ std::vector<Claim> squareClaims(const std::vector<Outcome>& square, const std::v
   const auto sweep_dcc = monotoneBreaks(sweep, ControllerKind::dcc, kSweepSpeed, kSweepLookaheads, true);
   const auto sweep_pp = monotoneBreaks(sweep, ControllerKind::pure_pursuit, kSweepSpeed, kSweepLookaheads, false);
   claims.push_back({"DCC's overshoot shrinks as LA grows, at every v (square grid, 1 mm ties allowed)",
-                    dcc_breaks.empty(), dcc_breaks.empty() ? "non-increasing at every v" : joined(dcc_breaks)});
+                    dcc_breaks.empty(), dcc_breaks.empty() ? "non-increasing at every v" : joined(dcc_breaks),
+                    "dcc_trend"});
   claims.push_back({"Pure pursuit's overshoot grows as LA grows, at every v (square grid)", pp_breaks.empty(),
-                    pp_breaks.empty() ? "non-decreasing at every v" : joined(pp_breaks)});
+                    pp_breaks.empty() ? "non-decreasing at every v" : joined(pp_breaks), "pp_trend"});
   claims.push_back({"The same two trends over the look-ahead sweep (v = " + number(kSweepSpeed) + " m/s, LA " +
                         number(kSweepLookaheads.front()) + "–" + number(kSweepLookaheads.back()) + " m)",
                     sweep_dcc.empty() && sweep_pp.empty(),
                     (sweep_dcc.empty() ? std::string("DCC non-increasing") : "DCC: " + joined(sweep_dcc)) + "; " +
-                        (sweep_pp.empty() ? std::string("PP non-decreasing") : "PP: " + joined(sweep_pp))});
+                        (sweep_pp.empty() ? std::string("PP non-decreasing") : "PP: " + joined(sweep_pp)),
+                    "sweep_trends"});
   return claims;
 }
 
-Claim continuityClaim(const std::vector<const std::vector<Outcome>*>& cases) {
+ClaimVerdict continuityClaim(const std::vector<const std::vector<Outcome>*>& cases) {
   double dcc_jump = 0.0, pp_min_jump = std::numeric_limits<double>::infinity();
   double max_sigma = 0.0, sigma_limit = 0.0;
   bool bounds_kept = true;
@@ -629,10 +661,11 @@ Claim continuityClaim(const std::vector<const std::vector<Outcome>*>& cases) {
   return {"DCC's curvature is continuous and within its bounds in every run; pure pursuit's jumps",
           dcc_jump <= kContinuityTolerance && bounds_kept && pp_min_jump > kContinuityTolerance,
           "largest DCC κ jump " + number(dcc_jump) + " 1/m, \\|σ\\| ≤ " + number(max_sigma) + " 1/m² (bound " +
-              number(sigma_limit) + "); smallest PP max κ jump per run " + metres(pp_min_jump) + " 1/m"};
+              number(sigma_limit) + "); smallest PP max κ jump per run " + metres(pp_min_jump) + " 1/m",
+          "continuity"};
 }
 
-Claim sharpnessClaim(const std::vector<Outcome>& line) {
+ClaimVerdict sharpnessClaim(const std::vector<Outcome>& line) {
   std::vector<const Outcome*> dcc = select(line, isDcc);
   bool faster = true;
   std::string turn, settle;
@@ -648,27 +681,18 @@ Claim sharpnessClaim(const std::vector<Outcome>& line) {
     if (i > 0 && !(half_turn(m) < half_turn(dcc[i - 1]->metrics))) faster = false;
   }
   return {"Line following: the higher the sharpness, the faster DCC turns toward the line", faster,
-          "half-turn distance " + turn + " (settling on the line, not claimed by the paper: " + settle + ")"};
-}
-
-// Extent of a 90° DCC turn at the paper's bounds: how far ahead of and beside a
-// corner the turn needs (planScc between far-apart lines, minus the lines).
-double quarterTurnExtent() {
-  constexpr double kFar = 100.0;  // [m]
-  const geometry::PlanResult turn =
-      geometry::planScc({0, 0, 0, 0}, {kFar, kFar, kPi / 2, 0}, kPaperBounds, kSharpest.a1, kSharpest.a2);
-  if (!turn.ok()) throw std::logic_error("quarter turn: " + turn.message);
-  return kFar - turn.path.segments().front().length;
+          "half-turn distance " + turn + " (settling on the line, not claimed by the paper: " + settle + ")",
+          "sharpness"};
 }
 
 // The paper's square trends restricted to the sweep's look-aheads ≥ min_lookahead.
-Claim longLookaheadClaim(const std::vector<Outcome>& sweep, double min_lookahead) {
+ClaimVerdict longLookaheadClaim(const std::vector<Outcome>& sweep, double min_lookahead) {
   std::vector<double> lookaheads;
   for (double la : kSweepLookaheads)
     if (la >= min_lookahead) lookaheads.push_back(la);
-  Claim claim{"Sweep at LA ≥ 2D = " + metres(min_lookahead, 2) +
+  ClaimVerdict claim{"Sweep at LA ≥ 2D = " + metres(min_lookahead, 2) +
                   " m only: DCC's overshoot ≤ PP's, shrinking with LA; PP's growing",
-              false, "no look-ahead of the sweep is that long"};
+              false, "no look-ahead of the sweep is that long", "long_lookahead"};
   if (lookaheads.empty()) return claim;
   std::vector<std::string> problems = monotoneBreaks(sweep, ControllerKind::dcc, kSweepSpeed, lookaheads, true);
   for (const auto& b : monotoneBreaks(sweep, ControllerKind::pure_pursuit, kSweepSpeed, lookaheads, false))
@@ -689,24 +713,379 @@ std::string imageLink(const fs::path& root, const fs::path& file, const std::str
   return "![" + caption + "](" + fs::relative(file, root).generic_string() + ")\n";
 }
 
-std::string reportMarkdown(const fs::path& root, const std::vector<Outcome>& line,
-                           const std::vector<Outcome>& waypoints, const std::vector<Outcome>& square,
-                           const std::vector<Outcome>& sweep) {
+
+// The square's claims on one setup's square grid and sweep, the last two the
+// long-look-ahead restriction and curvature continuity.
+std::vector<ClaimVerdict> allSquareClaims(const std::vector<Outcome>& square, const std::vector<Outcome>& sweep) {
+  std::vector<ClaimVerdict> claims = squareClaims(square, sweep);
+  const ControllerSettings& s = square.front().run.settings;
+  claims.push_back(longLookaheadClaim(sweep, 2.0 * quarterTurnExtent(s.bounds)));
+  claims.push_back(continuityClaim({&square, &sweep}));
+  return claims;
+}
+
+// ------------------------------------------------------------ the bounds study
+struct Simulated {
+  ClosedLoopRun closed;
+  RunMetrics metrics;
+};
+
+Simulated simulate(const PaperRun& run) {
+  const ReferencePath reference = ReferencePath::polyline(run.reference_points);
+  ClosedLoopRun closed = runClosedLoop(reference, run.start, run.settings, run.max_duration_s);
+  const RunMetrics metrics = measureRun(closed, reference, run.settings);
+  return {std::move(closed), metrics};
+}
+
+// Runs already simulated in the study: pure pursuit sees κmax only, and the
+// square grid and the sweep share their v = 1 runs.
+using RunKey = std::tuple<ControllerKind, DccTarget, double, double, double, double, double>;
+RunKey runKey(const ControllerSettings& s) {
+  if (s.kind == ControllerKind::pure_pursuit)
+    return {s.kind, DccTarget::shortest, s.bounds.kappa_max, 0.0, 0.0, s.speed_mps, s.lookahead_m};
+  return {s.kind, s.target, s.bounds.kappa_max, s.bounds.sigma_min, s.bounds.sigma_max, s.speed_mps, s.lookahead_m};
+}
+
+std::vector<Outcome> simulateWithoutFiles(PaperCase which, const PaperSetup& setup, std::map<RunKey, RunMetrics>& done) {
+  std::vector<Outcome> outcomes;
+  for (const PaperRun& run : paperRuns(which, setup)) {
+    auto [it, fresh] = done.try_emplace(runKey(run.settings));
+    if (fresh) it->second = simulate(run).metrics;
+    outcomes.push_back({run, it->second, {}});
+  }
+  return outcomes;
+}
+
+BoundsCell studyCell(const PaperSetup& setup, std::map<RunKey, RunMetrics>& done, std::vector<Outcome>& runs) {
+  BoundsCell cell;
+  cell.bounds = setup.bounds;
+  cell.turn_extent_m = quarterTurnExtent(setup.bounds);
+  const std::vector<Outcome> square = simulateWithoutFiles(PaperCase::square, setup, done);
+  const std::vector<Outcome> sweep = simulateWithoutFiles(PaperCase::lookahead, setup, done);
+  cell.claims = squareClaims(square, sweep);
+  cell.claims.push_back(continuityClaim({&square, &sweep}));
+  for (double la : kSquareLookaheads) {
+    BoundsCell::AtLookahead at{la, true, true, true};
+    for (double v : kSquareSpeeds) {
+      const RunMetrics& d = find(square, ControllerKind::dcc, v, la).metrics;
+      const RunMetrics& p = find(square, ControllerKind::pure_pursuit, v, la).metrics;
+      at.over_damped = at.over_damped && d.overshoot_m < kSettlingTolerance;
+      at.overshoot_vs_pp = at.overshoot_vs_pp && d.overshoot_m <= p.overshoot_m;
+      at.settling_vs_pp = at.settling_vs_pp && settlingOrInfinity(d) < settlingOrInfinity(p);
+    }
+    cell.by_lookahead.push_back(at);
+  }
+  for (const auto* outcomes : {&square, &sweep}) {
+    for (const Outcome& o : *outcomes) {
+      if (isDcc(o.run)) {
+        cell.worst_dcc_overshoot_m = std::max(cell.worst_dcc_overshoot_m, o.metrics.overshoot_m);
+        cell.dcc_fallback_steps += o.metrics.fallback_steps();
+      } else {
+        cell.worst_pp_overshoot_m = std::max(cell.worst_pp_overshoot_m, o.metrics.overshoot_m);
+      }
+    }
+  }
+  runs.insert(runs.end(), square.begin(), square.end());
+  for (const Outcome& o : sweep)
+    if (std::find(kSquareLookaheads.begin(), kSquareLookaheads.end(), o.run.settings.lookahead_m) ==
+        kSquareLookaheads.end())
+      runs.push_back(o);  // the sweep's look-aheads the square grid has not run
+  return cell;
+}
+
+std::size_t holdingCount(const BoundsCell& cell) {
+  return std::size_t(std::count_if(cell.claims.begin(), cell.claims.end(), [](const ClaimVerdict& c) { return c.holds; }));
+}
+
+// The cells that pass and have no other passing cell with both bounds at most theirs.
+std::vector<std::size_t> smallestCells(const std::vector<BoundsCell>& cells,
+                                       const std::function<bool(const BoundsCell&)>& passes) {
+  std::vector<std::size_t> smallest;
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    if (!passes(cells[i])) continue;
+    const bool dominated = std::any_of(cells.begin(), cells.end(), [&](const BoundsCell& other) {
+      return &other != &cells[i] && passes(other) && other.bounds.kappa_max <= cells[i].bounds.kappa_max &&
+             other.bounds.sigma_max <= cells[i].bounds.sigma_max;
+    });
+    if (!dominated) smallest.push_back(i);
+  }
+  return smallest;
+}
+
+// The smallest holding cells, then the figures' cell (see BoundsStudy).
+void chooseCells(BoundsStudy& study) {
+  const auto& cells = study.cells;
+  study.smallest_holding = smallestCells(cells, [](const BoundsCell& cell) { return cell.allHold(); });
+  const auto better = [&](std::size_t a, std::size_t b) {  // a before b?
+    if (study.smallest_holding.empty() && holdingCount(cells[a]) != holdingCount(cells[b]))
+      return holdingCount(cells[a]) > holdingCount(cells[b]);
+    return cells[a].turn_extent_m > cells[b].turn_extent_m;
+  };
+  std::vector<std::size_t> candidates = study.smallest_holding;
+  if (candidates.empty())
+    for (std::size_t i = 0; i < cells.size(); ++i) candidates.push_back(i);
+  if (!candidates.empty()) study.chosen = *std::min_element(candidates.begin(), candidates.end(), better);
+}
+
+std::string boundsCsv(const BoundsStudy& study) {
+  std::ostringstream out;
+  out.precision(8);
+  out << "kappa_max,sigma_min,sigma_max,target,turn_extent_m";
+  if (!study.cells.empty())
+    for (const ClaimVerdict& c : study.cells.front().claims) out << ',' << c.key;
+  out << ",all_hold,worst_dcc_overshoot_m,worst_pp_overshoot_m,dcc_fallback_steps\n";
+  for (const BoundsCell& cell : study.cells) {
+    out << cell.bounds.kappa_max << ',' << cell.bounds.sigma_min << ',' << cell.bounds.sigma_max << ','
+        << toString(study.grid.target) << ',' << cell.turn_extent_m;
+    for (const ClaimVerdict& c : cell.claims) out << ',' << (c.holds ? "true" : "false");
+    out << ',' << (cell.allHold() ? "true" : "false") << ',' << cell.worst_dcc_overshoot_m << ','
+        << cell.worst_pp_overshoot_m << ',' << cell.dcc_fallback_steps << '\n';
+  }
+  return out.str();
+}
+
+std::string boundsText(const geometry::CurvatureBounds& b) {
+  return "κmax = " + number(b.kappa_max) + " 1/m, σmax = " + number(b.sigma_max) + " 1/m²";
+}
+
+// The study's figures: a heat map per claim over κmax × σmax, and the per-run
+// claims at each (2D, LA) of the square grid.
+json boundsFigures(const BoundsStudy& study, const fs::path& dir) {
+  const BoundsGrid& grid = study.grid;
+  const std::size_t columns = grid.sigma_max.size();
+  json extent = json::array(), claims = json::array();
+  for (std::size_t k = 0; k < grid.kappa_max.size(); ++k) {
+    json row = json::array();
+    for (std::size_t j = 0; j < columns; ++j) row.push_back(study.cells[k * columns + j].turn_extent_m);
+    extent.push_back(row);
+  }
+  for (std::size_t c = 0; c < study.cells.front().claims.size(); ++c) {
+    json holds = json::array();
+    for (std::size_t k = 0; k < grid.kappa_max.size(); ++k) {
+      json row = json::array();
+      for (std::size_t j = 0; j < columns; ++j) row.push_back(study.cells[k * columns + j].claims[c].holds);
+      holds.push_back(row);
+    }
+    claims.push_back({{"title", study.cells.front().claims[c].statement}, {"holds", holds}});
+  }
+  json panels = json::array();
+  const std::vector<std::pair<std::string, bool BoundsCell::AtLookahead::*>> per_run{
+      {"DCC over-damped (overshoot < 0.05 m) at every v", &BoundsCell::AtLookahead::over_damped},
+      {"DCC overshoot ≤ PP's at every v", &BoundsCell::AtLookahead::overshoot_vs_pp},
+      {"DCC settles sooner than PP at every v", &BoundsCell::AtLookahead::settling_vs_pp}};
+  for (const auto& [title, member] : per_run) {
+    json points = json::array();
+    for (const BoundsCell& cell : study.cells)
+      for (const BoundsCell::AtLookahead& at : cell.by_lookahead)
+        points.push_back({{"two_d", 2.0 * cell.turn_extent_m}, {"la", at.lookahead_m}, {"holds", at.*member}});
+    panels.push_back({{"title", title}, {"points", points}});
+  }
+  const BoundsCell& chosen = study.cells[study.chosen];
+  const std::string target = std::string(toString(grid.target)) + " DCC, σmin " + number(grid.sigma_min) + " 1/m²";
+  return json::array(
+      {{{"kind", "bounds"},
+        {"output", (dir / "claims.png").string()},
+        {"title", "Square claims by bounds (" + target + "); cell text: 2D [m]"},
+        {"kappa_max", grid.kappa_max},
+        {"sigma_max", grid.sigma_max},
+        {"extent", extent},
+        {"claims", claims},
+        {"chosen", {chosen.bounds.kappa_max, chosen.bounds.sigma_max}}},
+       {{"kind", "extent"},
+        {"output", (dir / "extent.png").string()},
+        {"title", "Per-run square claims against 2D(κmax, σmax) and LA (" + target + ")"},
+        {"panels", panels}}});
+}
+
+// The study as a markdown section; links relative to `root`.
+std::string boundsMarkdown(const fs::path& root, const fs::path& dir, const BoundsStudy& study) {
+  const BoundsGrid& grid = study.grid;
   std::ostringstream md;
-  const double extent = quarterTurnExtent();
+  const auto list = [](const std::vector<double>& values) {
+    std::string out;
+    for (double v : values) out += (out.empty() ? "" : ", ") + number(v);
+    return out;
+  };
+  md << "Grid: κmax ∈ {" << list(grid.kappa_max) << "} 1/m × σmax ∈ {" << list(grid.sigma_max)
+     << "} 1/m², σmin = " << number(grid.sigma_min) << " 1/m², α = 1 (every clothoid at σmax), target: "
+     << toString(grid.target) << " DCC. Each cell runs the square grid (v ∈ {0.5, 1, 2} m/s × LA ∈ {1, 1.5, 2, 3} "
+        "m) and the look-ahead sweep (v = 1 m/s, LA 1–5 m), DCC and pure pursuit (which takes κmax only), and "
+        "checks the square claims on them. D is the extent of a 90° DCC turn at the cell's bounds; the shortest "
+        "DCC into a corner loops unless LA ≥ 2D.\n\n";
+  md << "| claim | cells where it holds | smallest bounds where it holds (2D [m]) |\n|---|---|---|\n";
+  for (std::size_t c = 0; c < study.cells.front().claims.size(); ++c) {
+    std::size_t n = 0;
+    for (const BoundsCell& cell : study.cells) n += cell.claims[c].holds;
+    std::string smallest;
+    for (std::size_t i : smallestCells(study.cells, [c](const BoundsCell& cell) { return cell.claims[c].holds; }))
+      smallest += (smallest.empty() ? "" : "; ") + boundsText(study.cells[i].bounds) + " (" +
+                  metres(2 * study.cells[i].turn_extent_m, 2) + ")";
+    md << "| " << study.cells.front().claims[c].statement << " | " << n << " of " << study.cells.size() << " | "
+       << (smallest.empty() ? std::string("none") : smallest) << " |\n";
+  }
+  md << "\nClaims holding per cell (of " << study.cells.front().claims.size()
+     << "; **bold**: all), with 2D [m]:\n\n| κmax \\\\ σmax |";
+  for (double sigma : grid.sigma_max) md << ' ' << number(sigma) << " |";
+  md << "\n|---|";
+  for (std::size_t j = 0; j < grid.sigma_max.size(); ++j) md << "---|";
+  md << "\n";
+  for (std::size_t k = 0; k < grid.kappa_max.size(); ++k) {
+    md << "| " << number(grid.kappa_max[k]) << " |";
+    for (std::size_t j = 0; j < grid.sigma_max.size(); ++j) {
+      const BoundsCell& cell = study.cells[k * grid.sigma_max.size() + j];
+      const std::string count = std::to_string(holdingCount(cell));
+      md << ' ' << (cell.allHold() ? "**" + count + "**" : count) << " (" << metres(2 * cell.turn_extent_m, 2)
+         << ") |";
+    }
+    md << "\n";
+  }
+  md << "\n";
+  if (study.smallest_holding.empty()) {
+    md << "**No cell of the grid has every square claim hold.**";
+  } else {
+    md << "**The smallest bounds for which every square claim holds** (no other holding cell has both bounds at "
+          "most these): ";
+    for (std::size_t i = 0; i < study.smallest_holding.size(); ++i) {
+      const BoundsCell& cell = study.cells[study.smallest_holding[i]];
+      md << (i ? "; " : "") << boundsText(cell.bounds) << " (2D = " << metres(2 * cell.turn_extent_m, 2) << " m)";
+    }
+    md << ".";
+  }
+  const BoundsCell& chosen = study.cells[study.chosen];
+  md << " The study's chosen cell (" << (study.smallest_holding.empty()
+                                             ? "the most claims holding, the least agile among ties"
+                                             : "of those, the least agile: the largest turn extent")
+     << "): " << boundsText(chosen.bounds) << ", 2D = " << metres(2 * chosen.turn_extent_m, 2) << " m; there "
+     << holdingCount(chosen) << " of " << chosen.claims.size() << " claims hold";
+  std::vector<std::string> failing;
+  for (const ClaimVerdict& c : chosen.claims)
+    if (!c.holds) failing.push_back(c.statement + " (" + c.evidence + ")");
+  md << (failing.empty() ? std::string(".") : "; failing: " + joined(failing, failing.size()) + ".") << "\n\n";
+  md << imageLink(root, dir / "claims.png", "square claims by kappa_max and sigma_max")
+     << imageLink(root, dir / "extent.png", "per-run claims against 2D and LA")
+     << "\nEvery cell's verdicts are in " << fs::relative(dir / "bounds.csv", root).generic_string()
+     << ", every run's figures in " << fs::relative(dir / "runs.csv", root).generic_string() << ".\n";
+  return md.str();
+}
+
+BoundsStudy studyBounds(const BoundsGrid& grid, const fs::path& dir, const PlotTool& plot, std::ostream& log) {
+  validate(grid);
+  fs::create_directories(dir);
+  BoundsStudy study;
+  study.grid = grid;
+  std::map<RunKey, RunMetrics> done;
+  std::vector<Outcome> runs;
+  for (double kappa_max : grid.kappa_max) {
+    for (double sigma_max : grid.sigma_max) {
+      const PaperSetup setup{{kappa_max, grid.sigma_min, sigma_max}, grid.target};
+      study.cells.push_back(studyCell(setup, done, runs));
+      const BoundsCell& cell = study.cells.back();
+      log << "bounds/" << boundsText(cell.bounds) << ": 2D " << metres(2 * cell.turn_extent_m, 2) << " m, "
+          << holdingCount(cell) << " of " << cell.claims.size() << " claims hold\n";
+    }
+  }
+  chooseCells(study);
+  writeText(dir / "bounds.csv", boundsCsv(study));
+  writeText(dir / "runs.csv", runsCsv(runs));
+  drawFigures(boundsFigures(study, dir), dir, plot, log);
+  return study;
+}
+
+// ------------------------------------------------------------ the report
+// The square grid and the sweep of one setup, with their files and figures.
+struct Variant {
+  std::string title;
+  PaperSetup setup;
+  std::vector<Outcome> square, sweep;
+  fs::path square_dir, sweep_dir;
+  std::vector<ClaimVerdict> claims;
+};
+
+std::string setupTitle(const PaperSetup& setup) {
+  return boundsText(setup.bounds) + ", " + std::string(toString(setup.target)) + " DCC";
+}
+
+DccTarget otherTarget(DccTarget target) {
+  return target == DccTarget::shortest ? DccTarget::loop_free : DccTarget::shortest;
+}
+
+std::string squareTable(const std::vector<Outcome>& square) {
+  std::ostringstream md;
+  md << "| v [m/s] | LA [m] | DCC overshoot [m] | PP overshoot [m] | DCC settling [m] | PP settling [m] | "
+        "DCC max κ jump [1/m] | PP max κ jump [1/m] | DCC fallback periods | DCC stretched periods |\n"
+     << "|---|---|---|---|---|---|---|---|---|---|\n";
+  for (double v : kSquareSpeeds) {
+    for (double la : kSquareLookaheads) {
+      const RunMetrics& d = find(square, ControllerKind::dcc, v, la).metrics;
+      const RunMetrics& p = find(square, ControllerKind::pure_pursuit, v, la).metrics;
+      md << "| " << number(v) << " | " << number(la) << " | " << metres(d.overshoot_m) << " | "
+         << metres(p.overshoot_m) << " | " << settlingText(d) << " | " << settlingText(p) << " | "
+         << number(d.max_kappa_jump) << " | " << metres(p.max_kappa_jump) << " | " << d.fallback_steps()
+         << (d.reached_end ? "" : " (did not finish)") << " | " << d.stretched_steps << " |\n";
+    }
+  }
+  return md.str();
+}
+
+std::string sweepTable(const std::vector<Outcome>& sweep) {
+  std::ostringstream md;
+  md << "| LA [m] | DCC overshoot [m] | PP overshoot [m] | DCC settling [m] | PP settling [m] | DCC fallback "
+        "periods | DCC stretched periods (farthest target [m]) |\n|---|---|---|---|---|---|---|\n";
+  for (double la : kSweepLookaheads) {
+    const RunMetrics& d = find(sweep, ControllerKind::dcc, kSweepSpeed, la).metrics;
+    const RunMetrics& p = find(sweep, ControllerKind::pure_pursuit, kSweepSpeed, la).metrics;
+    md << "| " << number(la) << " | " << metres(d.overshoot_m) << " | " << metres(p.overshoot_m) << " | "
+       << settlingText(d) << " | " << settlingText(p) << " | " << d.fallback_steps()
+       << (d.reached_end ? "" : " (did not finish)") << " | " << d.stretched_steps << " ("
+       << metres(d.max_target_distance_m, 1) << ") |\n";
+  }
+  return md.str();
+}
+
+// A bounds study and where its files are.
+struct StudyFiles {
+  const BoundsStudy* study;
+  fs::path dir;
+};
+
+// "holds in 3 of 56 cells of the bounds study (shortest DCC)"; empty if the study has no such claim.
+std::string studyCount(const StudyFiles& files, const std::string& key) {
+  const BoundsStudy& study = *files.study;
+  const auto& claims = study.cells.front().claims;
+  const auto in_study = std::find_if(claims.begin(), claims.end(), [&](const ClaimVerdict& c) { return c.key == key; });
+  if (in_study == claims.end()) return "";
+  const std::size_t index = std::size_t(in_study - claims.begin());
+  std::size_t cells = 0;
+  for (const BoundsCell& cell : study.cells) cells += cell.claims[index].holds;
+  return std::to_string(cells) + " of " + std::to_string(study.cells.size()) + " cells of the bounds study (" +
+         std::string(toString(study.grid.target)) + " DCC)";
+}
+
+std::string reportMarkdown(const fs::path& root, const std::vector<Outcome>& line,
+                           const std::vector<Outcome>& waypoints, const std::vector<Variant>& variants,
+                           const std::vector<StudyFiles>& studies) {
+  const BoundsStudy& study = *studies.front().study;
+  const Variant& main = variants.front();
+  const std::vector<Outcome>& square = main.square;
+  const std::vector<Outcome>& sweep = main.sweep;
+  const geometry::CurvatureBounds& bounds = main.setup.bounds;
+  std::ostringstream md;
+  const double extent = quarterTurnExtent(bounds);
   md << "# The paper's experiments, reproduced\n\n"
      << "Girbés, Armesto, Tornero, *Continuous-Curvature Control of Mobile Robots with Constrained "
         "Kinematics*, IFAC 2011, §3. Generated by `ccpilot paper all --out "
      << root.generic_string()
-     << "` (deterministic: the same build writes the same numbers); do not edit by hand.\n\n"
+     << "` (deterministic: the same build writes the same numbers; about a minute on one core); do not edit by "
+        "hand.\n\n"
      << "## Set-up\n\n"
      << "- Exact kinematic simulation of eq. 1 at constant speed: every control period (T = " << number(kPeriod)
      << " s) the vehicle drives the commanded curvature/sharpness profile in closed form (clothoids, arcs, "
         "lines), no integration error.\n"
-     << "- Bounds (the paper's, from its line-following case; it states none for the square): κmax = "
-     << number(kPaperBounds.kappa_max) << " 1/m, σmin = " << number(kPaperBounds.sigma_min)
-     << " 1/m², σmax = " << number(kPaperBounds.sigma_max)
-     << " 1/m² (line case: 0.25, 0.5, 1). α = 1 for every clothoid, so each clothoid uses σmax (the paper's "
+     << "- Bounds of the square and the look-ahead sweep: " << setupTitle(main.setup) << ", σmin = "
+     << number(bounds.sigma_min)
+     << " 1/m² (the paper's, from its line-following case, unless given with --kappa-max, --sigma-min, "
+        "--sigma-max; the paper states none for the square). Line and way-points: κmax = 1 1/m, σ ∈ [0.1, 1] 1/m² "
+        "(line case σmax 0.25, 0.5, 1). α = 1 for every clothoid, so each clothoid uses σmax (the paper's "
         "\"paths with different sharpness\").\n"
      << "- Target (both controllers): the reference configuration at arc length s + LA, s the vehicle's "
         "progress along the reference (its projection, searched only ahead of the previous one, within LA + 1 m).\n"
@@ -714,8 +1093,16 @@ std::string reportMarkdown(const fs::path& root, const std::vector<Outcome>& lin
         "(with the reference heading and curvature there); the first v·T metres are driven. When the planner "
         "has no solution: the rest of the last plan, else the target at 2·LA, else κ unwound toward 0 at σmax "
         "for one period (all logged in summary.json, counted as fallback periods below).\n"
-     << "- Pure pursuit: κ = 2 sin α / d toward the same target (d its distance), clipped to κmax, held for the "
-        "period.\n"
+     << "- Target choice (`--target`): *shortest* is the above. *loop-free* reads the paper's \"a target "
+        "configuration is selected by finding a point that is at least separated a given Look-Ahead distance LA "
+        "... satisfying specific application conditions (in order to discard multiple solutions)\" (§2.3) as: "
+        "when the shortest DCC to s + LA winds a full turn (its net heading change ∫κ ds is not the target's "
+        "heading change wrapped to (−π, π]), the target moves on along the reference "
+     << number(kStretchStep) << " m at a time, at most " << number(kMaxStretch)
+     << " m beyond LA, until the shortest DCC to it does not (none: the looping path to s + LA is driven). "
+        "Periods driven to a moved target are counted as stretched periods.\n"
+     << "- Pure pursuit: κ = 2 sin α / d toward the target at s + LA (d its distance), clipped to κmax, held "
+        "for the period.\n"
      << "- Overshoot: the largest distance right of the reference (outside the counter-clockwise square). "
         "Settling: after the start and after each corner, the distance driven until |cross-track| stays below "
      << metres(kSettlingTolerance, 2)
@@ -724,19 +1111,49 @@ std::string reportMarkdown(const fs::path& root, const std::vector<Outcome>& lin
         "discontinuity at a period boundary. Half-turn distance (line case): the distance driven until the "
         "heading error to the reference is first half its initial value.\n\n";
 
-  std::vector<Claim> claims = squareClaims(square, sweep);
-  claims.push_back(longLookaheadClaim(sweep, 2.0 * extent));
-  claims.push_back(continuityClaim({&line, &waypoints, &square, &sweep}));
+  std::vector<ClaimVerdict> claims = main.claims;
+  claims.back() = continuityClaim({&line, &waypoints, &square, &sweep});  // over every case, not the square's only
   claims.push_back(sharpnessClaim(line));
-  md << "## Claims\n\n| claim | verdict | evidence |\n|---|---|---|\n";
-  for (const Claim& c : claims) md << "| " << c.statement << " | " << verdict(c.holds) << " | " << c.evidence << " |\n";
+  md << "## Claims at " << setupTitle(main.setup) << "\n\n| claim | verdict | evidence |\n|---|---|---|\n";
+  for (const ClaimVerdict& c : claims)
+    md << "| " << c.statement << " | " << verdict(c.holds) << " | " << c.evidence << " |\n";
+
+  md << "\n## Which bounds and target choice each square claim holds for\n\n"
+     << "| claim |";
+  for (const Variant& v : variants) md << ' ' << v.title << " |";
+  md << "\n|---|";
+  for (std::size_t i = 0; i < variants.size(); ++i) md << "---|";
+  md << "\n";
+  for (std::size_t c = 0; c < main.claims.size(); ++c) {
+    md << "| " << main.claims[c].statement << " |";
+    for (const Variant& v : variants) md << ' ' << verdict(v.claims[c].holds) << " |";
+    md << "\n";
+  }
+  md << "\nIn words:\n\n";
+  for (std::size_t c = 0; c < main.claims.size(); ++c) {
+    std::string holds, fails;
+    for (const Variant& v : variants) {
+      std::string& list = v.claims[c].holds ? holds : fails;
+      list += (list.empty() ? "" : "; ") + v.title;
+    }
+    md << "- " << main.claims[c].statement << ": holds at " << (holds.empty() ? "none of these" : holds)
+       << "; fails at " << (fails.empty() ? "none of these" : fails);
+    for (const StudyFiles& files : studies)
+      if (const std::string count = studyCount(files, main.claims[c].key); !count.empty())
+        md << "; holds in " << count;
+    md << ".\n";
+  }
+  for (std::size_t i = 1; i < variants.size(); ++i) {
+    md << "\n### Evidence at " << variants[i].title << "\n\n| claim | verdict | evidence |\n|---|---|---|\n";
+    for (const ClaimVerdict& c : variants[i].claims)
+      md << "| " << c.statement << " | " << verdict(c.holds) << " | " << c.evidence << " |\n";
+  }
 
   double pp_worst = 0.0;
   for (const Outcome& o : square)
     if (!isDcc(o.run)) pp_worst = std::max(pp_worst, o.metrics.overshoot_m);
   md << "\n## Why (where a claim fails)\n\n"
-     << "A 90° DCC turn at these bounds (σ = σmax = " << number(kPaperBounds.sigma_max) << " 1/m², κmax = "
-     << number(kPaperBounds.kappa_max) << " 1/m) needs D = " << metres(extent)
+     << "A 90° DCC turn at " << boundsText(bounds) << " (σ = σmax) needs D = " << metres(extent)
      << " m both before and beside the corner (clothoid, arc, clothoid between two lines). The target is on "
         "the next edge only once the vehicle is within LA of the corner, and the DCC to it can turn left "
         "without looping only while the vehicle is still at least D before the corner and the target at least "
@@ -747,44 +1164,54 @@ std::string reportMarkdown(const fs::path& root, const std::vector<Outcome>& lin
         "over-damped. At larger look-aheads the target can be reached without a loop, but the shortest DCC "
         "from before the corner to a target on the next edge with that edge's heading swings outward first "
         "(a short right turn, then the left turn), so DCC still leaves the square, by decimetres (the sweep's "
-        "table). Pure pursuit has no such constraint: it saturates at κmax and cuts back to the edge "
-        "(largest square overshoot "
+        "table). Stretching the look-ahead until the DCC is loop-free (the loop-free target) removes the loops "
+        "but not that outward swing. Pure pursuit has no such constraint: it saturates at κmax and cuts back to "
+        "the edge (largest square overshoot "
      << metres(pp_worst)
      << " m). The paper does not give its bounds for the square; a turn extent small compared with LA is "
-        "what its claims need. The last claim checks the paper's trends on the sweep's look-aheads at or above "
-        "2D only.\n\n";
+        "what its claims need, which the bounds study below measures.\n\n";
 
-  md << "## Square (fig. 7): controller × v × LA\n\n"
-     << "| v [m/s] | LA [m] | DCC overshoot [m] | PP overshoot [m] | DCC settling [m] | PP settling [m] | "
-        "DCC max κ jump [1/m] | PP max κ jump [1/m] | DCC fallback periods |\n"
-     << "|---|---|---|---|---|---|---|---|---|\n";
-  for (double v : kSquareSpeeds) {
-    for (double la : kSquareLookaheads) {
-      const RunMetrics& d = find(square, ControllerKind::dcc, v, la).metrics;
-      const RunMetrics& p = find(square, ControllerKind::pure_pursuit, v, la).metrics;
-      md << "| " << number(v) << " | " << number(la) << " | " << metres(d.overshoot_m) << " | "
-         << metres(p.overshoot_m) << " | " << settlingText(d) << " | " << settlingText(p) << " | "
-         << number(d.max_kappa_jump) << " | " << metres(p.max_kappa_jump) << " | "
-         << d.fallback_steps() << (d.reached_end ? "" : " (did not finish)") << " |\n";
-    }
+  md << "## Where the square claims hold: the bounds study\n\n"
+     << boundsMarkdown(root, studies.front().dir, study);
+  for (std::size_t i = 1; i < studies.size(); ++i)
+    md << "\n### The same study with the " << toString(studies[i].study->grid.target) << " target\n\n"
+       << boundsMarkdown(root, studies[i].dir, *studies[i].study);
+
+  const Variant& at_bounds = variants[2];
+  md << "\n## Square (fig. 7): controller × v × LA\n\n"
+     << "Left: " << main.title << " (" << fs::relative(main.square_dir, root).generic_string() << "/); right: "
+     << at_bounds.title << " (" << fs::relative(at_bounds.square_dir, root).generic_string() << "/).\n\n"
+     << "| " << main.title << " | " << at_bounds.title << " |\n|---|---|\n";
+  const auto inline_image = [&](const fs::path& file, const std::string& caption) {
+    std::string link = imageLink(root, file, caption);
+    link.pop_back();  // inside a table cell
+    return link;
+  };
+  for (double la : kSquareLookaheads) {
+    const std::string file = "paths_la" + number(la) + ".png";
+    md << "| " << inline_image(main.square_dir / file, "square, LA = " + number(la) + " m") << " | "
+       << inline_image(at_bounds.square_dir / file, "square, LA = " + number(la) + " m, " + at_bounds.title)
+       << " |\n";
   }
-  md << "\n";
-  for (double la : kSquareLookaheads)
-    md << imageLink(root, root / "square" / ("paths_la" + number(la) + ".png"), "square, LA = " + number(la) + " m");
+  md << "\n### " << main.title << "\n\n" << squareTable(square);
+  md << "\n### " << at_bounds.title << "\n\n" << squareTable(at_bounds.square);
 
   md << "\n## Look-ahead sweep (fig. 8): square, v = " << number(kSweepSpeed) << " m/s\n\n"
-     << "| LA [m] | DCC overshoot [m] | PP overshoot [m] | DCC settling [m] | PP settling [m] | DCC fallback "
-        "periods |\n|---|---|---|---|---|---|\n";
-  for (double la : kSweepLookaheads) {
-    const RunMetrics& d = find(sweep, ControllerKind::dcc, kSweepSpeed, la).metrics;
-    const RunMetrics& p = find(sweep, ControllerKind::pure_pursuit, kSweepSpeed, la).metrics;
-    md << "| " << number(la) << " | " << metres(d.overshoot_m) << " | " << metres(p.overshoot_m) << " | "
-       << settlingText(d) << " | " << settlingText(p) << " | " << d.fallback_steps()
-       << (d.reached_end ? "" : " (did not finish)") << " |\n";
+     << "| " << main.title << " | " << at_bounds.title << " |\n|---|---|\n";
+  for (const auto& [file, caption] : {std::pair<std::string, std::string>{"sweep.png", "overshoot and settling vs LA"},
+                                      {"paths.png", "paths over the look-ahead sweep"}})
+    md << "| " << inline_image(main.sweep_dir / file, caption) << " | "
+       << inline_image(at_bounds.sweep_dir / file, caption + ", " + at_bounds.title) << " |\n";
+  md << "\n### " << main.title << "\n\n" << sweepTable(sweep);
+  md << "\n### " << at_bounds.title << "\n\n" << sweepTable(at_bounds.sweep);
+  for (const Variant& v : variants) {
+    if (&v == &main || &v == &at_bounds) continue;
+    md << "\n### The other target choice: " << v.title << "\n\n" << squareTable(v.square) << "\n"
+       << sweepTable(v.sweep) << "\n"
+       << inline_image(v.square_dir / ("paths_la" + number(kFigureLookahead) + ".png"),
+                       "square, LA = " + number(kFigureLookahead) + " m, " + v.title)
+       << "\n" << inline_image(v.sweep_dir / "sweep.png", "sweep, " + v.title) << "\n";
   }
-  md << "\n"
-     << imageLink(root, root / "lookahead" / "sweep.png", "overshoot and settling vs LA")
-     << imageLink(root, root / "lookahead" / "paths.png", "paths over the look-ahead sweep");
 
   const auto small_table = [&](const std::vector<Outcome>& outcomes) {
     md << "| run | half-turn distance [m] | overshoot [m] | settling [m] | final cross-track [m] | "
@@ -804,23 +1231,60 @@ std::string reportMarkdown(const fs::path& root, const std::vector<Outcome>& lin
   md << "\n## Way-points (fig. 5a): " << kWaypoints.size() << " way-points, LA = 3 m, v = 1 m/s\n\n";
   small_table(waypoints);
   md << "\n" << imageLink(root, root / "waypoints" / "overview.png", "way-points");
-  md << "\nEach run's directory <case>/<run>/ holds path.png, kappa.png, sigma.png and summary.json (its "
-        "figures, parameters and fallback log), and trajectory.csv and reference.csv, which the repository does "
-        "not keep; each case's table of figures is <case>/runs.csv.\n";
+  md << "\nEach run's directory <case>/<run>/ holds summary.json (its figures, parameters and fallback log), "
+        "path.png, kappa.png and sigma.png (the paper's bounds' cases only), and trajectory.csv and "
+        "reference.csv, which the repository does not keep; each case's table of figures is <case>/runs.csv.\n";
   return md.str();
 }
 
 }  // namespace
 
+double quarterTurnExtent(const geometry::CurvatureBounds& bounds) {
+  constexpr double kFar = 100.0;  // [m], lines long enough for any bounds the study takes
+  const geometry::PlanResult turn =
+      geometry::planScc({0, 0, 0, 0}, {kFar, kFar, kPi / 2, 0}, bounds, kSharpest.a1, kSharpest.a2);
+  if (!turn.ok()) throw std::logic_error("quarter turn: " + turn.message);
+  return kFar - turn.path.segments().front().length;
+}
+
+bool BoundsCell::allHold() const {
+  return !claims.empty() && std::all_of(claims.begin(), claims.end(), [](const ClaimVerdict& c) { return c.holds; });
+}
+
+void validate(const BoundsGrid& grid) {
+  const auto check = [](const std::vector<double>& values, const std::string& name, double at_least) {
+    if (values.empty()) throw std::invalid_argument("bounds grid: " + name + " has no values");
+    for (std::size_t i = 0; i < values.size(); ++i) {
+      if (!(values[i] > 0.0) || !std::isfinite(values[i]) || values[i] < at_least)
+        throw std::invalid_argument("bounds grid: " + name + " value " + number(values[i]) +
+                                    " must be finite, > 0 and >= " + number(at_least));
+      if (i > 0 && !(values[i] > values[i - 1]))
+        throw std::invalid_argument("bounds grid: " + name + " must be strictly increasing (got " +
+                                    number(values[i - 1]) + " then " + number(values[i]) + ")");
+    }
+  };
+  if (!(grid.sigma_min > 0.0) || !std::isfinite(grid.sigma_min))
+    throw std::invalid_argument("bounds grid: sigma_min must be finite and > 0 (got " + number(grid.sigma_min) + ")");
+  check(grid.kappa_max, "kappa_max", 0.0);
+  check(grid.sigma_max, "sigma_max", grid.sigma_min);
+}
+
+BoundsStudy runBoundsStudy(const BoundsGrid& grid, const fs::path& dir, const PlotTool& plot, std::ostream& log) {
+  BoundsStudy study = studyBounds(grid, dir, plot, log);
+  writeText(dir / "BOUNDS.md", "# Where the paper's square claims hold\n\nGenerated by `ccpilot paper bounds --out " +
+                                   dir.generic_string() + "`; do not edit by hand.\n\n" +
+                                   boundsMarkdown(dir, dir, study));
+  log << "wrote " << (dir / "BOUNDS.md").string() << "\n";
+  return study;
+}
+
 RunMetrics writeRun(const PaperRun& run, const fs::path& dir) {
-  const ReferencePath reference = ReferencePath::polyline(run.reference_points);
-  const ClosedLoopRun closed = runClosedLoop(reference, run.start, run.settings, run.max_duration_s);
-  const RunMetrics metrics = measureRun(closed, reference, run.settings);
+  const Simulated simulated = simulate(run);
   fs::create_directories(dir);
-  writeText(dir / "trajectory.csv", trajectoryCsv(closed, run.settings.speed_mps));
+  writeText(dir / "trajectory.csv", trajectoryCsv(simulated.closed, run.settings.speed_mps));
   writeText(dir / "reference.csv", referenceCsv(run.reference_points));
-  writeText(dir / "summary.json", summaryJson(run, closed, metrics).dump(2) + "\n");
-  return metrics;
+  writeText(dir / "summary.json", summaryJson(run, simulated.closed, simulated.metrics).dump(2) + "\n");
+  return simulated.metrics;
 }
 
 void runSinglePaperRun(const PaperRun& run, const fs::path& dir, const PlotTool& plot, std::ostream& log) {
@@ -831,22 +1295,52 @@ void runSinglePaperRun(const PaperRun& run, const fs::path& dir, const PlotTool&
   drawFigures(json::array({runFigure(dir)}), dir, plot, log);
 }
 
-void runPaperCase(PaperCase which, const fs::path& dir, const PlotTool& plot, std::ostream& log) {
+void runPaperCase(PaperCase which, const PaperSetup& setup, const fs::path& dir, const PlotTool& plot,
+                  std::ostream& log) {
   fs::create_directories(dir);
-  const std::vector<Outcome> outcomes = simulateCase(which, dir, log);
+  const std::vector<Outcome> outcomes = simulateCase(which, setup, dir, log);
   drawFigures(caseFiguresWithRuns(which, outcomes, dir), dir, plot, log);
 }
 
-void runAllPaperCases(const fs::path& dir, const PlotTool& plot, std::ostream& log) {
+void runAllPaperCases(const fs::path& dir, const PlotTool& plot, std::ostream& log, const PaperSetup& setup,
+                      const BoundsGrid& grid) {
   fs::create_directories(dir);
-  std::map<PaperCase, std::vector<Outcome>> outcomes;
   json figures = json::array();
-  for (const auto& [which, name] : kCaseNames) {
-    outcomes[which] = simulateCase(which, dir / std::string(name), log);
-    for (const json& f : caseFiguresWithRuns(which, outcomes[which], dir / std::string(name))) figures.push_back(f);
+  const auto simulate_case = [&](PaperCase which, const PaperSetup& s, const fs::path& case_dir, bool run_plots) {
+    std::vector<Outcome> outcomes = simulateCase(which, s, case_dir, log);
+    const json case_figures = run_plots ? caseFiguresWithRuns(which, outcomes, case_dir)
+                                        : caseFigures(which, outcomes, case_dir);
+    for (const json& f : case_figures) figures.push_back(f);
+    return outcomes;
+  };
+  const std::vector<Outcome> line = simulate_case(PaperCase::line, {}, dir / "line", true);
+  const std::vector<Outcome> waypoints = simulate_case(PaperCase::waypoints, {}, dir / "waypoints", true);
+  const fs::path study_dir = dir / "bounds";
+  const BoundsStudy study = studyBounds(grid, study_dir, plot, log);
+  BoundsGrid other_grid = grid;
+  other_grid.target = otherTarget(grid.target);
+  const fs::path other_study_dir = dir / ("bounds_" + std::string(toString(other_grid.target)));
+  const BoundsStudy other_study = studyBounds(other_grid, other_study_dir, plot, log);
+  const PaperSetup other{setup.bounds, otherTarget(setup.target)};
+  const PaperSetup chosen{study.cells[study.chosen].bounds, setup.target};
+  const PaperSetup chosen_other{chosen.bounds, other.target};
+  // The paper-like bounds first (with every run's plots), then the study's chosen bounds.
+  std::vector<Variant> variants{{setupTitle(setup), setup, {}, {}, dir / "square", dir / "lookahead", {}},
+                                {setupTitle(other), other, {}, {}, dir / ("square_" + std::string(toString(other.target))),
+                                 dir / ("lookahead_" + std::string(toString(other.target))), {}},
+                                {setupTitle(chosen), chosen, {}, {}, dir / "square_chosen_bounds",
+                                 dir / "lookahead_chosen_bounds", {}},
+                                {setupTitle(chosen_other), chosen_other, {}, {},
+                                 dir / ("square_chosen_bounds_" + std::string(toString(other.target))),
+                                 dir / ("lookahead_chosen_bounds_" + std::string(toString(other.target))), {}}};
+  for (Variant& v : variants) {
+    const bool run_plots = &v == &variants.front();
+    v.square = simulate_case(PaperCase::square, v.setup, v.square_dir, run_plots);
+    v.sweep = simulate_case(PaperCase::lookahead, v.setup, v.sweep_dir, run_plots);
+    v.claims = allSquareClaims(v.square, v.sweep);
   }
-  writeText(dir / "REPORT.md", reportMarkdown(dir, outcomes[PaperCase::line], outcomes[PaperCase::waypoints],
-                                              outcomes[PaperCase::square], outcomes[PaperCase::lookahead]));
+  writeText(dir / "REPORT.md", reportMarkdown(dir, line, waypoints, variants, {{&study, study_dir},
+                                                                               {&other_study, other_study_dir}}));
   drawFigures(figures, dir, plot, log);
   log << "wrote " << (dir / "REPORT.md").string() << "\n";
 }

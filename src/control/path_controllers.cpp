@@ -43,6 +43,21 @@ std::optional<ControllerKind> controllerKindFromString(std::string_view name) {
   return std::nullopt;
 }
 
+std::string_view toString(DccTarget target) { return target == DccTarget::shortest ? "shortest" : "loop-free"; }
+
+std::optional<DccTarget> dccTargetFromString(std::string_view name) {
+  if (name == "shortest") return DccTarget::shortest;
+  if (name == "loop-free") return DccTarget::loop_free;
+  return std::nullopt;
+}
+
+bool isLoopFree(const Path& path) {
+  double net = 0.0;  // ∫κ ds, each piece κ·L + σ·L²/2 (eq. 1)
+  for (const geometry::Segment& seg : path.segments()) net += seg.length * (seg.kappa + 0.5 * seg.sigma * seg.length);
+  // net − wrapped is a whole number of turns (up to rounding): zero when it does not loop.
+  return std::abs(net - geometry::wrapAngle(path.end().theta - path.start().theta)) < geometry::kPi;
+}
+
 std::string_view toString(CommandSource source) {
   switch (source) {
     case CommandSource::planned: return "planned";
@@ -91,15 +106,37 @@ std::optional<Path> planTo(const Configuration& q, const ReferencePath& referenc
 
 }  // namespace
 
+namespace {
+
+// DccTarget::loop_free: the first target from s + LA on, kStretchStep apart, up
+// to kMaxStretch beyond LA and the reference's end, whose shortest DCC is
+// loop-free; nullopt if there is none (the planner's failures are not reasons).
+std::optional<Command> loopFreeCommand(const Configuration& q, const ReferencePath& reference, double s,
+                                       const ControllerSettings& settings) {
+  const double last = std::min(settings.lookahead_m + kMaxStretch, reference.length() - s);
+  for (int k = 1;; ++k) {
+    const double distance = settings.lookahead_m + k * kStretchStep;
+    if (distance > last) return std::nullopt;
+    std::string ignored;
+    if (auto plan = planTo(q, reference, s, distance, settings, ignored); plan && isLoopFree(*plan))
+      return Command{std::move(*plan), CommandSource::planned, "", distance};
+  }
+}
+
+}  // namespace
+
 Command dccCommand(const Configuration& q, const ReferencePath& reference, double s,
                    const ControllerSettings& settings, const Path& previous_rest) {
   std::string why;
-  if (auto plan = planTo(q, reference, s, settings.lookahead_m, settings, why))
-    return {std::move(*plan), CommandSource::planned, why};
-  if (!previous_rest.empty()) return {previous_rest, CommandSource::previous_plan, why};
-  if (auto plan = planTo(q, reference, s, 2.0 * settings.lookahead_m, settings, why))
-    return {std::move(*plan), CommandSource::farther_target, why};
-  return {unwindPath(q, settings), CommandSource::unwind, why};
+  const double la = settings.lookahead_m;
+  std::optional<Path> plan = planTo(q, reference, s, la, settings, why);
+  if (settings.target == DccTarget::loop_free && !(plan && isLoopFree(*plan)))
+    if (std::optional<Command> stretched = loopFreeCommand(q, reference, s, settings)) return std::move(*stretched);
+  if (plan) return {std::move(*plan), CommandSource::planned, why, la};
+  if (!previous_rest.empty()) return {previous_rest, CommandSource::previous_plan, why, 0.0};
+  if (auto farther = planTo(q, reference, s, 2.0 * la, settings, why))
+    return {std::move(*farther), CommandSource::farther_target, why, 2.0 * la};
+  return {unwindPath(q, settings), CommandSource::unwind, why, 0.0};
 }
 
 Path unwindPath(const Configuration& q, const ControllerSettings& settings) {
@@ -117,7 +154,7 @@ Command purePursuitCommand(const Configuration& q, const ReferencePath& referenc
   const Configuration target = reference.at(s + settings.lookahead_m);
   const double kappa = purePursuitCurvature(q, target.x, target.y, settings.bounds.kappa_max);
   return {Path({q.x, q.y, q.theta, kappa}, {{commandLength(settings), kappa, 0.0}}), CommandSource::pure_pursuit,
-          ""};
+          "", settings.lookahead_m};
 }
 
 Command controllerCommand(const Configuration& q, const ReferencePath& reference, double s,
@@ -152,7 +189,7 @@ ClosedLoopRun runClosedLoop(const ReferencePath& reference, const Configuration&
                ? Path()
                : restFrom(command.path, commandLength(settings), vehicle.state());
     run.steps.push_back({double(k) * settings.period_s, q, progress, nearest, std::move(driven), command.source,
-                         std::move(command.note)});
+                         std::move(command.note), command.target_distance_m});
     const Configuration& now = vehicle.state();
     progress = reference.project(now.x, now.y, progress, progress + window).s;
     nearest = reference.project(now.x, now.y, progress - window, progress + window);

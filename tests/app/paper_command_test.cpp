@@ -68,4 +68,48 @@ TEST(PaperCommand, OneSquareRunWritesTrajectorySummaryAndPlots) {
   EXPECT_FALSE(fs::exists(out / "figures.json"));  // the plot manifest is a temporary
 }
 
+TEST(PaperCommand, RejectsBadBoundsAndOptionsForCasesThatDoNotTakeThem) {
+  expectUsageError("square --sigma-min 2 --sigma-max 1", "sigma_max");
+  expectUsageError("square --kappa-max 0", "--kappa-max");
+  expectUsageError("line --kappa-max 2", "--kappa-max");
+  expectUsageError("waypoints --target loop-free", "--target");
+  expectUsageError("square --target least-turning", "least-turning");
+  expectUsageError("bounds --kappa-max 2", "--kappa-grid");
+  expectUsageError("bounds --kappa-grid 2,1", "increasing");
+  expectUsageError("bounds --sigma-grid 0.05", "0.05");
+  expectUsageError("square --kappa-grid 1,2", "--kappa-grid");
+}
+
+TEST(PaperCommand, SquareRunTakesBoundsAndTargetChoice) {
+  const ScratchDir scratch;
+  const fs::path out = scratch.path() / "run";
+  const ToolRun run = runPaper("square --controller dcc --speed 2 --lookahead 1.5 --kappa-max 3 --sigma-min 0.2 "
+                               "--sigma-max 20 --target loop-free --out '" + out.string() + "'");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const nlohmann::json summary = nlohmann::json::parse(readFile(out / "summary.json"));
+  EXPECT_EQ(summary["params"]["kappa_max"], 3.0);
+  EXPECT_EQ(summary["params"]["sigma_min"], 0.2);
+  EXPECT_EQ(summary["params"]["sigma_max"], 20.0);
+  EXPECT_EQ(summary["params"]["target"], "loop-free");
+  EXPECT_LE(summary["max_abs_sigma"].get<double>(), 20.0 * (1 + 1e-12));
+  EXPECT_GT(summary["max_abs_sigma"].get<double>(), 1.0);  // the paper's σmax would cap it at 1
+  EXPECT_TRUE(summary["reached_end"].get<bool>());
+}
+
+TEST(PaperCommand, BoundsStudyWritesItsTablesAndHeatMaps) {
+  const ScratchDir scratch;
+  const fs::path out = scratch.path() / "bounds";
+  const ToolRun run = runPaper("bounds --kappa-grid 10 --sigma-grid 50 --out '" + out.string() + "'");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const std::string csv = readFile(out / "bounds.csv");
+  EXPECT_EQ(csv.substr(0, csv.find(',')), "kappa_max");
+  EXPECT_NE(csv.find("\n10,0.1,50,shortest,"), std::string::npos) << csv;
+  const std::string md = readFile(out / "BOUNDS.md");
+  EXPECT_NE(md.find("κmax = 10 1/m, σmax = 50 1/m²"), std::string::npos) << md;
+  for (const char* plot : {"claims.png", "extent.png"}) {
+    const std::string png = readFile(out / plot);
+    EXPECT_EQ(png.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8)) << plot << " is not a PNG";
+  }
+}
+
 }  // namespace

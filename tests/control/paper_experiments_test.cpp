@@ -8,6 +8,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <set>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -144,6 +145,103 @@ TEST(WriteRun, WritesOneRowPerPeriodAndTheSummary) {
   EXPECT_EQ(summary["params"]["speed_mps"], 2.0);
   EXPECT_EQ(summary["max_kappa_jump"], 0.0);
   EXPECT_TRUE(fs::exists(dir / "reference.csv"));
+  fs::remove_all(dir);
+}
+
+TEST(PaperSetup, SquareAndSweepRunsTakeTheSetupsBoundsAndTarget) {
+  const PaperSetup setup{{3.0, 0.2, 20.0}, DccTarget::loop_free};
+  for (PaperCase which : {PaperCase::square, PaperCase::lookahead}) {
+    for (const PaperRun& r : paperRuns(which, setup)) {
+      EXPECT_EQ(r.settings.bounds.kappa_max, 3.0);
+      EXPECT_EQ(r.settings.bounds.sigma_min, 0.2);
+      EXPECT_EQ(r.settings.bounds.sigma_max, 20.0);
+      EXPECT_EQ(r.settings.target, DccTarget::loop_free);
+    }
+  }
+  EXPECT_EQ(paperRun(PaperCase::square, ControllerKind::dcc, 1.0, 1.5, setup).settings.bounds.kappa_max, 3.0);
+  // The default is the paper's.
+  EXPECT_EQ(paperRuns(PaperCase::square).front().settings.bounds.sigma_max, kPaperBounds.sigma_max);
+  EXPECT_EQ(paperRuns(PaperCase::square).front().settings.target, DccTarget::shortest);
+  // Line and way-points keep the paper's bounds: another setup is refused, not ignored.
+  EXPECT_THROW(paperRuns(PaperCase::line, setup), std::invalid_argument);
+  EXPECT_THROW(paperRun(PaperCase::waypoints, ControllerKind::dcc, 1.0, 3.0, setup), std::invalid_argument);
+  // σmax below σmin is refused by the single run's validation.
+  EXPECT_THROW(paperRun(PaperCase::square, ControllerKind::dcc, 1.0, 1.5, PaperSetup{{1.0, 2.0, 1.0}}),
+               std::invalid_argument);
+}
+
+TEST(QuarterTurnExtent, IsThePapersAndShrinksWithTheBounds) {
+  EXPECT_NEAR(quarterTurnExtent(kPaperBounds), 1.537, 1e-3);  // REPORT.md: 2D = 3.07 m
+  EXPECT_LT(quarterTurnExtent({1.0, 0.1, 10.0}), quarterTurnExtent({1.0, 0.1, 1.0}));
+  EXPECT_LT(quarterTurnExtent({10.0, 0.1, 10.0}), quarterTurnExtent({1.0, 0.1, 10.0}));
+  // Without a reachable κmax the turn is two clothoids and κmax stops mattering.
+  EXPECT_NEAR(quarterTurnExtent({5.0, 0.1, 1.0}), quarterTurnExtent({20.0, 0.1, 1.0}), 1e-9);
+}
+
+TEST(BoundsGrid, RejectsBadGridsNamingTheValue) {
+  const auto rejects = [](const BoundsGrid& grid, const std::string& mentioned) {
+    try {
+      validate(grid);
+      ADD_FAILURE() << "accepted a grid that should mention " << mentioned;
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find(mentioned), std::string::npos) << e.what();
+    }
+  };
+  BoundsGrid grid;
+  EXPECT_NO_THROW(validate(grid));
+  grid.kappa_max = {};
+  rejects(grid, "kappa_max");
+  grid.kappa_max = {2.0, 1.0};
+  rejects(grid, "increasing");
+  grid.kappa_max = {1.0};
+  grid.sigma_max = {0.05};  // below σmin = 0.1
+  rejects(grid, "0.05");
+  grid.sigma_max = {1.0};
+  grid.sigma_min = -1.0;
+  rejects(grid, "sigma_min");
+}
+
+// Two cells: the paper's κmax with very sharp clothoids (2D = 2.02 m, the
+// shortest DCC still loops at LA ≤ 2 m) and an agile vehicle (2D = 0.42 m).
+TEST(BoundsStudy, SaysWhichClaimsHoldInEachCellAndChoosesTheBest) {
+  const fs::path dir = fs::temp_directory_path() / ("ccpilot_bounds_test_" + std::to_string(::getpid()));
+  BoundsGrid grid;
+  grid.kappa_max = {1.0, 10.0};
+  grid.sigma_max = {50.0};
+  std::ostringstream log;
+  const BoundsStudy study =
+      runBoundsStudy(grid, dir, {"/usr/bin/python3", std::string(CCPILOT_SOURCE_DIR) + "/scripts/plot_paper.py"}, log);
+  ASSERT_EQ(study.cells.size(), 2u);
+  const auto verdict = [&](std::size_t cell, const std::string& key) {
+    for (const ClaimVerdict& c : study.cells[cell].claims)
+      if (c.key == key) return c.holds;
+    ADD_FAILURE() << "no claim " << key;
+    return false;
+  };
+  EXPECT_NEAR(study.cells[0].turn_extent_m, 1.010, 1e-3);
+  EXPECT_FALSE(verdict(0, "over_damped"));
+  EXPECT_GT(study.cells[0].worst_dcc_overshoot_m, 1.0);
+  EXPECT_TRUE(verdict(1, "over_damped"));
+  EXPECT_LT(study.cells[1].worst_dcc_overshoot_m, kSettlingTolerance);
+  EXPECT_TRUE(verdict(1, "overshoot_vs_pp"));
+  for (std::size_t cell : {0u, 1u}) EXPECT_TRUE(verdict(cell, "continuity"));
+  // Per look-ahead, the same verdict as the claim over all of them.
+  bool every_lookahead = true;
+  for (const auto& at : study.cells[1].by_lookahead) every_lookahead = every_lookahead && at.over_damped;
+  EXPECT_TRUE(every_lookahead);
+  // Neither cell has every claim hold (the settling claim fails in both), so the
+  // figures go to the one with more claims holding.
+  EXPECT_TRUE(study.smallest_holding.empty());
+  EXPECT_EQ(study.chosen, 1u);
+  std::ifstream csv(dir / "bounds.csv");
+  std::string header, row;
+  std::getline(csv, header);
+  EXPECT_NE(header.find("over_damped"), std::string::npos) << header;
+  std::size_t rows = 0;
+  while (std::getline(csv, row)) ++rows;
+  EXPECT_EQ(rows, 2u);
+  for (const char* file : {"claims.png", "extent.png", "BOUNDS.md", "runs.csv"})
+    EXPECT_TRUE(fs::exists(dir / file)) << file;
   fs::remove_all(dir);
 }
 

@@ -180,5 +180,65 @@ TEST(ControllerSettings, RejectsBadValuesNamingTheField) {
   EXPECT_EQ(controllerKindFromString("mpc"), std::nullopt);
 }
 
+TEST(LoopFree, ANetTurnOfAFullLoopTheOtherWayIsALoop) {
+  // The same end heading, +90° reached by a left quarter circle or by −270° to the right.
+  const geometry::Path left({0, 0, 0, 1}, {{kPi / 2, 1.0, 0.0}});
+  const geometry::Path loop({0, 0, 0, -1}, {{3 * kPi / 2, -1.0, 0.0}});
+  EXPECT_NEAR(geometry::wrapAngle(loop.end().theta), geometry::wrapAngle(left.end().theta), 1e-12);
+  EXPECT_TRUE(isLoopFree(left));
+  EXPECT_FALSE(isLoopFree(loop));
+  // An S-curve (out and back to the same heading) does not loop.
+  EXPECT_TRUE(isLoopFree(geometry::Path({0, 0, 0, 0}, {{1.0, 0.0, 1.0}, {2.0, 1.0, -1.0}, {1.0, -1.0, 1.0}})));
+}
+
+TEST(LoopFree, TargetChoiceNamesRoundTrip) {
+  for (DccTarget t : {DccTarget::shortest, DccTarget::loop_free})
+    EXPECT_EQ(dccTargetFromString(toString(t)), t);
+  EXPECT_EQ(dccTargetFromString("least-turning"), std::nullopt);
+}
+
+// 1 m before the square's first corner, LA = 1.5 m < 2D = 3.07 m: the shortest
+// DCC to s + LA loops outside; the loop-free choice moves the target on until it does not.
+TEST(LoopFree, MovesTheTargetOnUntilTheDccDoesNotLoop) {
+  ControllerSettings s = paperSettings(ControllerKind::dcc, 1.0, 1.5);
+  const ReferencePath square = squareTwoLaps();
+  const Configuration q{5, 0, 0, 0};
+  const Command shortest = dccCommand(q, square, 5.0, s);
+  ASSERT_EQ(shortest.source, CommandSource::planned);
+  EXPECT_FALSE(isLoopFree(shortest.path));
+  EXPECT_EQ(shortest.target_distance_m, 1.5);
+  s.target = DccTarget::loop_free;
+  const Command stretched = dccCommand(q, square, 5.0, s);
+  ASSERT_EQ(stretched.source, CommandSource::planned);
+  EXPECT_TRUE(isLoopFree(stretched.path));
+  EXPECT_GT(stretched.target_distance_m, 1.5);
+  EXPECT_LE(stretched.target_distance_m, 1.5 + kMaxStretch);
+  // It ends on the reference at the distance it reports, with the reference's heading there.
+  const Configuration target = lookaheadTarget(square, 5.0, stretched.target_distance_m, s.bounds.kappa_max);
+  EXPECT_NEAR(stretched.path.end().x, target.x, 1e-6);
+  EXPECT_NEAR(stretched.path.end().y, target.y, 1e-6);
+  // Where the shortest path is already loop-free, both choices drive it.
+  const Configuration on_edge{1, 0, 0, 0};
+  const Command plain = dccCommand(on_edge, square, 1.0, s);
+  EXPECT_EQ(plain.target_distance_m, 1.5);
+}
+
+TEST(LoopFree, SquareRunStaysContinuousAndLoopsNoMore) {
+  ControllerSettings s = paperSettings(ControllerKind::dcc, 1.0, 1.5);
+  s.target = DccTarget::loop_free;
+  const ClosedLoopRun run = runClosedLoop(squareTwoLaps(), {0, 0, 0, 0}, s, 500.0);
+  ASSERT_TRUE(run.reached_end);
+  expectContinuousWithinBounds(run, s);
+  double overshoot = 0.0;
+  std::size_t stretched = 0;
+  for (const ExecutedStep& step : run.steps) {
+    overshoot = std::max(overshoot, -step.nearest.cross_track);
+    stretched += step.target_distance_m > s.lookahead_m;
+  }
+  EXPECT_GT(stretched, 0u);
+  // The shortest DCC's loops take it 3.28 m outside (REPORT.md); without them it stays within decimetres.
+  EXPECT_LT(overshoot, 0.5);
+}
+
 }  // namespace
 }  // namespace ccpilot::control

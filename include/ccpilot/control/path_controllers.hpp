@@ -7,7 +7,8 @@
 //   DCC:  plan the whole shortest DCC path from the vehicle (with its curvature)
 //         to the target (with the reference heading and curvature there) and
 //         drive its first v·T metres; κ stays continuous and every clothoid
-//         keeps σmin ≤ |σ| ≤ σmax.
+//         keeps σmin ≤ |σ| ≤ σmax. With DccTarget::loop_free the target is
+//         moved farther along the reference until that path turns no full loop.
 //   Pure pursuit: κ = 2 sin α / d toward the target (d its distance), clipped
 //         to κmax, held for the period; κ jumps at every period boundary.
 #include <optional>
@@ -26,8 +27,32 @@ std::string_view toString(ControllerKind kind);
 /// Inverse of toString; nullopt for any other name.
 std::optional<ControllerKind> controllerKindFromString(std::string_view name);
 
+/// Which DCC path the controller drives (the paper, §2.3, picks "a target
+/// configuration ... at least separated a given LA ... satisfying specific
+/// application conditions (in order to discard multiple solutions)").
+enum class DccTarget {
+  shortest,   ///< the shortest DCC path to the target at s + LA
+  loop_free,  ///< the same, with the target moved on by kStretchStep until that path is loop-free
+};
+/// "shortest" or "loop-free".
+std::string_view toString(DccTarget target);
+/// Inverse of toString; nullopt for any other name.
+std::optional<DccTarget> dccTargetFromString(std::string_view name);
+
+/// DccTarget::loop_free moves the target along the reference this far at a time
+/// and at most kMaxStretch beyond LA (then drives the shortest path to s + LA).
+inline constexpr double kStretchStep = 0.1;  // [m]
+inline constexpr double kMaxStretch = 10.0;  // [m]
+
+/// A path is loop-free when its net heading change ∫κ ds equals the change from
+/// its start heading to its end heading wrapped to (−π, π]: it does not wind a
+/// full turn the other way round (the shortest DCC into a corner with LA < 2D
+/// turns −270° for a +90° corner).
+bool isLoopFree(const geometry::Path& path);
+
 struct ControllerSettings {
   ControllerKind kind = ControllerKind::dcc;
+  DccTarget target = DccTarget::shortest;  ///< DCC only
   double speed_mps = 1.0;    ///< constant, as in the paper
   double lookahead_m = 1.5;  ///< LA, measured along the reference
   double period_s = 0.1;     ///< control period T
@@ -54,6 +79,9 @@ struct Command {
   geometry::Path path;
   CommandSource source = CommandSource::planned;
   std::string note;  ///< why a fallback was taken (the planner's message); empty otherwise
+  /// Arc length from the vehicle's progress to the target planned to (LA unless
+  /// stretched or a fallback's 2·LA; 0 for the previous plan and the unwind).
+  double target_distance_m = 0.0;
 };
 
 /// The target at arc length s + distance: reference configuration with its
@@ -62,8 +90,8 @@ geometry::Configuration lookaheadTarget(const ReferencePath& reference, double s
                                         double kappa_max);
 
 /// DCC controller (paper §2.3) for a vehicle at q with progress s along the
-/// reference. `previous_rest` is what is left of the last period's plan from q
-/// (empty if none), the first fallback. Throws std::runtime_error if the planner
+/// reference, to the target settings.target picks. `previous_rest` is what is
+/// left of the last period's plan from q (empty if none), the first fallback. Throws std::runtime_error if the planner
 /// reports an error (a bug, not a result).
 Command dccCommand(const geometry::Configuration& q, const ReferencePath& reference, double s,
                    const ControllerSettings& settings, const geometry::Path& previous_rest = {});
@@ -100,6 +128,7 @@ struct ExecutedStep {
   geometry::Path driven;  ///< what the vehicle drove; starts with the commanded κ
   CommandSource source = CommandSource::planned;
   std::string note;
+  double target_distance_m = 0.0;  ///< Command::target_distance_m
   /// |κ commanded − κ of the state|: 0 for DCC, the jump for pure pursuit [1/m].
   double kappa_jump() const { return std::abs(driven.start().kappa - state.kappa); }
 };
