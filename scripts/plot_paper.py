@@ -219,11 +219,14 @@ def extent_figure(spec):
             points = [p for p in panel["points"] if p["holds"] == holds]
             ax.scatter([p["two_d"] for p in points], [p["la"] for p in points], c=colour, s=22,
                        edgecolors="0.3", linewidths=0.4, label=label)
-        low = min(min(p["two_d"] for p in panel["points"]), min(p["la"] for p in panel["points"]))
-        high = max(max(p["two_d"] for p in panel["points"]), max(p["la"] for p in panel["points"]))
-        ax.plot([low, high], [low, high], "--", color="0.4", lw=1, label="LA = 2D")
+        two_d = sorted({p["two_d"] for p in panel["points"]})
+        top = max(p["la"] for p in panel["points"])
+        ax.plot([x for x in two_d if x <= 1.1 * top], [x for x in two_d if x <= 1.1 * top], "--", color="0.4",
+                lw=1, label="LA = 2D")
         ax.set_xscale("log")
-        ax.set_yscale("log")
+        ticks = [0.2, 0.3, 0.5, 1, 2, 3, 5]
+        ax.set_xticks(ticks, [f"{t:g}" for t in ticks])
+        ax.set_ylim(0, 1.15 * top)
         ax.set_xlabel("2D(κmax, σmax) [m]")
         ax.set_ylabel("LA [m]")
         ax.set_title(wrapped(panel["title"]), fontsize=9)

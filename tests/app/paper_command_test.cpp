@@ -28,6 +28,13 @@ void expectUsageError(const std::string& args, const std::string& mentioned) {
   EXPECT_FALSE(fs::exists(scratch.path() / "out" / "trajectory.csv")) << args;
 }
 
+void expectPngs(const fs::path& dir, std::initializer_list<const char*> files) {
+  for (const char* plot : files) {
+    const std::string png = readFile(dir / plot);
+    EXPECT_EQ(png.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8)) << plot << " is not a PNG";
+  }
+}
+
 TEST(PaperCommand, RejectsANegativeSpeed) { expectUsageError("square --controller dcc --speed -1", "--speed"); }
 
 TEST(PaperCommand, RejectsANonPositiveLookahead) {
@@ -61,10 +68,7 @@ TEST(PaperCommand, OneSquareRunWritesTrajectorySummaryAndPlots) {
   EXPECT_EQ(summary["params"]["lookahead_m"], 3.0);
   EXPECT_TRUE(summary["reached_end"].get<bool>());
   EXPECT_GT(summary["max_kappa_jump"].get<double>(), 0.0);
-  for (const char* plot : {"path.png", "kappa.png", "sigma.png"}) {
-    const std::string png = readFile(out / plot);
-    EXPECT_EQ(png.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8)) << plot << " is not a PNG";
-  }
+  expectPngs(out, {"path.png", "kappa.png", "sigma.png"});
   EXPECT_FALSE(fs::exists(out / "figures.json"));  // the plot manifest is a temporary
 }
 
@@ -106,10 +110,7 @@ TEST(PaperCommand, BoundsStudyWritesItsTablesAndHeatMaps) {
   EXPECT_NE(csv.find("\n10,0.1,50,shortest,"), std::string::npos) << csv;
   const std::string md = readFile(out / "BOUNDS.md");
   EXPECT_NE(md.find("κmax = 10 1/m, σmax = 50 1/m²"), std::string::npos) << md;
-  for (const char* plot : {"claims.png", "extent.png"}) {
-    const std::string png = readFile(out / plot);
-    EXPECT_EQ(png.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8)) << plot << " is not a PNG";
-  }
+  expectPngs(out, {"claims.png", "extent.png"});
 }
 
 }  // namespace
