@@ -843,6 +843,12 @@ std::string boundsCsv(const BoundsStudy& study) {
   return out.str();
 }
 
+std::string numbers(const std::vector<double>& values, const std::string& separator) {
+  std::string out;
+  for (double v : values) out += (out.empty() ? "" : separator) + number(v);
+  return out;
+}
+
 std::string boundsText(const geometry::CurvatureBounds& b) {
   return "κmax = " + number(b.kappa_max) + " 1/m, σmax = " + number(b.sigma_max) + " 1/m²";
 }
@@ -900,12 +906,7 @@ json boundsFigures(const BoundsStudy& study, const fs::path& dir) {
 std::string boundsMarkdown(const fs::path& root, const fs::path& dir, const BoundsStudy& study) {
   const BoundsGrid& grid = study.grid;
   std::ostringstream md;
-  const auto list = [](const std::vector<double>& values) {
-    std::string out;
-    for (double v : values) out += (out.empty() ? "" : ", ") + number(v);
-    return out;
-  };
-  md << "Grid: κmax ∈ {" << list(grid.kappa_max) << "} 1/m × σmax ∈ {" << list(grid.sigma_max)
+  md << "Grid: κmax ∈ {" << numbers(grid.kappa_max, ", ") << "} 1/m × σmax ∈ {" << numbers(grid.sigma_max, ", ")
      << "} 1/m², σmin = " << number(grid.sigma_min) << " 1/m², α = 1 (every clothoid at σmax), target: "
      << toString(grid.target) << " DCC. Each cell runs the square grid (v ∈ {0.5, 1, 2} m/s × LA ∈ {1, 1.5, 2, 3} "
         "m) and the look-ahead sweep (v = 1 m/s, LA 1–5 m), DCC and pure pursuit (which takes κmax only), and "
@@ -1064,6 +1065,66 @@ std::string studyCount(const StudyFiles& files, const std::string& key) {
          std::string(toString(study.grid.target)) + " DCC)";
 }
 
+// "κmax = 10 1/m, σmax = 50 1/m² (2D = 0.42 m) or …" for the given cells.
+std::string cellsText(const BoundsStudy& study, const std::vector<std::size_t>& cells) {
+  std::string out;
+  for (std::size_t i : cells)
+    out += (out.empty() ? "" : " or ") + boundsText(study.cells[i].bounds) + " (2D = " +
+           metres(2 * study.cells[i].turn_extent_m, 2) + " m)";
+  return out;
+}
+
+// The answer first: how many square claims hold for each setup, and where the
+// bounds studies find them holding.
+std::string inShort(const std::vector<Variant>& variants, const std::vector<StudyFiles>& studies) {
+  const auto held = [](const std::vector<ClaimVerdict>& claims) {
+    const auto n = std::count_if(claims.begin(), claims.end(), [](const ClaimVerdict& c) { return c.holds; });
+    return std::to_string(n) + " of " + std::to_string(claims.size());
+  };
+  std::ostringstream md;
+  md << "## In short\n\n";
+  for (const Variant& v : variants) {
+    std::vector<std::string> holding;
+    for (const ClaimVerdict& c : v.claims)
+      if (c.holds) holding.push_back(c.key);
+    double worst = 0.0;
+    for (const auto* outcomes : {&v.square, &v.sweep})
+      for (const Outcome& o : *outcomes)
+        if (isDcc(o.run)) worst = std::max(worst, o.metrics.overshoot_m);
+    md << "- " << v.title << ": " << held(v.claims) << " square claims hold"
+       << (holding.empty() ? std::string() : " (" + joined(holding, holding.size()) + ")")
+       << "; DCC's largest overshoot " << metres(worst) << " m.\n";
+  }
+  for (const StudyFiles& files : studies) {
+    const BoundsStudy& study = *files.study;
+    md << "- Bounds study, " << toString(study.grid.target) << " DCC, " << study.cells.size() << " cells (κmax "
+       << numbers(study.grid.kappa_max, ", ") << " 1/m × σmax " << numbers(study.grid.sigma_max, ", ") << " 1/m²): ";
+    if (study.smallest_holding.empty()) {
+      md << "no cell has every square claim hold; at most " << held(study.cells[study.chosen].claims) << " (at "
+         << boundsText(study.cells[study.chosen].bounds) << ")";
+    } else {
+      md << "every square claim holds in "
+         << std::count_if(study.cells.begin(), study.cells.end(), [](const BoundsCell& cell) { return cell.allHold(); })
+         << " cells, the smallest " << cellsText(study, study.smallest_holding);
+    }
+    const auto& claims = study.cells.front().claims;
+    for (std::size_t c = 0; c < claims.size(); ++c) {
+      if (claims[c].key != "over_damped") continue;
+      const std::vector<std::size_t> smallest =
+          smallestCells(study.cells, [c](const BoundsCell& cell) { return cell.claims[c].holds; });
+      const auto n = std::count_if(study.cells.begin(), study.cells.end(),
+                                   [c](const BoundsCell& cell) { return cell.claims[c].holds; });
+      md << "; DCC is over-damped in " << n << " cells"
+         << (smallest.empty() ? std::string() : ", the smallest " + cellsText(study, smallest));
+    }
+    md << ".\n";
+  }
+  md << "\nThe claim keys are bounds.csv's columns; a setup is checked on eight claims, the study's seven and the "
+        "sweep restricted to LA ≥ 2D (long_lookahead); the tables below give each claim in full with its "
+        "evidence.\n\n";
+  return md.str();
+}
+
 std::string reportMarkdown(const fs::path& root, const std::vector<Outcome>& line,
                            const std::vector<Outcome>& waypoints, const std::vector<Variant>& variants,
                            const std::vector<StudyFiles>& studies) {
@@ -1080,7 +1141,7 @@ std::string reportMarkdown(const fs::path& root, const std::vector<Outcome>& lin
      << root.generic_string()
      << "` (deterministic: the same build writes the same numbers; about a minute of CPU); do not edit by "
         "hand.\n\n"
-     << "## Set-up\n\n"
+     << inShort(variants, studies) << "## Set-up\n\n"
      << "- Exact kinematic simulation of eq. 1 at constant speed: every control period (T = " << number(kPeriod)
      << " s) the vehicle drives the commanded curvature/sharpness profile in closed form (clothoids, arcs, "
         "lines), no integration error.\n"
@@ -1283,8 +1344,10 @@ void validate(const BoundsGrid& grid) {
 BoundsStudy runBoundsStudy(const BoundsGrid& grid, const fs::path& dir, const PlotTool& plot, std::ostream& log) {
   BoundsStudy study = studyBounds(grid, dir, plot, log);
   writeText(dir / "BOUNDS.md", "# Where the paper's square claims hold\n\nGenerated by `ccpilot paper bounds --out " +
-                                   dir.generic_string() + "`; do not edit by hand.\n\n" +
-                                   boundsMarkdown(dir, dir, study));
+                                   dir.generic_string() + " --kappa-grid " + numbers(grid.kappa_max, ",") +
+                                   " --sigma-grid " + numbers(grid.sigma_max, ",") + " --sigma-min " +
+                                   number(grid.sigma_min) + " --target " + std::string(toString(grid.target)) +
+                                   "`; do not edit by hand.\n\n" + boundsMarkdown(dir, dir, study));
   log << "wrote " << (dir / "BOUNDS.md").string() << "\n";
   return study;
 }
