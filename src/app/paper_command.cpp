@@ -92,11 +92,13 @@ void addPaperCommand(CLI::App& parent, CommandAction& run) {
   auto* kappa_grid = cmd->add_option("--kappa-grid", options->grid.kappa_max,
                                      "bounds, all: the study's kappa_max values [1/m], increasing, comma-separated")
                          ->delimiter(',')
-                         ->check(kPositive);
+                         ->check(kPositive)
+                         ->capture_default_str();
   auto* sigma_grid = cmd->add_option("--sigma-grid", options->grid.sigma_max,
                                      "bounds, all: the study's sigma_max values [1/m^2], increasing, comma-separated")
                          ->delimiter(',')
-                         ->check(kPositive);
+                         ->check(kPositive)
+                         ->capture_default_str();
   cmd->callback([options, controller, speed, lookahead, kappa_max, sigma_min, sigma_max, target, kappa_grid,
                  sigma_grid, &run] {
     PaperOptions& o = *options;

@@ -2,6 +2,7 @@
 // code 2 and a message, and one quick run writes every file it promises.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -108,6 +109,7 @@ TEST(PaperCommand, BoundsStudyWritesItsTablesAndHeatMaps) {
   const std::string csv = readFile(out / "bounds.csv");
   EXPECT_EQ(csv.substr(0, csv.find(',')), "kappa_max");
   EXPECT_NE(csv.find("\n10,0.1,50,shortest,"), std::string::npos) << csv;
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 2) << "the grid replaces the default one: one cell\n" << csv;
   const std::string md = readFile(out / "BOUNDS.md");
   EXPECT_NE(md.find("κmax = 10 1/m, σmax = 50 1/m²"), std::string::npos) << md;
   expectPngs(out, {"claims.png", "extent.png"});
