@@ -104,10 +104,6 @@ std::optional<Path> planTo(const Configuration& q, const ReferencePath& referenc
   return std::nullopt;
 }
 
-}  // namespace
-
-namespace {
-
 // DccTarget::loop_free: the first target from s + LA on, kStretchStep apart, up
 // to kMaxStretch beyond LA and the reference's end, whose shortest DCC is
 // loop-free; nullopt if there is none (the planner's failures are not reasons).

@@ -91,8 +91,8 @@ geometry::Configuration lookaheadTarget(const ReferencePath& reference, double s
 
 /// DCC controller (paper §2.3) for a vehicle at q with progress s along the
 /// reference, to the target settings.target picks. `previous_rest` is what is
-/// left of the last period's plan from q (empty if none), the first fallback. Throws std::runtime_error if the planner
-/// reports an error (a bug, not a result).
+/// left of the last period's plan from q (empty if none), the first fallback.
+/// Throws std::runtime_error if the planner reports an error (a bug, not a result).
 Command dccCommand(const geometry::Configuration& q, const ReferencePath& reference, double s,
                    const ControllerSettings& settings, const geometry::Path& previous_rest = {});
 
