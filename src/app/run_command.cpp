@@ -157,7 +157,7 @@ void addRunCommand(CLI::App& parent, CommandAction& run) {
                 << "  wall time " << s["wall_time_s"].get<double>() << " s, real-time factor "
                 << std::lround(s["real_time_factor"].get<double>()) << "\n"
                 << "outputs: " << r.out_dir.string()
-                << "/ (fcd.xml, collisions.xml, ego.csv, summary.json, lanes.json, plans.jsonl, series.csv)\n";
+                << "/ (fcd.xml, collisions.xml, ego.csv, summary.json, lanes.json, plans.jsonl, series.csv; see the README's Outputs)\n";
       if (!a->no_plots) {
         try {  // a plot that fails is a warning: the run itself succeeded
           for (const auto& png : sumo::plotRun(r.out_dir, shippedScriptsDir()))

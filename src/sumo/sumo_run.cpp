@@ -265,7 +265,12 @@ class ControlledVehicle {
                            step_.min_gap, step_.min_ttc});
   }
 
-  bool arrived() const { return controller_->position().s >= corridor_->length() - kRouteEndMarginM; }
+  /// At its route's end: within two steps' travel of it, so the run ends
+  /// before the lane centres' end would hold it back (SUMO's fcd would read
+  /// that as a deceleration).
+  bool arrived(double dt) const {
+    return controller_->position().s + 2.0 * controller_->speed() * dt >= corridor_->length() - kRouteEndMarginM;
+  }
 
   const control::HighwayController& controller() const { return *controller_; }
   control::HighwayController& controller() { return *controller_; }
@@ -571,7 +576,7 @@ RunResult runWith(const Scenario& scenario, const RunOptions& options) {
         throw std::runtime_error("SUMO teleported the ego '" + ego + "' at t = " + fixed(sim_time, 1) + " s");
       if (!ego_present()) {
         // SUMO removed it: at its route's end when SUMO drives it, else early.
-        if (driven && !driven->arrived())
+        if (driven && !driven->arrived(dt))
           throw std::runtime_error("SUMO removed the ego '" + ego + "' at t = " + fixed(sim_time, 1) +
                                    " s before the end of its route");
         arrived = true;
@@ -590,7 +595,7 @@ RunResult runWith(const Scenario& scenario, const RunOptions& options) {
       }
       // ccpilot drives to the route's end: there the run is over, as when SUMO
       // removes a vehicle it drives there.
-      if (driven && driven->arrived()) {
+      if (driven && driven->arrived(dt)) {
         arrived = true;
         summary["note"] = "ego arrived at the end of its route at t = " + fixed(now, 1) + " s";
         break;
