@@ -18,6 +18,7 @@ find_package(SUMO CONFIG REQUIRED PATHS /usr/share/sumo/cmake)
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
 find_package(PNG REQUIRED)
+find_package(X11 REQUIRED)  # the screen size and whether the display opens, for sumo-gui
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 
@@ -34,7 +35,8 @@ endfunction()
 
 ccpilot_layer(geometry DEPS Eigen3::Eigen)
 ccpilot_layer(control DEPS ccpilot_geometry nlohmann_json::nlohmann_json)
-ccpilot_layer(sumo DEPS ccpilot_control SUMO::libsumocpp SUMO::libtracicpp nlohmann_json::nlohmann_json pugixml::pugixml)
+ccpilot_layer(sumo DEPS ccpilot_control SUMO::libsumocpp SUMO::libtracicpp nlohmann_json::nlohmann_json pugixml::pugixml
+  X11::X11)
 ccpilot_layer(app DEPS ccpilot_sumo CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(ccpilot_app PRIVATE
   CCPILOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" CCPILOT_VERSION="${PROJECT_VERSION}")

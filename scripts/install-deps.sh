@@ -8,7 +8,7 @@ packages=(
   libcli11-dev nlohmann-json3-dev libpugixml-dev
   sumo sumo-tools
   python3 python3-matplotlib python3-numpy python3-mpmath
-  xvfb xauth libpng-dev
+  xvfb xauth libpng-dev libx11-dev ffmpeg
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -78,10 +78,14 @@ void addRunCommand(CLI::App& parent, CommandAction& run) {
     std::vector<control::CommandedChange> commands;
     for (const auto& text : a->lane_changes) commands.push_back(parseLaneChange(text));
     run = [a, commands] {
-      if (a->gui && !sumo::displayAvailable()) {
-        std::cerr << "ccpilot run: --gui needs an X display (DISPLAY is not set); run headless and replay with\n"
-                     "  xvfb-run -a -s \"-screen 0 1280x800x24\" ccpilot replay OUTDIR --screenshots DIR\n";
-        return kExitUsage;
+      if (a->gui) {
+        try {
+          sumo::screenSize();
+        } catch (const sumo::NoDisplayError& e) {
+          std::cerr << "ccpilot run: --gui: " << e.what() << "; run headless and replay with\n"
+                       "  xvfb-run -a -s \"-screen 0 1280x800x24\" ccpilot replay OUTDIR --video FILE.mp4\n";
+          return kExitUsage;
+        }
       }
       sumo::Scenario scenario;
       try {

@@ -188,6 +188,9 @@ std::string Gui::Vehicle::getVehicleClass(const std::string& id) {
 std::string Gui::Vehicle::getRoadID(const std::string& id) {
   return guarded([&] { return libtraci::Vehicle::getRoadID(id); });
 }
+std::string Gui::Vehicle::getLaneID(const std::string& id) {
+  return guarded([&] { return libtraci::Vehicle::getLaneID(id); });
+}
 int Gui::Vehicle::getLaneIndex(const std::string& id) {
   return guarded([&] { return libtraci::Vehicle::getLaneIndex(id); });
 }
@@ -243,20 +246,39 @@ namespace {
 const std::string kView = "View #0";
 const std::string kPlanPolygon = "ccpilot_plan", kManoeuvreLabel = "ccpilot_manoeuvre";
 const libsumo::TraCIColor kEgoColour(230, 20, 20), kPlanColour(0, 170, 255), kLabelColour(0, 0, 0, 0);
-constexpr double kViewWidth = 200.0;     // [m] of road across the window
 constexpr double kPlanSampleStep = 1.0;  // [m] between drawn points of the planned path
 constexpr double kPlanLineWidth = 0.3;   // [m]
 constexpr double kLabelOffset = 9.0;     // [m] left of the ego, clear of its lane
 constexpr int kPlanLayer = 100;          // above lanes and vehicles
 
-// The manoeuvre label is a POI's type, shown as text readable on road and ground.
-constexpr const char* kViewSettings = R"(<viewsettings>
+// Lanes are coloured by this lane parameter (sumo-gui's "by param (numerical,
+// lanewise)" scheme, laneEdgeMode 32 in SUMO 1.15): 1 on the ego's lane, -1 on
+// lanes no vehicle may use, unset (read as a huge value) or 0 elsewhere.
+const std::string kLaneRoleParam = "ccpilot.lane";
+const std::string kEgoLaneRole = "1", kRoadRole = "0", kClosedLaneRole = "-1";
+
+// Lane markings are sumo-gui's own (white, 0.1 m, dashed between lanes of one
+// direction): drawn only at lane width exaggeration 1 and above 5 px/m, hence
+// the view's width (ViewOptions). Road grey on grass, the ego's lane blue-grey;
+// vehicle ids in white on a dark box; the manoeuvre label is a POI's type.
+constexpr const char* kViewSettings = R"xml(<viewsettings>
     <scheme name="ccpilot">
-        <vehicles vehicleQuality="2"/>
-        <pois poiType_show="1" poiType_size="40" poiType_color="255,140,0" poiType_constantSize="1"/>
+        <opengl antialiase="0" dither="0"/>
+        <background backgroundColor="120,150,100" showGrid="0"/>
+        <edges laneEdgeMode="32" laneParam="ccpilot.lane" laneShowBorders="1" showLinkDecals="0" widthExaggeration="1">
+            <colorScheme name="by param (numerical, lanewise)" interpolated="0">
+                <entry color="150,150,140" threshold="-1"/>
+                <entry color="90,90,90" threshold="0"/>
+                <entry color="70,95,135" threshold="1"/>
+                <entry color="90,90,90" threshold="2"/>
+            </colorScheme>
+        </edges>
+        <vehicles vehicleQuality="2" vehicleName_show="1" vehicleName_size="60" vehicleName_color="255,255,255"
+                  vehicleName_bgColor="0,0,0,140" vehicleName_constantSize="1"/>
+        <pois poiType_show="1" poiType_size="60" poiType_color="255,200,60" poiType_bgColor="0,0,0,140" poiType_constantSize="1"/>
     </scheme>
 </viewsettings>
-)";
+)xml";
 
 fs::path uniqueSettingsFile() {
   static std::atomic<int> counter{0};
@@ -266,7 +288,11 @@ fs::path uniqueSettingsFile() {
 
 }  // namespace
 
-GuiView::GuiView(bool quit_at_end) : settings_file_(uniqueSettingsFile()), quit_at_end_(quit_at_end) {
+GuiView::GuiView(bool quit_at_end, const ViewOptions& view)
+    : settings_file_(uniqueSettingsFile()),
+      quit_at_end_(quit_at_end),
+      view_(view),
+      window_(view.window.value_or(screenSize())) {  // screenSize() also checks the display
   std::ofstream out(settings_file_);
   out << kViewSettings;
   if (!out) throw std::runtime_error("cannot write the sumo-gui view settings " + settings_file_.string());
@@ -280,22 +306,57 @@ GuiView::~GuiView() {
 std::vector<std::string> GuiView::command(const std::vector<std::string>& sumo_command) const {
   std::vector<std::string> cmd{"sumo-gui"};
   cmd.insert(cmd.end(), sumo_command.begin() + 1, sumo_command.end());
-  cmd.insert(cmd.end(), {"--start", "true", "--gui-settings-file", settings_file_.string(), "--window-size", "1280,800",
-                         "--window-pos", "0,0"});
+  cmd.insert(cmd.end(), {"--start", "true", "--gui-settings-file", settings_file_.string(), "--window-size",
+                         std::to_string(window_.width) + "," + std::to_string(window_.height), "--window-pos", "0,0"});
   if (quit_at_end_) cmd.insert(cmd.end(), {"--quit-on-end", "true"});
   return cmd;
 }
 
-void GuiView::followEgo(const std::string& ego, double x, double y) {
+namespace {
+
+// sumo-gui lays its window out after it has accepted the TraCI connection:
+// until then the view's canvas is 1×1 px, its visible boundary square, and a
+// screenshot taken then is 1×1 px. Waits until the boundary is not square and
+// has not changed over a few reads (a square canvas waits out the timeout).
+void awaitLayout() {
+  constexpr auto kPoll = std::chrono::milliseconds(20), kTimeout = std::chrono::milliseconds(5000);
+  constexpr int kStableReads = 3;
+  const auto deadline = std::chrono::steady_clock::now() + kTimeout;
+  std::vector<libsumo::TraCIPosition> last;
+  for (int stable = 0; stable < kStableReads && std::chrono::steady_clock::now() < deadline;) {
+    const auto corners = libtraci::GUI::getBoundary(kView).value;
+    const bool laid_out = corners.size() == 2 && std::abs((corners[1].x - corners[0].x) - (corners[1].y - corners[0].y)) >
+                                                     1e-9 * (corners[1].x - corners[0].x);
+    const bool same = last.size() == 2 && corners.size() == 2 && corners[0].x == last[0].x &&
+                      corners[0].y == last[0].y && corners[1].x == last[1].x && corners[1].y == last[1].y;
+    stable = laid_out && same ? stable + 1 : 0;
+    last = corners;
+    std::this_thread::sleep_for(kPoll);
+  }
+}
+
+}  // namespace
+
+void GuiView::followEgo(const std::string& ego, double x, double y, const std::string& lane) {
   guarded([&] {
+    if (!prepared_) {
+      awaitLayout();
+      // A lane that allows no class at all (a verge): getAllowed says so only
+      // together with getDisallowed, both being empty for "every class".
+      for (const auto& id : libtraci::Lane::getIDList())
+        if (id.front() != ':' && libtraci::Lane::getAllowed(id).empty() && !libtraci::Lane::getDisallowed(id).empty())
+          libtraci::Lane::setParameter(id, kLaneRoleParam, kClosedLaneRole);
+      prepared_ = true;
+    }
+    // The whole view from the ego's pose alone, every frame: the same time
+    // gives the same picture. A boundary 1 m high is fitted by its width.
+    libtraci::GUI::setBoundary(kView, x - 0.5 * view_.width_m, y - 0.5, x + 0.5 * view_.width_m, y + 0.5);
+    if (lane.empty()) return;
     libtraci::Vehicle::setColor(ego, kEgoColour);
-    // Zoom is relative to the whole network; scale it to kViewWidth of road.
-    const auto visible = libtraci::GUI::getBoundary(kView).value;
-    const double width = visible.size() == 2 ? visible[1].x - visible[0].x : 0.0;
-    if (width > 0) libtraci::GUI::setZoom(kView, libtraci::GUI::getZoom(kView) * width / kViewWidth);
-    // Tracking takes over only once the ego is on the road; centre on it until then.
-    libtraci::GUI::setOffset(kView, x, y);
-    libtraci::GUI::trackVehicle(kView, ego);
+    if (lane == ego_lane_) return;
+    if (!ego_lane_.empty()) libtraci::Lane::setParameter(ego_lane_, kLaneRoleParam, kRoadRole);
+    libtraci::Lane::setParameter(lane, kLaneRoleParam, kEgoLaneRole);
+    ego_lane_ = lane;
   });
 }
 
@@ -332,8 +393,38 @@ void GuiView::showPlan(const geometry::Path& plan, const std::string& manoeuvre)
   plan_shown_ = true;
 }
 
-void GuiView::screenshot(const fs::path& png) const {
+void GuiView::screenshot(const fs::path& png) {
   guarded([&] { libtraci::GUI::screenshot(kView, png.string()); });
+  pending_screenshots_.push_back(png);
+}
+
+namespace {
+
+// A PNG is complete once it ends with its IEND chunk (length, "IEND", CRC).
+bool pngComplete(const fs::path& png) {
+  std::ifstream in(png, std::ios::binary | std::ios::ate);
+  constexpr std::streamoff kIendChunk = 12;
+  if (!in || in.tellg() < kIendChunk) return false;
+  in.seekg(-kIendChunk, std::ios::end);
+  char tail[kIendChunk] = {};
+  in.read(tail, kIendChunk);
+  return in && std::memcmp(tail + 4, "IEND", 4) == 0;
+}
+
+}  // namespace
+
+void GuiView::awaitScreenshots() {
+  constexpr auto kPoll = std::chrono::milliseconds(2);
+  constexpr auto kTimeout = std::chrono::seconds(60);
+  const auto deadline = std::chrono::steady_clock::now() + kTimeout;
+  for (const auto& png : pending_screenshots_)
+    while (!pngComplete(png)) {
+      if (sumoGuiExited()) throw GuiClosedError("the sumo-gui window was closed");
+      if (std::chrono::steady_clock::now() > deadline)
+        throw std::runtime_error("sumo-gui did not save the screenshot " + png.string() + " within 60 s");
+      std::this_thread::sleep_for(kPoll);
+    }
+  pending_screenshots_.clear();
 }
 
 StepPacer::StepPacer(std::chrono::duration<double> period)

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "ccpilot/geometry/path.hpp"
+#include "ccpilot/sumo/gui_view.hpp"
 
 namespace ccpilot::sumo {
 
@@ -49,6 +50,7 @@ struct Gui {
     static double getMaxSpeed(const std::string& id);
     static std::string getVehicleClass(const std::string& id);
     static std::string getRoadID(const std::string& id);
+    static std::string getLaneID(const std::string& id);
     static int getLaneIndex(const std::string& id);
     static double getLateralLanePosition(const std::string& id);
     static void setLaneChangeMode(const std::string& id, int mode);
@@ -75,31 +77,45 @@ struct Gui {
   };
 };
 
-/// What ccpilot shows in sumo-gui, live or replayed: the ego in red and
-/// followed by the view, the path planned at the step as a line from the ego,
-/// and the manoeuvre as a label beside it.
+/// What ccpilot shows in sumo-gui, live or replayed: a view `width_m` across
+/// centred on the ego in every frame, the ego red, the lane it is on
+/// highlighted, the lane markings (drawn by sumo-gui from the gui-settings file
+/// below), other vehicles with their ids, the path planned at the step as a
+/// line from the ego and the manoeuvre as a label beside it.
 class GuiView {
  public:
   /// quit_at_end: sumo-gui exits when the client closes (screenshots, tests);
-  /// otherwise the window stays open until the user closes it.
-  explicit GuiView(bool quit_at_end);
+  /// otherwise the window stays open until the user closes it. Without
+  /// view.window the window is the X screen's size (NoDisplayError if none).
+  explicit GuiView(bool quit_at_end, const ViewOptions& view = {});
   ~GuiView();
   GuiView(const GuiView&) = delete;
   GuiView& operator=(const GuiView&) = delete;
 
   /// `sumo_command` (binary first) for sumo-gui, with the view's options added.
   std::vector<std::string> command(const std::vector<std::string>& sumo_command) const;
-  /// Colours the ego, centres the view on its pose (x, y) [m] and tracks it.
-  void followEgo(const std::string& ego, double x, double y);
+  /// Before a step: centres the view on `centre` (x, y) [m], the ego's middle
+  /// where the step puts it, at the view's width. `lane`: the ego's lane, or
+  /// empty while the ego is not in the simulation; then nothing is coloured.
+  void followEgo(const std::string& ego, double x, double y, const std::string& lane);
   /// Draws `plan` (empty: hides the line) and labels it with `manoeuvre`.
   void showPlan(const geometry::Path& plan, const std::string& manoeuvre);
   /// Saves the view as PNG after the next simulation step.
-  void screenshot(const std::filesystem::path& png) const;
+  void screenshot(const std::filesystem::path& png);
+  /// After that step: waits until sumo-gui has saved every screenshot asked
+  /// for. sumo-gui draws them in its own thread while it goes on serving
+  /// TraCI, so without this a later step's poses or view could get into them.
+  void awaitScreenshots();
 
  private:
   std::filesystem::path settings_file_;
   bool quit_at_end_;
+  ViewOptions view_;
+  WindowSize window_;
   bool plan_shown_ = false;
+  bool prepared_ = false;
+  std::string ego_lane_;
+  std::vector<std::filesystem::path> pending_screenshots_;
 };
 
 /// Sleeps so that successive wait() calls are `period` apart in wall time

@@ -3,7 +3,9 @@
 #include <pugixml.hpp>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <iostream>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -17,6 +19,7 @@
 #include "ccpilot/sumo/fcd_reader.hpp"
 #include "ccpilot/sumo/sumo_frame.hpp"
 #include "gui_api.hpp"
+#include "video.hpp"
 
 namespace ccpilot::sumo {
 namespace fs = std::filesystem;
@@ -153,6 +156,7 @@ std::map<long, PlannedStep> readPlans(const fs::path& file) {
 struct Recording {
   fs::path sumocfg;
   std::string ego;
+  double ego_length = 0.0;  ///< [m]; 0 if the summary lacks it (the view then centres the front bumper)
   Network net;
   std::vector<fs::path> route_files;
   FcdData fcd;
@@ -170,6 +174,7 @@ Recording readRecording(const fs::path& out_dir) {
     summary = json::parse(in);
     r.sumocfg = summary.at("sumocfg").get<std::string>();
     r.ego = summary.at("ego").get<std::string>();
+    r.ego_length = summary.value("ego_length_m", 0.0);
   } catch (const json::exception& e) {
     throw ReplayInputError(summary_file.string() + ": " + e.what());
   }
@@ -276,14 +281,47 @@ void checkOptions(const ReplayOptions& o) {
   if (!(o.begin <= o.end))
     throw std::invalid_argument("ReplayOptions.begin (" + std::to_string(o.begin) + ") must not be after end (" +
                                 std::to_string(o.end) + ")");
+  if (o.fps < 1) throw std::invalid_argument("ReplayOptions.fps must be >= 1, got " + std::to_string(o.fps));
+  if (!(std::isfinite(o.view.width_m) && o.view.width_m > 0))
+    throw std::invalid_argument("ReplayOptions.view.width_m must be > 0, got " + std::to_string(o.view.width_m));
+  if (o.view.window && (o.view.window->width < 1 || o.view.window->height < 1))
+    throw std::invalid_argument("ReplayOptions.view.window must be at least 1x1 px");
 }
+
+/// The width of a PNG [px] from its IHDR chunk (bytes 16–19, big-endian); 0 if unreadable.
+int pngWidth(const fs::path& png) {
+  std::ifstream in(png, std::ios::binary);
+  unsigned char header[24] = {};
+  if (!in.read(reinterpret_cast<char*>(header), sizeof header)) return 0;
+  return int(header[16]) << 24 | int(header[17]) << 16 | int(header[18]) << 8 | int(header[19]);
+}
+
+/// "\r  t = 12.3 / 40.0 s, frame 123/1000" on stderr, at most a few times a second.
+class ProgressLine {
+ public:
+  explicit ProgressLine(bool enabled) : enabled_(enabled) {}
+  void show(double t, double last_t, std::size_t step, std::size_t steps) {
+    if (!enabled_) return;
+    const auto now = std::chrono::steady_clock::now();
+    if (shown_ && now - last_ < std::chrono::milliseconds(200) && step + 1 < steps) return;
+    last_ = now;
+    shown_ = true;
+    std::cerr << "\r  rendering t = " << fixed(t, 1) << " / " << fixed(last_t, 1) << " s, step " << step + 1 << "/"
+              << steps << std::flush;
+  }
+  void done(const std::string& then) {
+    if (!enabled_) return;
+    if (shown_) std::cerr << "\n";
+    if (!then.empty()) std::cerr << "  " << then << "\n";
+  }
+
+ private:
+  bool enabled_;
+  bool shown_ = false;
+  std::chrono::steady_clock::time_point last_;
+};
 
 }  // namespace
-
-bool displayAvailable() {
-  const char* display = std::getenv("DISPLAY");
-  return display && *display;
-}
 
 ReplayResult replayRun(const fs::path& out_dir, const ReplayOptions& options) {
   checkOptions(options);
@@ -306,9 +344,29 @@ ReplayResult replayRun(const fs::path& out_dir, const ReplayOptions& options) {
                            fixed(frames.begin()->first / kTimeKeysPerSecond, 2) + " to " +
                            fixed(frames.rbegin()->first / kTimeKeysPerSecond, 2) + " s)");
   const long first_key = first->first, last_key = std::prev(last)->first;
+  const std::size_t steps = std::size_t((last_key - first_key) / step_keys) + 1;
   const VehicleTypes types(rec.route_files);
-  if (!displayAvailable()) throw NoDisplayError("sumo-gui needs an X display and DISPLAY is not set");
+  std::optional<VideoWriter> video;
+  if (!options.video.empty()) video.emplace(options.video, options.fps);
+  const std::vector<int> video_frames =
+      video ? framesPerStep(steps, dt, options.speed.value_or(1.0), options.fps) : std::vector<int>{};
+  const bool interactive = options.screenshot_dir.empty() && !video;
+  // Before anything starts: NoDisplayError names the problem (unset, or no X server there).
+  GuiView view(/*quit_at_end=*/!interactive, options.view);
   if (!options.screenshot_dir.empty()) fs::create_directories(options.screenshot_dir);
+
+  // The view is centred on the ego's middle; until it appears in the window,
+  // on where it first does (or was last, if it left before --begin).
+  const auto middle = [&](const FcdSample& s) {
+    return vehicleMiddle({s.x, s.y}, fromSumoAngleDeg(s.angle_deg), rec.ego_length);
+  };
+  Eigen::Vector2d ego_centre = middle(*first->second.front().second);  // no ego in the fcd: some vehicle
+  if (const auto it = rec.fcd.vehicles.find(rec.ego); it != rec.fcd.vehicles.end() && !it->second.empty()) {
+    const auto& samples = it->second;
+    const auto next = std::find_if(samples.begin(), samples.end(),
+                                   [&](const FcdSample& s) { return timeKey(s.t) >= first_key; });
+    ego_centre = middle(next != samples.end() ? *next : samples.back());
+  }
 
   ReplayResult result;
   const ScratchFile types_file{fs::temp_directory_path() /
@@ -324,14 +382,13 @@ ReplayResult replayRun(const fs::path& out_dir, const ReplayOptions& options) {
     args.insert(args.end(), {"--additional-files", types_file.path.string()});
   }
   if (!std::getenv("SUMO_HOME")) setenv("SUMO_HOME", "/usr/share/sumo", 0);
-  const bool interactive = options.screenshot_dir.empty();
-  GuiView view(/*quit_at_end=*/!interactive);
   Gui::Simulation::start(view.command(args));
   ReplayedTraffic traffic(rec.net, types);
+  ProgressLine progress(options.progress && !interactive);
   double now = first_key / kTimeKeysPerSecond;
   try {
-    bool following = false;
-    StepPacer pacer(std::chrono::duration<double>(options.speed ? dt / *options.speed : 0.0));
+    // Pacing is for the window only: screenshots and videos go as fast as sumo-gui draws.
+    StepPacer pacer(std::chrono::duration<double>(interactive && options.speed ? dt / *options.speed : 0.0));
     const Frame no_vehicles;
     for (long key = first_key; key <= last_key; key += step_keys, ++result.steps) {
       now = key / kTimeKeysPerSecond;
@@ -339,22 +396,27 @@ ReplayResult replayRun(const fs::path& out_dir, const ReplayOptions& options) {
       const Frame& frame = at == frames.end() ? no_vehicles : at->second;
       traffic.place(frame);
       const auto ego = std::find_if(frame.begin(), frame.end(), [&](const auto& e) { return e.first == rec.ego; });
-      if (!following && ego != frame.end()) {
-        view.followEgo(rec.ego, ego->second->x, ego->second->y);
-        following = true;
-      }
+      if (ego != frame.end()) ego_centre = middle(*ego->second);
+      view.followEgo(rec.ego, ego_centre.x(), ego_centre.y(), ego != frame.end() ? ego->second->lane : "");
       const auto plan = rec.plans.find(key);
       view.showPlan(plan != rec.plans.end() && ego != frame.end() ? plan->second.path : geometry::Path{},
                     plan != rec.plans.end() ? plan->second.manoeuvre : "");
       const bool final_step = key + step_keys > last_key;
-      if (!interactive && (result.steps % std::size_t(options.every) == 0 || final_step)) {
+      fs::path video_frame;
+      if (video && video_frames[result.steps] > 0) {
+        video_frame = video->addFrame(video_frames[result.steps]);
+        view.screenshot(video_frame);
+      }
+      if (!options.screenshot_dir.empty() && (result.steps % std::size_t(options.every) == 0 || final_step)) {
         char name[32];
         std::snprintf(name, sizeof name, "t%07.2f.png", now);
         result.screenshots.push_back({now, options.screenshot_dir / name});
         view.screenshot(result.screenshots.back().file);
       }
       Gui::Simulation::step();
+      view.awaitScreenshots();
       traffic.readBack(frame, result);
+      progress.show(now, last_key / kTimeKeysPerSecond, result.steps, steps);
       pacer.wait();
     }
   } catch (const GuiClosedError& e) {
@@ -374,6 +436,17 @@ ReplayResult replayRun(const fs::path& out_dir, const ReplayOptions& options) {
   }
   result.vehicles = traffic.vehiclesSeen();
   Gui::Simulation::close();
+  const fs::path first_png = !result.screenshots.empty() ? result.screenshots.front().file
+                             : video                      ? video->firstFrame()
+                                                          : fs::path{};
+  if (!first_png.empty()) result.pixels_per_metre = pngWidth(first_png) / options.view.width_m;
+  if (video) {
+    progress.done("encoding " + options.video.string() + " with ffmpeg");
+    result.video_frames = video->encode();
+    result.video_duration_s = double(result.video_frames) / options.fps;
+  } else {
+    progress.done("");
+  }
   return result;
 }
 

@@ -82,6 +82,10 @@ Footprint vehicleFootprint(const Eigen::Vector2d& front_bumper, double heading_r
   return Footprint{{front_bumper - half_width, front_bumper + half_width, rear + half_width, rear - half_width}};
 }
 
+Eigen::Vector2d vehicleMiddle(const Eigen::Vector2d& front_bumper, double heading_rad, double length_m) {
+  return front_bumper - 0.5 * length_m * Eigen::Vector2d(std::cos(heading_rad), std::sin(heading_rad));
+}
+
 bool footprintsOverlap(const Footprint& a, const Footprint& b) {
   return !hasSeparatingAxis(a, b) && !hasSeparatingAxis(b, a);
 }

@@ -335,10 +335,6 @@ RunResult runWith(const Scenario& scenario, const RunOptions& options) {
       Api::Vehicle::setLaneChangeMode(ego, 0);
       Api::Vehicle::setSpeedMode(ego, 0);
     }
-    if (view) {
-      const auto p = Api::Vehicle::getPosition(ego);
-      view->followEgo(ego, p.x, p.y);
-    }
     StepPacer pacer(std::chrono::duration<double>(view ? dt : 0.0));
     std::vector<control::CommandedChange> sumo_commands = options.commands;
     double last_progress = 0.0;
@@ -377,6 +373,13 @@ RunResult runWith(const Scenario& scenario, const RunOptions& options) {
         const int lane = Api::Vehicle::getLaneIndex(ego) + sumo_commands.front().direction;
         Api::Vehicle::changeLane(ego, lane, 5.0);
         sumo_commands.erase(sumo_commands.begin());
+      }
+      if (view) {  // centred on the ego's middle where this step puts it (SUMO moves it when it drives)
+        const auto p = Api::Vehicle::getPosition(ego);
+        const Eigen::Vector2d middle =
+            ccpilot_drives ? vehicleMiddle({row.x, row.y}, row.theta, params.ego_length)
+                           : vehicleMiddle({p.x, p.y}, fromSumoAngleDeg(Api::Vehicle::getAngle(ego)), params.ego_length);
+        view->followEgo(ego, middle.x(), middle.y(), Api::Vehicle::getLaneID(ego));
       }
       Api::Simulation::step();
       ++steps;

@@ -42,8 +42,15 @@ constexpr double kMinGreyVariance = 100.0;
 // view's 200 m width; a few dozen is a safe floor that absence cannot reach.
 constexpr int kMinColourPixels = 30;
 constexpr int kColourTolerance = 12;  // per 8-bit channel
-// A planned path this long is ≥ 60 px at the view's 200 m across 1270 px.
+// A planned path this long is ≥ 120 px at the view's 100 m across 1270 px.
 constexpr double kLongPlan = 10.0;  // [m]
+// The box around the ego's red pixels centres on its middle to a pixel
+// (0.08 m at 12.7 px/m); a view tracking it a step late is off by 3 m.
+constexpr double kCentreTolerance = 0.2;  // [m]
+// A lane marking, dashed 3 m on 3 m off, whitens half its row of pixels;
+// vehicle ids (white text) never a fifth.
+constexpr double kMarkingRowFraction = 0.2;
+constexpr int kWhiteLevel = 235;  // per 8-bit channel
 
 const fs::path kScenarios = fs::path(CCPILOT_SOURCE_DIR) / "sumo_scenarios";
 
@@ -105,6 +112,60 @@ int pixelsOfColour(const Image& image, Rgb colour) {
   return count;
 }
 
+/// Runs of consecutive pixel rows that are lane markings (white across a fifth
+/// of the row or more): on a straight east-west road, one per line of paint.
+int markingLines(const Image& image) {
+  int lines = 0;
+  bool in_line = false;
+  for (int row = 0; row < image.height; ++row) {
+    int white = 0;
+    for (int col = 0; col < image.width; ++col) {
+      const unsigned char* p = &image.rgb[3 * (std::size_t(row) * image.width + col)];
+      white += p[0] >= kWhiteLevel && p[1] >= kWhiteLevel && p[2] >= kWhiteLevel;
+    }
+    const bool marking = white >= kMarkingRowFraction * image.width;
+    lines += marking && !in_line;
+    in_line = marking;
+  }
+  return lines;
+}
+
+/// The box around the pixels of one colour: its centre [px] and the pixel count.
+struct ColourBox {
+  double centre_x = 0, centre_y = 0;
+  int pixels = 0;
+};
+
+ColourBox boxOfColour(const Image& image, Rgb colour) {
+  int x0 = image.width, x1 = -1, y0 = image.height, y1 = -1;
+  ColourBox box;
+  for (int row = 0; row < image.height; ++row)
+    for (int col = 0; col < image.width; ++col) {
+      const unsigned char* p = &image.rgb[3 * (std::size_t(row) * image.width + col)];
+      if (std::abs(p[0] - colour.r) <= kColourTolerance && std::abs(p[1] - colour.g) <= kColourTolerance &&
+          std::abs(p[2] - colour.b) <= kColourTolerance) {
+        x0 = std::min(x0, col), x1 = std::max(x1, col), y0 = std::min(y0, row), y1 = std::max(y1, row);
+        ++box.pixels;
+      }
+    }
+  // Pixel i covers [i, i + 1): the box's centre is halfway between its outer edges.
+  if (box.pixels > 0) box.centre_x = 0.5 * (x0 + x1 + 1), box.centre_y = 0.5 * (y0 + y1 + 1);
+  return box;
+}
+
+/// Pixels that differ between two images of one size (all of them if the sizes differ).
+std::size_t differingPixels(const Image& a, const Image& b) {
+  if (a.width != b.width || a.height != b.height) return std::max(a.rgb.size(), b.rgb.size()) / 3;
+  std::size_t n = 0;
+  for (std::size_t i = 0; i + 2 < a.rgb.size(); i += 3)
+    n += a.rgb[i] != b.rgb[i] || a.rgb[i + 1] != b.rgb[i + 1] || a.rgb[i + 2] != b.rgb[i + 2];
+  return n;
+}
+
+// highway_overtake: lanes 1–3 open, lane 0 a verge: white lines at its right
+// edge, between 1|2 and 2|3 (dashed), and at lane 3's left edge.
+constexpr int kHighwayMarkingLines = 4;
+
 // GuiView's colours (src/sumo/gui_api.cpp).
 constexpr Rgb kEgoRed{230, 20, 20};
 constexpr Rgb kPlanBlue{0, 170, 255};
@@ -120,6 +181,37 @@ std::map<long, double> planLengths(const fs::path& plans_jsonl) {
     lengths[std::lround(plan.at("t").get<double>() * 10)] = length;
   }
   return lengths;
+}
+
+struct VideoProbe {
+  std::string codec;
+  int frames = -1, width = 0;
+  double duration_s = -1.0;
+};
+
+/// What ffprobe reads from a video file: codec, decoded frame count, width, duration.
+VideoProbe probeVideo(const fs::path& file) {
+  const std::string command = "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
+                              "stream=codec_name,nb_read_frames,width:format=duration -of json '" +
+                              file.string() + "'";
+  std::string text;
+  if (FILE* pipe = ::popen(command.c_str(), "r")) {
+    char buffer[4096];
+    for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0;) text.append(buffer, n);
+    ::pclose(pipe);
+  }
+  VideoProbe probe;
+  const auto j = nlohmann::json::parse(text, nullptr, /*allow_exceptions=*/false);
+  if (j.is_discarded() || !j.contains("streams") || j["streams"].empty()) {
+    ADD_FAILURE() << "ffprobe cannot read " << file << ": " << text;
+    return probe;
+  }
+  const auto& stream = j["streams"][0];
+  probe.codec = stream.value("codec_name", "");
+  probe.frames = std::stoi(stream.value("nb_read_frames", "-1"));
+  probe.width = stream.value("width", 0);
+  probe.duration_s = std::stod(j["format"].value("duration", "-1"));
+  return probe;
 }
 
 std::size_t sampleCount(const FcdData& fcd) {
@@ -151,7 +243,12 @@ TEST(Gui, ReplayPutsEveryVehicleAtItsRecordedPoseAndSavesScreenshots) {
     const Image image = readPng(png);
     EXPECT_GT(image.width * image.height, 0) << png;
     EXPECT_GT(greyVariance(image), kMinGreyVariance) << png;
-    EXPECT_GE(pixelsOfColour(image, kEgoRed), kMinColourPixels) << png << ": ego not highlighted";
+    EXPECT_EQ(markingLines(image), kHighwayMarkingLines) << png << ": lane markings not drawn across the road";
+    const ColourBox ego = boxOfColour(image, kEgoRed);
+    EXPECT_GE(ego.pixels, kMinColourPixels) << png << ": ego not highlighted";
+    const double px_per_m = image.width / ViewOptions{}.width_m;
+    EXPECT_NEAR(ego.centre_x, 0.5 * image.width, kCentreTolerance * px_per_m) << png << ": ego not centred";
+    EXPECT_NEAR(ego.centre_y, 0.5 * image.height, kCentreTolerance * px_per_m) << png << ": ego not centred";
     // Lane keeping plans a step or two ahead only; lane changes plan tens of metres.
     const auto plan = plan_lengths.find(std::lround(t * 10));
     if (plan == plan_lengths.end()) {
@@ -163,6 +260,57 @@ TEST(Gui, ReplayPutsEveryVehicleAtItsRecordedPoseAndSavesScreenshots) {
   }
   // The overtake's first lane change (about 1 to 7 s) is in the window.
   EXPECT_GE(frames_with_long_plans, 3);
+}
+
+TEST(Gui, SameTimeGivesTheSamePictureWhateverBeginAndEvery) {
+  ScratchDir scratch;
+  const fs::path run = scratch.path() / "run";
+  recordRun(run, 4.0);
+  ReplayOptions from_start;
+  from_start.screenshot_dir = scratch.path() / "from_start";
+  from_start.every = 10;  // 0, 1, 2, 3, and the last step (3.9 s)
+  ReplayOptions later;
+  later.screenshot_dir = scratch.path() / "later";
+  later.begin = 1.7;
+  later.every = 3;  // 1.7, 2.0, 2.3, …, 3.5, 3.8, and the last step
+  const ReplayResult a = replayRun(run, from_start), b = replayRun(run, later);
+  std::map<long, fs::path> by_time;
+  for (const auto& [t, png] : a.screenshots) by_time[std::lround(t * 10)] = png;
+  int compared = 0;
+  for (const auto& [t, png] : b.screenshots) {
+    const auto same = by_time.find(std::lround(t * 10));
+    if (same == by_time.end()) continue;
+    ++compared;
+    EXPECT_EQ(differingPixels(readPng(same->second), readPng(png)), 0u) << same->second << " vs " << png;
+  }
+  EXPECT_EQ(compared, 2);  // 2.0 and 3.9 s
+}
+
+TEST(Gui, VideoHasTheFramesAndDurationOfItsSpeedAndFrameRate) {
+  ScratchDir scratch;
+  const fs::path run = scratch.path() / "run";
+  recordRun(run, 3.0);  // 30 steps of 0.1 s
+  // A small window keeps the test quick; 50 m across its ~630 px keeps the markings.
+  const std::string common = "replay '" + run.string() + "' --window 640x480 --view-width 50";
+  const fs::path mp4 = scratch.path() / "overtake.mp4", gif = scratch.path() / "overtake.gif";
+  const ToolRun video = runCcpilot(common + " --video '" + mp4.string() + "' --speed 2");
+  ASSERT_EQ(video.exit_code, 0) << video.err;
+  EXPECT_NE(video.err.find("rendering t = "), std::string::npos) << video.err;  // the progress line
+  // 3 s at twice real time is 1.5 s of video, 37.5 frames at 25 fps: 38 frames, 1.52 s.
+  EXPECT_NE(video.out.find("38 frames at 25 fps, 1.52 s"), std::string::npos) << video.out;
+  const VideoProbe probe = probeVideo(mp4);
+  EXPECT_EQ(probe.codec, "h264");
+  EXPECT_EQ(probe.frames, 38);
+  EXPECT_NEAR(probe.duration_s, 1.52, 1e-3);
+  // At four times real time and 10 fps a frame shows every fourth step: 0.75 s of video, 7.5 frames: 8, 0.8 s.
+  const ToolRun animated = runCcpilot(common + " --video '" + gif.string() + "' --speed 4 --fps 10 --quiet");
+  ASSERT_EQ(animated.exit_code, 0) << animated.err;
+  EXPECT_EQ(animated.err.find("rendering"), std::string::npos) << animated.err;  // --quiet
+  const VideoProbe gif_probe = probeVideo(gif);
+  EXPECT_EQ(gif_probe.codec, "gif");
+  EXPECT_EQ(gif_probe.frames, 8);
+  EXPECT_NEAR(gif_probe.duration_s, 0.8, 1e-3);
+  EXPECT_LE(gif_probe.width, 640);
 }
 
 TEST(Gui, LiveRunDrivesTheSameTrajectoryAsTheHeadlessRun) {
@@ -226,6 +374,42 @@ TEST(ReplayInput, TimeWindowWithoutStepsIsRejected) {
   options = {};
   options.every = 0;
   EXPECT_THROW(replayRun(run, options), std::invalid_argument);
+}
+
+TEST(ReplayInput, BadArgumentsExitWithUsageCode) {
+  ScratchDir scratch;
+  const fs::path run = scratch.path() / "run";
+  recordRun(run, 1.0);
+  const std::string replay = "replay '" + run.string() + "'";
+  struct Case {
+    std::string args, message;
+  };
+  const std::vector<Case> cases{
+      {"replay --video x.mp4", "outdir is required"},
+      {replay + " --video '" + (scratch.path() / "no_such_dir" / "x.mp4").string() + "'", "cannot be written"},
+      {replay + " --video '" + (scratch.path() / "x.avi").string() + "'", "must be .mp4 (H.264) or .gif"},
+      {replay + " --video '" + scratch.path().string() + "/.mp4'", "must be .mp4"},
+      {replay + " --window 1280", "expected WIDTHxHEIGHT"},
+      {replay + " --window 0x600", "expected WIDTHxHEIGHT"},
+      {replay + " --view-width -5", "--view-width"},
+      {replay + " --fps 0", "--fps"},
+      {replay + " --speed 0", "--speed"},
+  };
+  for (const auto& c : cases) {
+    const ToolRun r = runCcpilot(c.args, "env -u DISPLAY");
+    EXPECT_EQ(r.exit_code, 2) << c.args << "\n" << r.err;
+    EXPECT_NE(r.err.find(c.message), std::string::npos) << c.args << "\n" << r.err;
+  }
+  // Without ffmpeg on PATH --video says so before anything is rendered.
+  const ToolRun no_ffmpeg = runCcpilot(replay + " --video '" + (scratch.path() / "x.mp4").string() + "'",
+                                       "env -u DISPLAY PATH=/nonexistent");
+  EXPECT_EQ(no_ffmpeg.exit_code, 2) << no_ffmpeg.err;
+  EXPECT_NE(no_ffmpeg.err.find("needs ffmpeg, which is not on PATH"), std::string::npos) << no_ffmpeg.err;
+  // A DISPLAY that names no X server is reported as such.
+  const ToolRun bad_display = runCcpilot(replay + " --screenshots '" + (scratch.path() / "png").string() + "'",
+                                         "env DISPLAY=:987654");
+  EXPECT_EQ(bad_display.exit_code, 2) << bad_display.err;
+  EXPECT_NE(bad_display.err.find("cannot open the X display DISPLAY=:987654"), std::string::npos) << bad_display.err;
 }
 
 TEST(ReplayInput, NoDisplayPointsToXvfbRun) {

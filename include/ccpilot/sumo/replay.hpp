@@ -5,8 +5,10 @@
 // run's network without its routes, with the routes' vehicle types; every
 // vehicle of the run's fcd.xml is added when it first appears, put at its
 // recorded pose each step (moveToXY, keepRoute 2, SUMO's own angle) and removed
-// when it disappears. The ego is red and followed by the view; the path planned
-// at the step (plans.jsonl) is drawn from it, labelled with the manoeuvre.
+// when it disappears. Every frame is centred on the ego (red, its lane
+// highlighted; before it departs, on its first recorded pose), so a time looks
+// the same whatever --begin and --every; the path planned at the step
+// (plans.jsonl) is drawn from it, labelled with the manoeuvre.
 //
 // What replay reads from OUTDIR: fcd.xml, summary.json ("sumocfg", "ego") and,
 // when the ego was driven by ccpilot, plans.jsonl (see sumo_run.cpp).
@@ -18,6 +20,8 @@
 #include <string>
 #include <vector>
 
+#include "ccpilot/sumo/gui_view.hpp"
+
 namespace ccpilot::sumo {
 
 /// OUTDIR is not a replayable run: a file is missing or malformed, or the fcd
@@ -27,21 +31,30 @@ class ReplayInputError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// sumo-gui cannot open a window: DISPLAY is not set.
-class NoDisplayError : public std::runtime_error {
+/// --video needs ffmpeg and it is not on PATH.
+class MissingToolError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
 
 struct ReplayOptions {
-  /// Real-time factor (> 0); unset: as fast as sumo-gui draws.
+  /// Real-time factor (> 0): of the window when neither screenshots nor a video
+  /// are asked for (unset: as fast as sumo-gui draws), of the video (unset: 1).
   std::optional<double> speed;
   /// PNGs go here (created), one every `every` steps and after the last one;
-  /// sumo-gui then quits. Empty: the window stays open until the user closes it.
+  /// sumo-gui then quits. Empty, and no video: the window stays open until the
+  /// user closes it.
   std::filesystem::path screenshot_dir;
   int every = 10;
+  /// An .mp4 (H.264) or .gif written with ffmpeg from one screenshot a video
+  /// frame; sumo-gui then quits. Empty: none.
+  std::filesystem::path video;
+  int fps = 25;  ///< video frames a second
   double begin = -std::numeric_limits<double>::infinity();  ///< first fcd time to show [s]
   double end = std::numeric_limits<double>::infinity();     ///< last fcd time to show [s]
+  ViewOptions view;
+  /// A progress line on stderr while screenshots or a video are rendered.
+  bool progress = false;
 };
 
 struct Screenshot {
@@ -59,15 +72,17 @@ struct ReplayResult {
   std::string worst_vehicle;
   double worst_time = 0.0;
   std::vector<Screenshot> screenshots;
+  std::size_t video_frames = 0;  ///< frames written to options.video
+  double video_duration_s = 0.0;
+  /// The view's scale [px/m] (canvas width over options.view.width_m).
+  double pixels_per_metre = 0.0;
   /// Set when the user closed the window before the end: the fcd time then [s].
   std::optional<double> closed_at;
 };
 
-/// Checks OUTDIR (ReplayInputError), then the display (NoDisplayError), then
-/// replays; std::runtime_error when sumo-gui fails.
+/// Checks OUTDIR and the video file (ReplayInputError), ffmpeg for a video
+/// (MissingToolError), then the display (NoDisplayError), then replays;
+/// std::runtime_error when sumo-gui or ffmpeg fails.
 ReplayResult replayRun(const std::filesystem::path& out_dir, const ReplayOptions& options);
-
-/// Whether an X display is set (DISPLAY), which sumo-gui needs.
-bool displayAvailable();
 
 }  // namespace ccpilot::sumo

@@ -41,6 +41,10 @@ struct Footprint {
 Footprint vehicleFootprint(const Eigen::Vector2d& front_bumper, double heading_rad, double length_m,
                            double width_m);
 
+/// The middle of a vehicle whose front-bumper centre is `front_bumper`,
+/// facing heading_rad, length_m long.
+Eigen::Vector2d vehicleMiddle(const Eigen::Vector2d& front_bumper, double heading_rad, double length_m);
+
 /// True when the two rectangles share interior points (separating-axis test
 /// on the four edge normals). Rectangles that only touch do not overlap.
 bool footprintsOverlap(const Footprint& a, const Footprint& b);
