@@ -105,6 +105,17 @@ TEST(SumoFrame, FootprintRejectsBadDimensions) {
   expectRejected([] { vehicleFootprint({0.0, std::nan("")}, 0.0, 5.0, 1.8); }, "front_bumper.y");
 }
 
+TEST(SumoFrame, VehicleMiddleIsHalfALengthBehindTheFrontBumper) {
+  // The footprint's corners average to the middle, whatever the heading.
+  for (const double heading : {0.0, 0.7, -2.5, M_PI}) {
+    const Footprint f = vehicleFootprint({3.0, -4.0}, heading, 5.0, 1.8);
+    const Eigen::Vector2d corners_mean = 0.25 * (f.corners[0] + f.corners[1] + f.corners[2] + f.corners[3]);
+    const Eigen::Vector2d middle = vehicleMiddle({3.0, -4.0}, heading, 5.0);
+    EXPECT_NEAR((middle - corners_mean).norm(), 0.0, 1e-12) << heading;
+    EXPECT_NEAR((middle - Eigen::Vector2d(3.0, -4.0)).norm(), 2.5, 1e-12) << heading;
+  }
+}
+
 TEST(SumoFrame, CarsInLineOverlapOnlyWhenCloserThanALength) {
   const Footprint leader = vehicleFootprint({20.0, 0.0}, 0.0, 5.0, 1.8);
   EXPECT_TRUE(footprintsOverlap(leader, leader));
