@@ -290,12 +290,13 @@ TEST(Gui, VideoHasTheFramesAndDurationOfItsSpeedAndFrameRate) {
   ScratchDir scratch;
   const fs::path run = scratch.path() / "run";
   recordRun(run, 3.0);  // 30 steps of 0.1 s
-  // A small window keeps the test quick; 50 m across its ~630 px keeps the markings.
-  const std::string common = "replay '" + run.string() + "' --window 640x480 --view-width 50";
+  // A small window keeps the test quick.
+  const std::string common = "replay '" + run.string() + "' --window 640x480";
   const fs::path mp4 = scratch.path() / "overtake.mp4", gif = scratch.path() / "overtake.gif";
-  const ToolRun video = runCcpilot(common + " --video '" + mp4.string() + "' --speed 2");
+  const ToolRun video = runCcpilot(common + " --view-width 50 --video '" + mp4.string() + "' --speed 2");
   ASSERT_EQ(video.exit_code, 0) << video.err;
   EXPECT_NE(video.err.find("rendering t = "), std::string::npos) << video.err;  // the progress line
+  EXPECT_EQ(video.err.find("lane markings need"), std::string::npos) << video.err;  // 12.6 px/m
   // 3 s at twice real time is 1.5 s of video, 37.5 frames at 25 fps: 38 frames, 1.52 s.
   EXPECT_NE(video.out.find("38 frames at 25 fps, 1.52 s"), std::string::npos) << video.out;
   const VideoProbe probe = probeVideo(mp4);
@@ -306,6 +307,8 @@ TEST(Gui, VideoHasTheFramesAndDurationOfItsSpeedAndFrameRate) {
   const ToolRun animated = runCcpilot(common + " --video '" + gif.string() + "' --speed 4 --fps 10 --quiet");
   ASSERT_EQ(animated.exit_code, 0) << animated.err;
   EXPECT_EQ(animated.err.find("rendering"), std::string::npos) << animated.err;  // --quiet
+  // The default 100 m across ~630 px: 6.3 px/m, too coarse for the markings, and said so.
+  EXPECT_NE(animated.err.find("lane markings need 10"), std::string::npos) << animated.err;
   const VideoProbe gif_probe = probeVideo(gif);
   EXPECT_EQ(gif_probe.codec, "gif");
   EXPECT_EQ(gif_probe.frames, 8);
