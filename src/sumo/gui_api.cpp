@@ -74,18 +74,20 @@ std::string exitDescription(int status) {
   return "stopped";
 }
 
-// Whether sumo-gui has exited (reaping it), allowing it a moment to finish:
-// its socket closes while the process is still on its way out.
+// Whether sumo-gui has exited, now (reaping it).
+bool sumoGuiGone() {
+  if (sumo_gui_pid > 0 && ::waitpid(sumo_gui_pid, nullptr, WNOHANG) == sumo_gui_pid) sumo_gui_pid = -1;
+  return sumo_gui_pid <= 0;
+}
+
+// Whether sumo-gui has exited, allowing it a moment to finish: its socket
+// closes while the process is still on its way out.
 bool sumoGuiExited() {
   constexpr auto kExitGrace = std::chrono::seconds(1);
   const auto deadline = std::chrono::steady_clock::now() + kExitGrace;
-  while (sumo_gui_pid > 0) {
-    if (::waitpid(sumo_gui_pid, nullptr, WNOHANG) == sumo_gui_pid) {
-      sumo_gui_pid = -1;
-    } else {
-      if (std::chrono::steady_clock::now() > deadline) return false;
-      std::this_thread::sleep_for(kStartPoll);
-    }
+  while (!sumoGuiGone()) {
+    if (std::chrono::steady_clock::now() > deadline) return false;
+    std::this_thread::sleep_for(kStartPoll);
   }
   return true;
 }
@@ -325,10 +327,11 @@ void awaitLayout() {
   std::vector<libsumo::TraCIPosition> last;
   for (int stable = 0; stable < kStableReads && std::chrono::steady_clock::now() < deadline;) {
     const auto corners = libtraci::GUI::getBoundary(kView).value;
-    const bool laid_out = corners.size() == 2 && std::abs((corners[1].x - corners[0].x) - (corners[1].y - corners[0].y)) >
-                                                     1e-9 * (corners[1].x - corners[0].x);
-    const bool same = last.size() == 2 && corners.size() == 2 && corners[0].x == last[0].x &&
-                      corners[0].y == last[0].y && corners[1].x == last[1].x && corners[1].y == last[1].y;
+    if (corners.size() != 2) break;  // not a boundary: nothing to wait for
+    const double width = corners[1].x - corners[0].x, height = corners[1].y - corners[0].y;
+    const bool laid_out = std::abs(width - height) > 1e-9 * width;
+    const bool same = last.size() == 2 && corners[0].x == last[0].x && corners[0].y == last[0].y &&
+                      corners[1].x == last[1].x && corners[1].y == last[1].y;
     stable = laid_out && same ? stable + 1 : 0;
     last = corners;
     std::this_thread::sleep_for(kPoll);
@@ -419,7 +422,7 @@ void GuiView::awaitScreenshots() {
   const auto deadline = std::chrono::steady_clock::now() + kTimeout;
   for (const auto& png : pending_screenshots_)
     while (!pngComplete(png)) {
-      if (sumoGuiExited()) throw GuiClosedError("the sumo-gui window was closed");
+      if (sumoGuiGone()) throw GuiClosedError("the sumo-gui window was closed");
       if (std::chrono::steady_clock::now() > deadline)
         throw std::runtime_error("sumo-gui did not save the screenshot " + png.string() + " within 60 s");
       std::this_thread::sleep_for(kPoll);
