@@ -353,7 +353,9 @@ void GuiView::followEgo(const std::string& ego, double x, double y, const std::s
     }
     // The whole view from the ego's pose alone, every frame: the same time
     // gives the same picture. A boundary 1 m high is fitted by its width.
-    libtraci::GUI::setBoundary(kView, x - 0.5 * view_.width_m, y - 0.5, x + 0.5 * view_.width_m, y + 0.5);
+    centre_x_ = x;
+    centre_y_ = y;
+    setView();
     if (lane.empty()) return;
     libtraci::Vehicle::setColor(ego, kEgoColour);
     if (lane == ego_lane_) return;
@@ -396,8 +398,48 @@ void GuiView::showPlan(const geometry::Path& plan, const std::string& manoeuvre)
   plan_shown_ = true;
 }
 
+void GuiView::setView() const {
+  libtraci::GUI::setBoundary(kView, centre_x_ - 0.5 * view_.width_m, centre_y_ - 0.5, centre_x_ + 0.5 * view_.width_m,
+                             centre_y_ + 0.5);
+}
+
+bool GuiView::viewIsSet() const {
+  const auto corners = libtraci::GUI::getBoundary(kView).value;
+  if (corners.size() != 2) return false;
+  const double tolerance = 1e-6 * view_.width_m;
+  return std::abs(0.5 * (corners[0].x + corners[1].x) - centre_x_) < tolerance &&
+         std::abs(0.5 * (corners[0].y + corners[1].y) - centre_y_) < tolerance &&
+         std::abs((corners[1].x - corners[0].x) - view_.width_m) < tolerance;
+}
+
+// sumo-gui's drawing thread reads the view's boundary, fits it to the canvas
+// and writes it back while it paints; a boundary set by TraCI during that
+// paint is lost (the next screenshot then shows the view of an earlier
+// frame). Before a screenshot the view is therefore read back until it has
+// held for a few consecutive reads, and set again whenever it was lost.
+void GuiView::settleView() const {
+  constexpr auto kPoll = std::chrono::milliseconds(4);
+  constexpr auto kTimeout = std::chrono::seconds(10);
+  constexpr int kHeldReads = 3;
+  const auto deadline = std::chrono::steady_clock::now() + kTimeout;
+  for (int held = 0; held < kHeldReads;) {
+    if (std::chrono::steady_clock::now() > deadline)
+      throw std::runtime_error("sumo-gui does not keep the view set for the screenshot");
+    std::this_thread::sleep_for(kPoll);
+    if (viewIsSet()) {
+      ++held;
+    } else {
+      held = 0;
+      setView();
+    }
+  }
+}
+
 void GuiView::screenshot(const fs::path& png) {
-  guarded([&] { libtraci::GUI::screenshot(kView, png.string()); });
+  guarded([&] {
+    settleView();
+    libtraci::GUI::screenshot(kView, png.string());
+  });
   pending_screenshots_.push_back(png);
 }
 

@@ -108,6 +108,10 @@ class GuiView {
   void awaitScreenshots();
 
  private:
+  void setView() const;
+  bool viewIsSet() const;
+  void settleView() const;
+
   std::filesystem::path settings_file_;
   bool quit_at_end_;
   ViewOptions view_;
@@ -116,6 +120,7 @@ class GuiView {
   bool prepared_ = false;
   std::string ego_lane_;
   std::vector<std::filesystem::path> pending_screenshots_;
+  double centre_x_ = 0.0, centre_y_ = 0.0;  ///< of the view [m], as followEgo set it
 };
 
 /// Sleeps so that successive wait() calls are `period` apart in wall time
