@@ -412,11 +412,12 @@ bool GuiView::viewIsSet() const {
          std::abs((corners[1].x - corners[0].x) - view_.width_m) < tolerance;
 }
 
-// sumo-gui's drawing thread reads the view's boundary, fits it to the canvas
-// and writes it back while it paints; a boundary set by TraCI during that
-// paint is lost (the next screenshot then shows the view of an earlier
-// frame). Before a screenshot the view is therefore read back until it has
-// held for a few consecutive reads, and set again whenever it was lost.
+// A boundary set by TraCI while sumo-gui's drawing thread paints is
+// sometimes lost: read back, the view is then an earlier frame's, and so is
+// the next screenshot's (about one frame in 150 without this; presumably the
+// paint writes back the boundary it read, fitted to the canvas). Before a
+// screenshot the view is read back until it has held for a few consecutive
+// reads, and set again whenever it was lost.
 void GuiView::settleView() const {
   constexpr auto kPoll = std::chrono::milliseconds(4);
   constexpr auto kTimeout = std::chrono::seconds(10);
