@@ -532,10 +532,6 @@ RunResult runWith(const Scenario& scenario, const RunOptions& options) {
       std::stable_sort(sumo_commands.begin(), sumo_commands.end(),
                        [](const auto& a, const auto& b) { return a.time < b.time; });
     }
-    if (view) {
-      const auto p = Api::Vehicle::getPosition(ego);
-      view->followEgo(ego, p.x, p.y);
-    }
     {  // ego.csv starts where SUMO's fcd does: at the ego's departure. A state
        // read after a step to time T is the one SUMO's fcd writes at T − dt.
       const auto p = Api::Vehicle::getPosition(ego);
@@ -567,6 +563,22 @@ RunResult runWith(const Scenario& scenario, const RunOptions& options) {
                                    sim_time});
         }
         sumo_commands.erase(sumo_commands.begin());
+      }
+      if (view) {  // centred on the ego's middle where this step puts it (SUMO moves it when it drives)
+        const auto p = Api::Vehicle::getPosition(ego);
+        const Eigen::Vector2d middle =
+            ccpilot_drives ? vehicleMiddle({row.x, row.y}, row.theta, params.ego_length)
+                           : vehicleMiddle({p.x, p.y}, fromSumoAngleDeg(Api::Vehicle::getAngle(ego)), params.ego_length);
+        view->followEgo(ego, middle.x(), middle.y(), Api::Vehicle::getLaneID(ego));
+      }
+      if (view) {  // centred on the ego's middle where this step puts it (SUMO moves it when it drives)
+        const double length = summary["ego_length_m"].get<double>();
+        const auto p = Api::Vehicle::getPosition(ego);
+        const Eigen::Vector2d middle =
+            driven ? vehicleMiddle({driven->controller().state().x, driven->controller().state().y},
+                                   driven->controller().state().theta, length)
+                   : vehicleMiddle({p.x, p.y}, fromSumoAngleDeg(Api::Vehicle::getAngle(ego)), length);
+        view->followEgo(ego, middle.x(), middle.y(), Api::Vehicle::getLaneID(ego));
       }
       Api::Simulation::step();
       ++steps;
