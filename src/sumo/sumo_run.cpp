@@ -565,13 +565,6 @@ RunResult runWith(const Scenario& scenario, const RunOptions& options) {
         sumo_commands.erase(sumo_commands.begin());
       }
       if (view) {  // centred on the ego's middle where this step puts it (SUMO moves it when it drives)
-        const auto p = Api::Vehicle::getPosition(ego);
-        const Eigen::Vector2d middle =
-            ccpilot_drives ? vehicleMiddle({row.x, row.y}, row.theta, params.ego_length)
-                           : vehicleMiddle({p.x, p.y}, fromSumoAngleDeg(Api::Vehicle::getAngle(ego)), params.ego_length);
-        view->followEgo(ego, middle.x(), middle.y(), Api::Vehicle::getLaneID(ego));
-      }
-      if (view) {  // centred on the ego's middle where this step puts it (SUMO moves it when it drives)
         const double length = summary["ego_length_m"].get<double>();
         const auto p = Api::Vehicle::getPosition(ego);
         const Eigen::Vector2d middle =
