@@ -28,7 +28,8 @@ TEST(Install, TheInstalledBinaryFindsItsScenariosAndScripts) {
   ASSERT_TRUE(fs::exists(shipped / "lane_change" / "expect.json"));
   ASSERT_TRUE(fs::exists(prefix.path() / "share" / "ccpilot" / "scripts" / "plot_run.py"));
   // Only lane_change left among the installed scenarios: what runs shows which directory was read.
-  for (const char* name : {"curved_highway", "dense_traffic", "highway_overtake"}) fs::remove_all(shipped / name);
+  for (const auto& entry : fs::directory_iterator(shipped))
+    if (entry.is_directory() && entry.path().filename() != "lane_change") fs::remove_all(entry.path());
 
   const auto test = runProgramIn(elsewhere.path(), binary, "test --jobs 1 --out runs");
   EXPECT_EQ(test.exit_code, 0) << test.out << test.err;
