@@ -1,0 +1,511 @@
+#include "dcc_core.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace ccpilot::geometry::planning {
+
+std::optional<std::array<double, 2>> solveTwoLines(const Vec& r, const Vec& u1, const Vec& u2) {
+  const double det = cross(u1, u2);
+  const double r_norm = r.norm();
+  const double allowed_miss = kDegenerateMiss + kRoundingSlack * r_norm;
+  if (std::abs(det) < 1e-12) {
+    const double along = u1.dot(r);
+    if (u1.dot(u2) < 0.0 || std::abs(cross(u1, r)) > allowed_miss || along < -kRoundingSlack * (1.0 + r_norm))
+      return std::nullopt;
+    return std::array<double, 2>{std::max(along, 0.0), 0.0};
+  }
+  std::array<double, 2> l{cross(r, u2) / det, cross(u1, r) / det};
+  // A line that comes out slightly negative is none (its rounding, or the
+  // miss of the plan the goal came from); the miss check below bounds it.
+  for (double& v : l) {
+    if (v < -allowed_miss) return std::nullopt;
+    v = std::max(v, 0.0);
+  }
+  if (!((r - l[0] * u1 - l[1] * u2).squaredNorm() <= allowed_miss * allowed_miss)) return std::nullopt;
+  return l;
+}
+
+bool endsMet(const Core& core, const Core::Eval& e, LineLengths& l) {
+  const bool a_turns = e.a.sign != 0.0, b_turns = e.b.sign != 0.0;
+  if (a_turns && b_turns) return e.valid;
+  const End &s = core.start, &g = core.goal;
+  const Sharpness& sigma = core.sigma;
+  auto none = [](double& line) {
+    if (line > kNegligibleLength) return false;
+    line = 0.0;
+    return true;
+  };
+  if (s.kind == EndKind::sitting) {
+    // A1's sharpness walked the start back to qA.
+    bool met;
+    if (a_turns) met = turnMeets(e.a, s);
+    else if (!none(l.c)) met = false;
+    else if (b_turns) met = sigma.b1 == sigma.a1 && reaches(s, e.b.sign, e.b.peak);
+    else met = none(l.b) && g.kind == EndKind::transition && sigma.b1 == sigma.a1 &&
+               reaches(s, g.transition.sigma > 0.0 ? 1.0 : -1.0, std::abs(g.transition.sigma * g.transition.length));
+    if (!met) return false;
+  }
+  if (g.kind == EndKind::sitting) {
+    bool met;
+    if (b_turns) met = turnMeets(e.b, g);
+    else if (!none(l.c)) met = false;
+    else if (a_turns) met = sigma.a2 == sigma.b2 && reaches(g, e.a.sign, e.a.peak);
+    else met = none(l.a) && s.kind == EndKind::transition && sigma.a2 == sigma.b2 &&
+               reaches(g, s.transition.kappa > 0.0 ? 1.0 : -1.0, std::abs(s.transition.kappa));
+    if (!met) return false;
+  }
+  return true;
+}
+
+namespace {
+
+std::optional<LineLengths> lineLengths(const Core& core, const Core::Eval& e, ZeroLine zero) {
+  if (!e.valid) return std::nullopt;
+  std::optional<std::array<double, 2>> l;
+  LineLengths lines;
+  switch (zero) {
+    case ZeroLine::b:
+      if (!core.start.line_allowed || !(l = solveTwoLines(e.residual, core.u_a, e.u_c))) return std::nullopt;
+      lines = {(*l)[0], (*l)[1], 0.0};
+      break;
+    case ZeroLine::a:
+      if (!core.goal.line_allowed || !(l = solveTwoLines(e.residual, e.u_c, core.u_b))) return std::nullopt;
+      lines = {0.0, (*l)[0], (*l)[1]};
+      break;
+    case ZeroLine::c:
+      if (!core.start.line_allowed || !core.goal.line_allowed ||
+          !(l = solveTwoLines(e.residual, core.u_a, core.u_b)))
+        return std::nullopt;
+      lines = {(*l)[0], 0.0, (*l)[1]};
+      break;
+  }
+  if (!endsMet(core, e, lines)) return std::nullopt;
+  return lines;
+}
+
+}  // namespace
+
+double totalLength(const Core& core, const Core::Eval& e, const LineLengths& l) {
+  return l.a + l.b + l.c + e.a.length() + e.b.length() + fixedLength(core.start) +
+         fixedLength(core.goal);
+}
+
+namespace {
+
+void keepIfShorter(CoreSolution& best, const Core& core, const Core::Eval& e, const LineLengths& l) {
+  const double length = totalLength(core, e, l);
+  if (length < best.length && length <= core.max_length) best = {l, e.a, e.b, length};
+}
+
+constexpr int kDipEvaluations = 16;  // probes for a sign change in a dip (solveBracket) ...
+constexpr double kDipWidth = 1e-2;   // ... until its minimum is pinned to this fraction of its width
+
+// Smallest |deflection| of a turn that reaches the curvature of a sitting end:
+// min(σ1, σ2) |δ| ≥ κ² (eq. 6–7), nudged past the rounding of the turn; signed.
+double sittingDeflection(const End& e, double sigma1, double sigma2) {
+  const double exact = e.required_peak * e.required_peak / std::min(sigma1, sigma2);
+  return e.required_sign * (exact * (1.0 + 4.0 * kRoundingSlack) + 1e-15);
+}
+
+// u(δ) of the uniform samples, and u(π/2^k) of the offsets about the chord:
+// the scan turns unit vectors by them rather than take sines of its angles.
+struct ScanRotations {
+  ScanRotations() {
+    for (int i = 0; i < kUniformSamples; ++i) uniform[i] = unit(uniformDeflection(i));
+    for (int k = 0; k < kChordSamples / 2; ++k) chord_offset[k] = unit(chordOffset(k));
+  }
+  static double uniformDeflection(int i) { return -kPi + (i + 0.5) * kUniformSpacing; }
+  static constexpr double chordOffset(int k) { return kPi / double(2 << k); }  // π/2^(k+1)
+  // The first offset finer than the uniform spacing: coarser ones add nothing.
+  static constexpr int firstChordLevel() {
+    int k = 0;
+    while (chordOffset(k) >= kUniformSpacing) ++k;
+    return k;
+  }
+  std::array<Vec, kUniformSamples> uniform;
+  std::array<Vec, kChordSamples / 2> chord_offset;
+};
+
+}  // namespace
+
+Scan scanCore(const Core& core) {
+  static const ScanRotations rotations;
+  const double theta_a = core.start.core.theta;
+  const double chord_length = core.chord.norm();
+  const double theta_chord = chord_length > 0 ? std::atan2(core.chord.y(), core.chord.x()) : theta_a;
+  // u(θchord − θA)
+  const Vec chord_rotation = chord_length > 0 ? Vec(core.u_a.dot(core.chord) / chord_length,
+                                                    cross(core.u_a, core.chord) / chord_length)
+                                              : Vec(1.0, 0.0);
+  Scan scan;
+  struct Sample {
+    double deflection;
+    int side;  // at turn B's wrap
+    bool at_break;
+    Vec rotation;  // u(deflection)
+    // Ordered by δ and side; of equal ones a break first, so that unique keeps it.
+    bool operator<(const Sample& other) const {
+      if (deflection != other.deflection) return deflection < other.deflection;
+      if (side != other.side) return side < other.side;
+      return at_break && !other.at_break;
+    }
+    bool operator==(const Sample& other) const { return deflection == other.deflection && side == other.side; }
+  };
+  std::array<Sample, kMaxScanSamples> samples;
+  auto add = [&](double deflection, int side = 0) {
+    samples[scan.size++] = {deflection, side, true, unit(deflection)};
+  };
+  auto add_between = [&](double deflection, const Vec& rotation) {
+    samples[scan.size++] = {deflection, 0, false, rotation};
+  };
+  for (int i = 0; i < kUniformSamples; ++i) add_between(ScanRotations::uniformDeflection(i), rotations.uniform[i]);
+  const double smaller_chord_turn = std::min(std::abs(wrapNear(theta_chord - theta_a)),
+                                             std::abs(wrapNear(core.goal.core.theta - theta_chord)));
+  for (int k = ScanRotations::firstChordLevel(); k < kChordSamples / 2; ++k) {
+    const double offset = ScanRotations::chordOffset(k);
+    if (offset < kChordSampleDepth * smaller_chord_turn) break;
+    const Vec& u = rotations.chord_offset[k];
+    add_between(wrapNear(theta_chord + offset - theta_a), rotate(chord_rotation, u));
+    add_between(wrapNear(theta_chord - offset - theta_a), rotate(chord_rotation, Vec(u.x(), -u.y())));
+  }
+  add(-kPi);  // a right half turn, the limit from above of turn A's wrap
+  add(kPi);
+  // Turn B wraps at θC = θB − π; away from turn A's own wrap, both of its half turns.
+  const double b_wrap = wrapNear(core.turning - kPi);
+  if (std::abs(b_wrap) < kPi) {
+    scan.b_wrap = b_wrap;
+    add(b_wrap, -1);
+    add(b_wrap, 1);
+  }
+  add(0.0);
+  add(core.turning);
+  if (core.start.kind == EndKind::sitting) add(sittingDeflection(core.start, core.sigma.a1, core.sigma.a2));
+  if (core.goal.kind == EndKind::sitting)
+    add(wrapNear(core.turning - sittingDeflection(core.goal, core.sigma.b1, core.sigma.b2)));
+  std::sort(samples.begin(), samples.begin() + scan.size);
+  scan.size = int(std::unique(samples.begin(), samples.begin() + scan.size) - samples.begin());
+  for (int i = 0; i < scan.size; ++i) {
+    const auto [deflection, side, at_break, rotation_a] = samples[i];
+    scan.at_break[i] = at_break;
+    scan.deflection[i] = deflection;
+    scan.side[i] = side;
+    // Turn B at turn A's half turns, as the limit from inside (−π, π): for
+    // turning 0 it is −π at δA = π, where wrapNear would give +π.
+    double deflection_b = side * kPi;
+    if (side == 0) deflection_b = deflection == kPi && core.turning == 0.0 ? -kPi : wrapNear(core.turning - deflection);
+    scan.eval[i] = core.evaluate(deflection, deflection_b, rotation_a, rotate(core.u_a, rotation_a));
+  }
+  for (int i = 0; i + 1 < scan.size; ++i)
+    scan.joined[i] = scan.eval[i].valid && scan.eval[i + 1].valid && scan.belowWrap(i) == scan.belowWrap(i + 1);
+  return scan;
+}
+
+namespace {
+
+// Two-line paths (one line forced to zero, eq. 15–16) at the breaks of the
+// scan, for one choice of zero line. Between the breaks they are never the
+// shortest: there both turns bend and both lines are positive, and moving θC
+// shortens the path until a line vanishes (a single-line path, a root of a
+// misalignment: findSingleLines) or a turn does (a break), as a Dubins path
+// never has two turns between lines. Measured: refining the two-line minima
+// between the samples (24 golden-section probes each) shortened none of
+// 45000 seeded queries of nine families by more than 4e-11 of its length;
+// tests/geometry/shortest_test.cpp checks the planner against a dense search
+// that refines them all.
+void keepTwoLinePaths(const Core& core, const Scan& scan, ZeroLine zero, CoreSolution& best) {
+  for (int i = 0; i < scan.size; ++i)
+    if (scan.at_break[i])
+      if (const auto l = lineLengths(core, scan.eval[i], zero)) keepIfShorter(best, core, scan.eval[i], *l);
+}
+
+// Where the shortest path has a single line, the minimum of eq. 18 sits on the
+// boundary of the two-line feasible set; solve it directly: R(θC) ∥ u(θ_line)
+// (for lC alone this is eq. 24), a root of the misalignment
+// cross(u(θ_line), R(θC)) between continuous neighbours of the scan.
+enum class LineSlot { a, c, b };
+
+bool slotAllowed(const Core& core, LineSlot slot) {
+  if (slot == LineSlot::a) return core.start.line_allowed;
+  if (slot == LineSlot::b) return core.goal.line_allowed;
+  return true;
+}
+
+Vec lineDirection(const Core& core, const Core::Eval& e, LineSlot slot) {
+  if (slot == LineSlot::a) return core.u_a;
+  if (slot == LineSlot::b) return core.u_b;
+  return e.u_c;
+}
+
+double misalignment(const Core& core, const Core::Eval& e, LineSlot slot) {
+  return cross(lineDirection(core, e, slot), e.residual);
+}
+
+// The single-line path where the misalignment is within `tolerance` of zero.
+void keepSingleLine(const Core& core, const Core::Eval& e, LineSlot slot, double tolerance, CoreSolution& best) {
+  if (!e.valid || !(std::abs(misalignment(core, e, slot)) <= tolerance)) return;
+  const double length = lineDirection(core, e, slot).dot(e.residual);
+  if (length < -(kDegenerateMiss + kRoundingSlack * e.residual.norm())) return;
+  LineLengths lines;
+  (slot == LineSlot::a ? lines.a : slot == LineSlot::c ? lines.c : lines.b) = std::max(length, 0.0);
+  if (endsMet(core, e, lines)) keepIfShorter(best, core, e, lines);
+}
+
+// The Anderson–Björck scale of a bracket end kept twice in a row.
+double keptEndScale(double g, double g_replaced) {
+  const double m = 1.0 - g / g_replaced;
+  return m > 0.0 ? m : 0.5;
+}
+
+// Regula falsi (Anderson–Björck) for a root of the misalignment inside
+// (lo, hi), whose values g_lo, g_hi differ in sign; keeps the single-line
+// path it gives. The ends themselves are not evaluated again: one may be the
+// limit of a wrap from this side (see Scan), which evaluate() would put on
+// the other side.
+void solveRoot(const Core& core, LineSlot slot, double lo, double g_lo, double hi, double g_hi,
+               CoreSolution& best) {
+  Core::Eval e;
+  double deflection_a = lo, g = g_lo;
+  // An end kept twice in a row has its value scaled by 1 − g/g_replaced (or
+  // halved, as Illinois does, where that is not positive): 4.2 evaluations
+  // per root on general poses, against 5.1 with Illinois's halving alone.
+  int side = 0;
+  for (int k = 0; k < 100; ++k) {
+    deflection_a = g_hi == g_lo ? 0.5 * (lo + hi) : (lo * g_hi - hi * g_lo) / (g_hi - g_lo);
+    if (!(deflection_a > lo && deflection_a < hi)) deflection_a = 0.5 * (lo + hi);
+    if (!(deflection_a > lo && deflection_a < hi)) break;
+    e = core.evaluate(deflection_a);
+    if (!e.valid) return;
+    g = misalignment(core, e, slot);
+    if (std::abs(g) < 1e-13 * (1.0 + e.residual.norm()) || hi - lo < 1e-15) break;
+    if (g * g_hi > 0.0) {
+      if (side == -1) g_lo *= keptEndScale(g, g_hi);
+      hi = deflection_a; g_hi = g;
+      side = -1;
+    } else {
+      if (side == 1) g_hi *= keptEndScale(g, g_lo);
+      lo = deflection_a; g_lo = g;
+      side = 1;
+    }
+  }
+  // A jump, not a root, if the misalignment stays above kClosureTolerance.
+  if (deflection_a > lo && deflection_a < hi) keepSingleLine(core, e, slot, kClosureTolerance, best);
+}
+
+// Whether the parabola through three points (x0 < x1 < x2, all y > 0) has a
+// minimum below zero.
+bool parabolaDipsBelowZero(double x0, double y0, double x1, double y1, double x2, double y2) {
+  const double slope_left = (y1 - y0) / (x1 - x0), slope_right = (y2 - y1) / (x2 - x1);
+  const double curvature = (slope_right - slope_left) / (x2 - x0);  // half the second derivative
+  const double slope = slope_right - curvature * (x2 - x1);         // at x1
+  return curvature > 0.0 && y1 - slope * slope / (4.0 * curvature) < 0.0;
+}
+
+// Where the misalignment of a line slot may have a root between scan
+// samples: a sign change from sample lo to hi = lo + 1, or a dip of |g|
+// toward zero between lo and hi (two roots, no sign change).
+struct RootBracket {
+  LineSlot slot;
+  int lo, hi;           // scan samples
+  int lowest = -1;      // a dip: the sample of least |g|, lo ≤ lowest ≤ hi; −1 for a sign change
+  double length_bound;  // no path with θC in the bracket is shorter
+};
+
+// No path with θC between scan samples lo and hi is shorter than this. Turn
+// lengths T grow with |δ| and so does the excess T − |D| of a turn's length
+// over its displacement (checked on a grid of 20000 deflections for 100
+// shapes, σ1, σ2 in [0.01, 3], κmax in [0.05, 5]); no turn vanishes strictly
+// between samples (where one does is a sample). The lines cover at least
+// |chord| − |D_A| − |D_B|, so the core is at least |chord| plus both excesses.
+double lengthBound(const Core& core, const Scan& scan, int lo, int hi) {
+  double turn_a = kInf, turn_b = kInf, excess_a = kInf, excess_b = kInf;
+  for (int i = lo; i <= hi; ++i) {
+    const Turn &a = scan.eval[i].a, &b = scan.eval[i].b;
+    turn_a = std::min(turn_a, a.length());
+    turn_b = std::min(turn_b, b.length());
+    excess_a = std::min(excess_a, a.length() - a.displacement.norm());
+    excess_b = std::min(excess_b, b.length() - b.displacement.norm());
+  }
+  return std::max(turn_a + turn_b, core.chord.norm() + excess_a + excess_b) + fixedLength(core.start) +
+         fixedLength(core.goal);
+}
+
+using Misalignments = std::array<double, kMaxScanSamples>;
+
+// The single-line paths at the samples themselves (the degenerate points of
+// the core, a vanished turn or a half turn, are sampled exactly), and the
+// brackets of the others.
+void findSingleLines(const Core& core, const Scan& scan, LineSlot slot, Misalignments& g, CoreSolution& best,
+                     std::vector<RootBracket>& brackets) {
+  for (int i = 0; i < scan.size; ++i) g[i] = misalignment(core, scan.eval[i], slot);
+  const auto& joined = scan.joined;
+  for (int i = 0; i < scan.size; ++i)
+    if (std::abs(g[i]) <= kDegenerateMiss) keepSingleLine(core, scan.eval[i], slot, kDegenerateMiss, best);
+  // A parabola through a dip (three samples of one sign, the middle one of
+  // least |g|) or one sample further on either side (the dip of a function
+  // steeper on one side is missed by the first alone), in δ and, at a cusp
+  // of R(θC) where a turn vanishes (δA = 0, δA = turning), in √ of the
+  // distance to it: near one g goes as √δ.
+  auto dips = [&](int first, int lowest, double sign) {
+    if (first < 0 || first + 2 >= scan.size || !joined[first] || !joined[first + 1] ||
+        g[first] * g[lowest] <= 0.0 || g[first + 2] * g[lowest] <= 0.0)
+      return false;
+    const double* d = &scan.deflection[first];
+    if (parabolaDipsBelowZero(d[0], sign * g[first], d[1], sign * g[first + 1], d[2], sign * g[first + 2]))
+      return true;
+    const double cusp = std::abs(d[1]) <= std::abs(d[1] - core.turning) ? 0.0 : core.turning;
+    if (d[0] != cusp && d[1] != cusp && d[2] != cusp) return false;
+    auto from_cusp = [&](double x) { return std::copysign(std::sqrt(std::abs(x - cusp)), x - cusp); };
+    return parabolaDipsBelowZero(from_cusp(d[0]), sign * g[first], from_cusp(d[1]), sign * g[first + 1],
+                                 from_cusp(d[2]), sign * g[first + 2]);
+  };
+  for (int i = 0; i + 1 < scan.size; ++i) {
+    if (!joined[i]) continue;
+    if (g[i] * g[i + 1] <= 0.0) {
+      brackets.push_back({slot, i, i + 1, -1, lengthBound(core, scan, i, i + 1)});
+      continue;
+    }
+    const double sign = g[i] > 0.0 ? 1.0 : -1.0;
+    const int lower = sign * g[i] < sign * g[i + 1] ? i : i + 1;
+    // The dip about sample i + 1.
+    const int mid = i + 1;
+    if (lower == mid && mid + 1 < scan.size && joined[mid] && g[mid] * g[mid + 1] > 0.0 &&
+        sign * g[mid] <= sign * g[mid + 1] &&
+        (dips(i, mid, sign) || dips(i - 1, mid, sign) || dips(mid, mid, sign))) {
+      brackets.push_back({slot, i, mid + 1, mid, lengthBound(core, scan, i, mid + 1)});
+      continue;
+    }
+    // |g| falling so fast toward the lower sample that the same slope would
+    // cross zero within another interval, where a dip has no neighbour to
+    // fit a parabola to: at the ends of a continuous piece of the core (a
+    // wrap of turn B, the scan's ends) and at a cusp.
+    const bool at_edge = lower == 0 || lower + 1 == scan.size || !joined[lower - 1] || !joined[lower] ||
+                         scan.deflection[lower] == 0.0 || scan.deflection[lower] == core.turning;
+    if (at_edge && sign * g[lower] < std::abs(g[i + 1] - g[i]))
+      brackets.push_back({slot, i, i + 1, lower, lengthBound(core, scan, i, i + 1)});
+  }
+}
+
+// The single-line paths of a bracket. A dip is searched for a sign change
+// first (Brent's minimisation), and both of its roots are solved.
+void solveBracket(const Core& core, const Scan& scan, const RootBracket& bracket, const Misalignments& g,
+                  CoreSolution& best) {
+  const int lo = bracket.lo, hi = bracket.hi, lowest = bracket.lowest;
+  if (lowest < 0) {
+    solveRoot(core, bracket.slot, scan.deflection[lo], g[lo], scan.deflection[hi], g[hi], best);
+    return;
+  }
+  // sign·g minimised from the lowest sample (parabolic steps, golden-section
+  // ones where a parabola would leave the bracket), until a value of the
+  // other sign shows the two roots or the minimum is pinned down.
+  const double sign = g[lowest] > 0.0 ? 1.0 : -1.0;
+  const double golden = 0.5 * (3.0 - std::sqrt(5.0));
+  double a = scan.deflection[lo], b = scan.deflection[hi], fa = sign * g[lo], fb = sign * g[hi];
+  double x = scan.deflection[lowest], w = x, v = x, fx = sign * g[lowest], fw = fx, fv = fx;
+  const double tolerance = kDipWidth * (b - a);
+  double step = 0.0, previous_step = 0.0;
+  for (int k = 0; k < kDipEvaluations; ++k) {
+    const double middle = 0.5 * (a + b);
+    if (std::abs(x - middle) <= 2.0 * tolerance - 0.5 * (b - a)) return;  // a minimum of one sign: no roots
+    bool parabolic = false;
+    if (std::abs(previous_step) > tolerance) {
+      const double r = (x - w) * (fx - fv), q0 = (x - v) * (fx - fw);
+      double p = (x - v) * q0 - (x - w) * r, q = 2.0 * (q0 - r);
+      if (q > 0.0) p = -p;
+      q = std::abs(q);
+      if (std::abs(p) < std::abs(0.5 * q * previous_step) && p > q * (a - x) && p < q * (b - x)) {
+        previous_step = step;
+        step = p / q;
+        parabolic = true;
+        if (x + step - a < 2.0 * tolerance || b - (x + step) < 2.0 * tolerance)
+          step = std::copysign(tolerance, middle - x);
+      }
+    }
+    if (!parabolic) {
+      previous_step = x >= middle ? a - x : b - x;
+      step = golden * previous_step;
+    }
+    const double u = std::abs(step) >= tolerance ? x + step : x + std::copysign(tolerance, step);
+    const Core::Eval e = core.evaluate(u);
+    if (!e.valid) return;
+    const double fu = sign * misalignment(core, e, bracket.slot);
+    if (fu <= 0.0) {
+      solveRoot(core, bracket.slot, a, sign * fa, u, sign * fu, best);
+      solveRoot(core, bracket.slot, u, sign * fu, b, sign * fb, best);
+      return;
+    }
+    if (fu <= fx) {
+      if (u >= x) { a = x; fa = fx; } else { b = x; fb = fx; }
+      v = w; fv = fw;
+      w = x; fw = fx;
+      x = u; fx = fu;
+    } else {
+      if (u < x) { a = u; fa = fu; } else { b = u; fb = fu; }
+      if (fu <= fw || w == x) {
+        v = w; fv = fw;
+        w = u; fw = fu;
+      } else if (fu <= fv || v == x || v == w) {
+        v = u; fv = fu;
+      }
+    }
+  }
+}
+
+}  // namespace
+
+CoreSolution solveCore(const Core& core) {
+  const Scan scan = scanCore(core);
+  CoreSolution best;
+  // A path without lines: the core closes by its turns alone, as the rest of
+  // a plan whose lines are behind the start does (at the samples where a turn
+  // vanishes, such as δA = turning for a start on turn B).
+  for (int i = 0; i < scan.size; ++i) {
+    LineLengths none;
+    if (scan.eval[i].valid && scan.eval[i].residual.norm() <= kDegenerateMiss &&
+        endsMet(core, scan.eval[i], none))
+      keepIfShorter(best, core, scan.eval[i], none);
+  }
+  for (ZeroLine zero : {ZeroLine::b, ZeroLine::a, ZeroLine::c}) keepTwoLinePaths(core, scan, zero, best);
+  // Single-line paths between the samples cost a root search each: from the
+  // bracket with the lowest bound up, while it could still beat the best.
+  std::array<Misalignments, 3> g;
+  std::vector<RootBracket> brackets;
+  for (LineSlot slot : {LineSlot::a, LineSlot::c, LineSlot::b})
+    if (slotAllowed(core, slot)) findSingleLines(core, scan, slot, g[int(slot)], best, brackets);
+  std::sort(brackets.begin(), brackets.end(),
+            [](const RootBracket& x, const RootBracket& y) { return x.length_bound < y.length_bound; });
+  for (const RootBracket& bracket : brackets) {
+    if (bracket.length_bound >= best.length) break;
+    solveBracket(core, scan, bracket, g[int(bracket.slot)], best);
+  }
+  return best;
+}
+
+// The segments of a solved core between the actual start and goal.
+std::vector<Segment> assemble(const Configuration& start, const End& s, const End& g,
+                              const CoreSolution& sol) {
+  std::vector<Segment> segments;
+  if (s.kind == EndKind::transition) segments.push_back(s.transition);
+  appendSegment(segments, sol.lines.a, 0.0, 0.0);
+  appendTurn(segments, sol.a);
+  appendSegment(segments, sol.lines.c, 0.0, 0.0);
+  appendTurn(segments, sol.b);
+  appendSegment(segments, sol.lines.b, 0.0, 0.0);
+  if (g.kind == EndKind::transition) segments.push_back(g.transition);
+  if (s.kind == EndKind::sitting) {
+    // Drop the part of A1 behind the start; the path starts exactly at κR.
+    Segment& first = segments.front();
+    first.length = std::max(0.0, first.length - s.skipped_length);
+    first.kappa = start.kappa;
+  }
+  if (g.kind == EndKind::sitting) {
+    Segment& last = segments.back();
+    last.length = std::max(0.0, last.length - g.skipped_length);
+  }
+  // Pieces of kNegligibleLength and less are rounding left-overs of a
+  // vanishing turn; their curvature change (≤ σmax·1e-9) is far below any tolerance.
+  std::erase_if(segments, [](const Segment& seg) { return seg.length <= kNegligibleLength; });
+  return segments;
+}
+
+}  // namespace ccpilot::geometry::planning

@@ -1,0 +1,65 @@
+#pragma once
+// One SCC turn (paper §2.2): its shape, its closed-form displacement, its segments.
+#include <optional>
+#include <vector>
+
+#include "ccpilot/geometry/fresnel.hpp"
+#include "planning_basics.hpp"
+
+namespace ccpilot::geometry::planning {
+
+// One turn of an SCC path (paper §2.2): clothoid 0 → ±k, arc ±k, clothoid ±k → 0.
+struct Turn {
+  double sign = 0.0;  // +1 left, −1 right, 0 when there is no turn
+  double peak = 0.0;  // k ≥ 0
+  double sigma1 = 0.0, sigma2 = 0.0;
+  double length1 = 0.0, arc_length = 0.0, length2 = 0.0;
+  Vec displacement = Vec::Zero();  // start → end in the frame of the start heading
+  double length() const { return length1 + arc_length + length2; }
+};
+
+// What every turn whose peak is capped at κmax shares: the Fresnel end points
+// of its clothoids and the headings where the arc between them begins and ends.
+struct CappedTurn {
+  CappedTurn(double sigma1, double sigma2, double kappa_max)
+      : fresnel1(fresnel(kappa_max / std::sqrt(kPi * sigma1))),
+        fresnel2(fresnel(kappa_max / std::sqrt(kPi * sigma2))),
+        arc_start(unit(kappa_max * kappa_max / (2.0 * sigma1))),
+        arc_end_back(unit(-kappa_max * kappa_max / (2.0 * sigma2))) {}
+  FresnelCS fresnel1, fresnel2;
+  Vec arc_start;     // u(κmax²/(2σ1)), the heading after the first clothoid
+  Vec arc_end_back;  // u(−κmax²/(2σ2)), back from the end heading over the second
+};
+
+// The sharpness of a turn's two clothoids and what follows from it alone.
+struct TurnShape {
+  TurnShape(double s1, double s2, double kappa_limit)
+      : sigma1(s1), sigma2(s2), kappa_max(kappa_limit), sigma_peak(std::min(s1, s2)),
+        scale1(std::sqrt(kPi / s1)), scale2(std::sqrt(kPi / s2)),
+        inverse_sigma1(1.0 / s1), inverse_sigma2(1.0 / s2),
+        inverse_scale1(1.0 / std::sqrt(kPi * s1)), inverse_scale2(1.0 / std::sqrt(kPi * s2)) {}
+  double sigma1, sigma2, kappa_max;
+  double sigma_peak;      // min(σ1, σ2): the peak curvature is √(σ_peak |δ|) (eq. 6–7)
+  double scale1, scale2;  // √(π/σ) (eq. 10–11)
+  // 1/σ and 1/√(πσ), so that a turn costs multiplications, not divisions
+  double inverse_sigma1, inverse_sigma2, inverse_scale1, inverse_scale2;
+  // Computed at the first capped turn: a shape used for one turn only (SCC,
+  // each step of planSmoothDcc) need not pay for it.
+  const CappedTurn& capped() const {
+    if (!capped_) capped_.emplace(sigma1, sigma2, kappa_max);
+    return *capped_;
+  }
+
+ private:
+  mutable std::optional<CappedTurn> capped_;
+};
+
+// `rotation` is the unit vector u(deflection), which the caller knows
+// without trigonometry.
+Turn makeTurn(double deflection, const Vec& rotation, const TurnShape& shape);
+Turn makeTurn(double deflection, double sigma1, double sigma2, double kappa_max);
+
+void appendSegment(std::vector<Segment>& out, double length, double kappa, double sigma);
+void appendTurn(std::vector<Segment>& out, const Turn& t);
+
+}  // namespace ccpilot::geometry::planning
