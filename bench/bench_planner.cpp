@@ -12,6 +12,7 @@
 
 #include "ccpilot/control/speed_bounds.hpp"
 #include "ccpilot/geometry/planner.hpp"
+#include "peer_workload.hpp"
 
 namespace {
 
@@ -24,7 +25,7 @@ struct Query {
   Configuration start, goal;
 };
 
-constexpr std::size_t kQueryCount = 1024;  // power of two: index by masking
+constexpr std::size_t kQueryCount = 1024;  // power of two: replans are indexed by masking
 // The paper's robot-scale bounds (§3) and the `ccpilot plan` defaults.
 const CurvatureBounds kPaperBounds{1.0, 0.1, 1.0};
 // Highway lane change: ~190 m at 30 m/s changes lane in about 6 s.
@@ -83,7 +84,7 @@ void runQueries(benchmark::State& state, const std::vector<Query>& queries, Plan
   for (auto _ : state) {
     PlanResult r = plan(queries[i]);
     benchmark::DoNotOptimize(r);
-    i = (i + 1) & (queries.size() - 1);
+    if (++i == queries.size()) i = 0;
   }
   state.SetItemsProcessed(state.iterations());
   state.counters["ok"] = double(ok) / double(queries.size());
@@ -198,12 +199,40 @@ void BM_SmoothDcc_ReplanRoad(benchmark::State& state) {
   runReplans(state, replans, planRoadSmoothDcc);
 }
 
+// steering_functions' own workload (peer_workload.hpp), all 20000 queries
+// of a set in turn: the mean over the very queries the peer is timed on.
+std::vector<Query> peerQueries(bool curved) {
+  namespace peer = ccpilot::peer_workload;
+  peer::Queries flat, curved_ends;
+  peer::makeQueries(flat, curved_ends);
+  const peer::Queries& set = curved ? curved_ends : flat;
+  std::vector<Query> queries;
+  for (int i = 0; i < peer::kQueries; ++i) queries.push_back({set.starts[i], set.goals[i]});
+  return queries;
+}
+
+PlanResult planPeer(const Query& q) {
+  return ccpilot::geometry::planDcc(q.start, q.goal, ccpilot::peer_workload::kBounds, ccpilot::peer_workload::kAlphas);
+}
+
+void BM_DCC_PeerFlat(benchmark::State& state) {
+  static const std::vector<Query> queries = peerQueries(false);
+  runQueries(state, queries, planPeer);
+}
+
+void BM_DCC_PeerCurved(benchmark::State& state) {
+  static const std::vector<Query> queries = peerQueries(true);
+  runQueries(state, queries, planPeer);
+}
+
 }  // namespace
 
 BENCHMARK(BM_SCC);
 BENCHMARK(BM_DCC_LaneChange);
 BENCHMARK(BM_DCC_General);
 BENCHMARK(BM_DCC_CurvedEnds);
+BENCHMARK(BM_DCC_PeerFlat);
+BENCHMARK(BM_DCC_PeerCurved);
 BENCHMARK(BM_DCC_LaneChangeRoad);
 BENCHMARK(BM_SmoothDcc_LaneChangeRoad);
 BENCHMARK(BM_DCC_ReplanRoad);
