@@ -240,7 +240,11 @@ class ControlledVehicle {
     controller_->setStopLine(stopLine(here.s));
     step_ = controller_->step(t, dt, traffic);
     controller_us_.push_back(step_.plan_time_us);
-    Api::Vehicle::moveToXY(id_, "", -1, step_.q.x, step_.q.y, toSumoAngleDeg(step_.q.theta),
+    // The edge the corridor puts it on is SUMO's hint (it halves the mapping
+    // onto the route); on a junction's lane, none.
+    const bool on_edge = !step_.lane_id.empty() && step_.lane_id.front() != ':';
+    Api::Vehicle::moveToXY(id_, on_edge ? step_.lane_id.substr(0, step_.lane_id.rfind('_')) : "",
+                           on_edge ? step_.lane : -1, step_.q.x, step_.q.y, toSumoAngleDeg(step_.q.theta),
                            kMoveToXYExactPoseOnRoute);
     if (view) view->showPlan(step_.plan, step_.manoeuvre);
     writePlanLine(plans_log_, t, step_.plan, step_.manoeuvre);
