@@ -138,26 +138,26 @@ libsumo::TraCIPosition besideTheRamp() {
   return pose;
 }
 
-TEST(RouteOnRealNets, ExactPoseOnRouteIsNeverMappedOntoTheRampBeside) {
+// The edge SUMO puts the ego on after moving it beside the ramp with `keep_route`.
+std::string edgeAfterMovingBesideTheRamp(int keep_route) {
   HeadlessSumo sumo("osm_kinks");
   sumo.stepUntilInserted("ego");
   HeadlessSumo::takeControl("ego");
   const auto pose = besideTheRamp();
-  libsumo::Vehicle::moveToXY("ego", "", -1, pose.x, pose.y, toSumoAngleDeg(pose.z), kMoveToXYExactPoseOnRoute);
+  libsumo::Vehicle::moveToXY("ego", "", -1, pose.x, pose.y, toSumoAngleDeg(pose.z), keep_route);
   libsumo::Simulation::step();
-  EXPECT_EQ(libsumo::Vehicle::getRoadID("ego").rfind("main_", 0), 0u) << libsumo::Vehicle::getRoadID("ego");
+  return libsumo::Vehicle::getRoadID("ego");
+}
+
+TEST(RouteOnRealNets, ExactPoseOnRouteIsNeverMappedOntoTheRampBeside) {
+  const std::string edge = edgeAfterMovingBesideTheRamp(kMoveToXYExactPoseOnRoute);
+  EXPECT_EQ(edge.rfind("main_", 0), 0u) << edge;
 }
 
 TEST(RouteOnRealNets, ExactPoseAloneWouldMapTheEgoOntoTheRamp) {
   // Why the run places with kMoveToXYExactPoseOnRoute: the same pose with
   // keepRoute 2 lands on the nearest lane, the ramp's, off the route.
-  HeadlessSumo sumo("osm_kinks");
-  sumo.stepUntilInserted("ego");
-  HeadlessSumo::takeControl("ego");
-  const auto pose = besideTheRamp();
-  libsumo::Vehicle::moveToXY("ego", "", -1, pose.x, pose.y, toSumoAngleDeg(pose.z), kMoveToXYKeepExactPose);
-  libsumo::Simulation::step();
-  EXPECT_EQ(libsumo::Vehicle::getRoadID("ego"), "ramp");
+  EXPECT_EQ(edgeAfterMovingBesideTheRamp(kMoveToXYKeepExactPose), "ramp");
 }
 
 }  // namespace
