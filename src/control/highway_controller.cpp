@@ -56,10 +56,15 @@ HighwayController::HighwayController(std::shared_ptr<const Corridor> corridor, H
   if (!corridor_ || corridor_->lanes().empty()) throw std::invalid_argument("the corridor has no lane for the ego");
   std::sort(commands_.begin(), commands_.end(),
             [](const CommandedChange& a, const CommandedChange& b) { return a.time < b.time; });
+  // Each sample is the largest |κ| of its stretch (every metre of it), so a
+  // junction's short turn is not stepped over.
   for (const CorridorLane& lane : corridor_->lanes()) {
     std::vector<double>& samples = curvature_ahead_.emplace_back();
-    for (double u = 0.0; u <= lane.centre.length() + kCurvatureSampleM; u += kCurvatureSampleM)
-      samples.push_back(std::abs(lane.centre.at(u).kappa));
+    for (double u = 0.0; u <= lane.centre.length() + kCurvatureSampleM; u += kCurvatureSampleM) {
+      double peak = 0.0;
+      for (double v = u; v < u + kCurvatureSampleM; v += 1.0) peak = std::max(peak, std::abs(lane.centre.at(v).kappa));
+      samples.push_back(peak);
+    }
   }
 }
 

@@ -56,7 +56,9 @@ TEST(RouteRun, OnRampMergesThroughItsAccelerationLane) {
   ASSERT_TRUE(r.ok) << r.message;
   expectCompletedOnRoute(r.summary);
   ASSERT_EQ(r.summary["mandatory_changes"].size(), 1u);
-  EXPECT_EQ(r.summary["mandatory_changes"][0]["from_lane"], "accel_0");
+  // From the lane that ends: the acceleration lane, or the junction lane leading onto it.
+  const std::string from = r.summary["mandatory_changes"][0]["from_lane"];
+  EXPECT_TRUE(from == "accel_0" || from == ":merge_2_0") << from;
   EXPECT_LE(r.summary["vehicle_frame"]["peak_avg_j_lat_0_5s"].get<double>(), 0.5);
 }
 
