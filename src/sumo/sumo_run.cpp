@@ -279,7 +279,6 @@ class ControlledVehicle {
   const control::HighwayController& controller() const { return *controller_; }
   control::HighwayController& controller() { return *controller_; }
   const control::Corridor& corridor() const { return *corridor_; }
-  const control::HighwayParams& params() const { return params_; }
   const std::vector<double>& controllerMicroseconds() const { return controller_us_; }
   double minGap() const { return min_gap_; }
   double minTtc() const { return min_ttc_; }
