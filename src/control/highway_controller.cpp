@@ -431,15 +431,12 @@ void HighwayController::decide(double t, double s, double lateral,
     const CommandedChange command = commands_.front();
     const auto to = corridor_->neighbour(here, s, command.direction);
     if (!to) {
-      decideCommand("refused", std::string("no drivable lane to the ") + (command.direction > 0 ? "left" : "right") +
-                                   " of lane " + own.pieceAt(own.centreAt(s)).id,
-                    t);
+      decideCommand("refused", noLaneThatWay(command.direction, own.pieceAtReference(s).id), t);
     } else if (const auto speed = laneChangeSpeed(*to, s, duration, traffic);
                speed && startChange(*to, *speed, false, false, "")) {
       decideCommand("done", "", t);
     } else if (t - command.time >= params_.command_timeout) {
-      const CorridorLane& target = corridor_->lanes()[*to];
-      decideCommand("timed_out", "no safe gap to lane " + target.pieceAt(target.centreAt(s)).id + " within " +
+      decideCommand("timed_out", "no safe gap to lane " + corridor_->lanes()[*to].pieceAtReference(s).id + " within " +
                                      std::to_string(int(std::lround(params_.command_timeout))) + " s",
                     t);
     }
@@ -502,9 +499,15 @@ bool HighwayController::mandatoryChange(double t, double s, const std::vector<Tr
     manoeuvre_.mandatory = true;
     ++counts_.mandatory_changes_started;
     const CorridorLane& own = corridor_->lanes()[here];
-    mandatory_.push_back({t, own.pieceAt(own.centreAt(s)).id, left});
+    mandatory_.push_back({t, own.pieceAtReference(s).id, left});
   }
   return true;
+}
+
+std::string sideName(int direction) { return direction > 0 ? "left" : "right"; }
+
+std::string noLaneThatWay(int direction, const std::string& lane) {
+  return "no drivable lane to the " + sideName(direction) + " of lane " + lane;
 }
 
 void HighwayController::completeManoeuvre() {
@@ -666,11 +669,11 @@ ControlStep HighwayController::step(double t, double dt, const std::vector<Traff
   }
   out.mandatory = manoeuvre_.mandatory;
   if (const auto lane = corridor_->laneAt(after.s, after.lateral)) {
-    const CorridorLane::Piece& piece = corridor_->lanes()[*lane].pieceAt(corridor_->lanes()[*lane].centreAt(after.s));
+    const CorridorLane::Piece& piece = corridor_->lanes()[*lane].pieceAtReference(after.s);
     out.lane = piece.sumo_index;
     out.lane_id = piece.id;
   }
-  out.target_lane = to.pieceAt(to.centreAt(after.s)).sumo_index;
+  out.target_lane = to.pieceAtReference(after.s).sumo_index;
   out.lateral_offset = onLane(manoeuvre_.to, xy(q_)).lateral;
   out.min_gap = kInf;
   out.min_ttc = kInf;

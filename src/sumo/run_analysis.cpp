@@ -28,19 +28,21 @@ control::RoadTrack roadTrack(const std::vector<FcdSample>& samples, const contro
   control::RoadTrack track;
   track.length = length;
   track.width = width;
-  std::optional<double> last_s;
+  bool tracking = false;  // the sample before was projected: search around it
+  double last_s = 0.0;
   for (const auto& sample : samples) {
     if (near_ego) {
       const auto it = near_ego->find(std::lround(sample.t * 1000));
       if (it == near_ego->end() || std::hypot(it->second->x - sample.x, it->second->y - sample.y) > kNearEgoM) {
-        last_s.reset();
+        tracking = false;
         continue;
       }
     }
     const Eigen::Vector2d p(sample.x, sample.y);
     const control::CurveProjection projection =
-        last_s ? corridor.reference().project(p, *last_s - kTrackWindowM, *last_s + kTrackWindowM)
-               : corridor.project(p);
+        tracking ? corridor.reference().project(p, last_s - kTrackWindowM, last_s + kTrackWindowM)
+                 : corridor.project(p);
+    tracking = true;
     last_s = projection.s;
     track.t.push_back(sample.t);
     track.s.push_back(projection.s);
@@ -90,9 +92,25 @@ double LaneGrid::offset(const Eigen::Vector2d& p, const control::CurveProjection
   return w * from_first + (1.0 - w) * from_second;
 }
 
+std::vector<double> laneGridOffsets(const std::vector<FcdSample>& samples, const control::Corridor& corridor) {
+  return roadTrack(samples, corridor, LaneGrid(corridor), 0.0, 0.0, nullptr).d;
+}
+
+RouteLanes::RouteLanes(const control::Corridor& corridor) {
+  for (const auto& lane : corridor.lanes())
+    for (const auto& piece : lane.pieces) {
+      lanes_.insert(piece.id);
+      if (!piece.edge.empty()) edges_.insert(piece.edge);
+    }
+}
+
+RouteLanes::Kind RouteLanes::classify(const std::string& lane) const {
+  if (lanes_.count(lane)) return Kind::corridor;
+  return edges_.count(lane.substr(0, lane.rfind('_'))) ? Kind::forbidden : Kind::off_route;
+}
+
 int LaneGrid::sumoIndex(std::size_t lane, double s) const {
-  const control::CorridorLane& l = corridor_.lanes()[lane];
-  return l.pieceAt(l.centreAt(s)).sumo_index;
+  return corridor_.lanes()[lane].pieceAtReference(s).sumo_index;
 }
 
 json executedManoeuvres(const FcdData& fcd, const std::string& ego, const control::Corridor& corridor,

@@ -173,7 +173,7 @@ std::string driverName(EgoDriver d, SumoLaneChange lc) {
 json commandsJson(const std::vector<control::CommandOutcome>& outcomes) {
   json list = json::array();
   for (const auto& o : outcomes)
-    list.push_back({{"t", o.command.time}, {"to", o.command.direction > 0 ? "left" : "right"},
+    list.push_back({{"t", o.command.time}, {"to", control::sideName(o.command.direction)},
                     {"status", o.status}, {"why", o.why}, {"decided_t", o.decided_at}});
   return list;
 }
@@ -218,9 +218,6 @@ class ControlledVehicle {
     params_.speed_factor = Api::Vehicle::getSpeedFactor(id);
     params_.lateral = options.driver == EgoDriver::dcc ? control::LateralController::dcc
                                                        : control::LateralController::pure_pursuit;
-    for (const auto& edge : Api::Vehicle::getRoute(id)) route_edges_.insert(edge);
-    for (const auto& lane : corridor_->lanes())
-      for (const auto& piece : lane.pieces) corridor_lanes_.insert(piece.id);
     controller_.emplace(corridor_, params_, options.commands);
     const auto p = Api::Vehicle::getPosition(id);
     controller_->reset({p.x, p.y, fromSumoAngleDeg(Api::Vehicle::getAngle(id)), 0.0}, Api::Vehicle::getSpeed(id));
@@ -255,8 +252,7 @@ class ControlledVehicle {
   /// After SUMO's step to time t: the lane SUMO put it on, and its row.
   void record(double t) {
     const std::string lane = Api::Vehicle::getLaneID(id_);
-    const bool on_route = lane.empty() || corridor_lanes_.count(lane) ||
-                          (lane.front() != ':' && route_edges_.count(Api::Vehicle::getRoadID(id_)));
+    const bool on_route = lane.empty() || route_lanes_.classify(lane) != RouteLanes::Kind::off_route;
     if (!on_route) {
       ++off_route_steps_;
       lanes_off_route_.insert(lane);
@@ -306,7 +302,8 @@ class ControlledVehicle {
   std::ostream& plans_log_;
   std::shared_ptr<const control::Corridor> corridor_;
   control::HighwayParams params_;
-  std::set<std::string> route_edges_, corridor_lanes_, lanes_off_route_;
+  RouteLanes route_lanes_{*corridor_};
+  std::set<std::string> lanes_off_route_;
   std::optional<control::HighwayController> controller_;
   control::ControlStep step_;
   std::vector<double> controller_us_;
@@ -408,15 +405,7 @@ void analyseRun(const fs::path& out_dir, const std::string& ego, const control::
   const FcdData fcd = readFcd(out_dir / "fcd.xml");
   const auto& ego_samples = fcd.vehicle(ego);
   const auto poses = toTimedPoses(ego_samples);
-  const LaneGrid grid(corridor);
-  std::vector<double> offset;
-  std::optional<double> last_s;
-  for (const auto& p : poses) {
-    const auto q = last_s ? corridor.reference().project({p.x, p.y}, *last_s - 100.0, *last_s + 100.0)
-                          : corridor.project({p.x, p.y});
-    last_s = q.s;
-    offset.push_back(grid.offset({p.x, p.y}, q));
-  }
+  const std::vector<double> offset = laneGridOffsets(ego_samples, corridor);
   const control::ComfortAnalysis comfort = control::analyzeComfort(poses, {}, offset);
   summary["vehicle_frame"] = lateralJson(comfort.summary.lateral);
   summary["road_frame"] = lateralJson(*comfort.summary.road_lateral);
@@ -429,21 +418,16 @@ void analyseRun(const fs::path& out_dir, const std::string& ego, const control::
   writeComfortSeries(out_dir / "series.csv", poses, offset, comfort.series);
   summary["collisions"] = countCollisions(out_dir / "collisions.xml");
   summary["footprint_overlaps"] = countFootprintOverlaps(fcd, ego, length, width, sizes);
-  std::set<std::string> lanes_used, route_edges, corridor_lanes;
+  std::set<std::string> lanes_used;
   for (const auto& s : ego_samples) lanes_used.insert(s.lane);
-  for (const auto& lane : corridor.lanes())
-    for (const auto& piece : lane.pieces) {
-      corridor_lanes.insert(piece.id);
-      if (!piece.edge.empty()) route_edges.insert(piece.edge);
-    }
   summary["lanes_used"] = lanes_used;
-  // A lane of a route edge that is no corridor lane is one the ego's class may
-  // not use; a lane elsewhere (another edge, a junction lane toward one) is off its route.
+  const RouteLanes route_lanes(corridor);
   std::set<std::string> forbidden, off_route;
   for (const auto& lane : lanes_used) {
-    if (lane.empty() || corridor_lanes.count(lane)) continue;
-    const std::string edge = lane.substr(0, lane.rfind('_'));
-    (route_edges.count(edge) ? forbidden : off_route).insert(lane);
+    if (lane.empty()) continue;
+    const RouteLanes::Kind kind = route_lanes.classify(lane);
+    if (kind == RouteLanes::Kind::forbidden) forbidden.insert(lane);
+    if (kind == RouteLanes::Kind::off_route) off_route.insert(lane);
   }
   summary["entered_forbidden_lane"] = !forbidden.empty();
   summary["route"]["lanes_off_route"] = off_route;
@@ -560,10 +544,8 @@ RunResult runWith(const Scenario& scenario, const RunOptions& options) {
           Api::Vehicle::changeLane(ego, lane, 5.0);
           sumo_outcomes.push_back({command, "done", "", sim_time});
         } else {
-          sumo_outcomes.push_back({command, "refused",
-                                   std::string("no drivable lane to the ") + (command.direction > 0 ? "left" : "right") +
-                                       " of lane " + Api::Vehicle::getLaneID(ego),
-                                   sim_time});
+          sumo_outcomes.push_back(
+              {command, "refused", control::noLaneThatWay(command.direction, Api::Vehicle::getLaneID(ego)), sim_time});
         }
         sumo_commands.erase(sumo_commands.begin());
       }
@@ -665,7 +647,7 @@ RunResult runWith(const Scenario& scenario, const RunOptions& options) {
   summary["commands"] = commandsJson(outcomes);
   for (const auto& o : outcomes)
     if (o.status != "done")
-      std::cerr << "ccpilot run: warning: lane change to the " << (o.command.direction > 0 ? "left" : "right")
+      std::cerr << "ccpilot run: warning: lane change to the " << control::sideName(o.command.direction)
                 << " commanded at t = " << fixed(o.command.time, 1) << " s "
                 << (o.status == "refused" ? "refused" : "timed out") << " at t = " << fixed(o.decided_at, 1)
                 << " s: " << o.why << "\n";

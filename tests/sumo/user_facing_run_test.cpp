@@ -73,7 +73,9 @@ TEST(UserBounds, LateralAccelerationBoundHoldsAcrossASweep) {
     const double bound = std::stod(rows[i][1]), peak = std::stod(rows[i][std::size_t(column)]);
     EXPECT_LE(peak, bound * (1 + kBoundTolerance)) << "a_lat_max " << bound;
     // The bound is what limits the change, not something far below it.
-    if (bound < 0.5) EXPECT_GT(peak, 0.7 * bound) << "a_lat_max " << bound;
+    if (bound < 0.5) {
+      EXPECT_GT(peak, 0.7 * bound) << "a_lat_max " << bound;
+    }
   }
   fs::remove_all(o.out_dir);
 }

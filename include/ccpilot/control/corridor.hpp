@@ -64,8 +64,10 @@ struct CorridorLane {
   double centreAt(double s) const;
   /// The net lane under centre parameter u.
   const Piece& pieceAt(double u) const;
-  double widthAt(double s) const { return pieceAt(centreAt(s)).width; }
-  double speedLimitAt(double s) const { return pieceAt(centreAt(s)).speed_limit; }
+  /// The net lane under it at reference s.
+  const Piece& pieceAtReference(double s) const { return pieceAt(centreAt(s)); }
+  double widthAt(double s) const { return pieceAtReference(s).width; }
+  double speedLimitAt(double s) const { return pieceAtReference(s).speed_limit; }
 
   /// Samples along it: reference s (increasing), its lateral position d
   /// there, and the centre parameter u of the sample.

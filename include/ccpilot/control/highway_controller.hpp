@@ -68,6 +68,11 @@ struct CommandOutcome {
   double decided_at = 0.0;  ///< [s]
 };
 
+/// "left" for direction +1, "right" for −1.
+std::string sideName(int direction);
+/// Why a commanded change toward `direction` from `lane` (a net lane id) is refused.
+std::string noLaneThatWay(int direction, const std::string& lane);
+
 /// What the controller did in one step.
 struct ControlStep {
   geometry::Configuration q;      ///< pose after the step

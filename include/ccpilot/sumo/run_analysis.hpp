@@ -5,6 +5,7 @@
 // and the per-sample comfort series that the plots draw.
 #include <filesystem>
 #include <map>
+#include <set>
 #include <string>
 #include <utility>
 #include <vector>
@@ -35,6 +36,26 @@ class LaneGrid {
  private:
   const control::Corridor& corridor_;
   std::vector<control::RoadLane> lanes_;
+};
+
+/// Lane-grid offsets (LaneGrid::offset) of a vehicle's samples, each
+/// projected onto the reference around the one before it.
+std::vector<double> laneGridOffsets(const std::vector<FcdSample>& samples, const control::Corridor& corridor);
+
+/// The lanes of a corridor's route: the net lanes of its chains (junction
+/// lanes included) and the route edges they lie on.
+class RouteLanes {
+ public:
+  explicit RouteLanes(const control::Corridor& corridor);
+  enum class Kind {
+    corridor,   ///< a lane of the corridor
+    forbidden,  ///< another lane of a route edge: one the vehicle's class may not use
+    off_route,  ///< a lane of another edge, or a junction lane toward one
+  };
+  Kind classify(const std::string& lane) const;
+
+ private:
+  std::set<std::string> edges_, lanes_;
 };
 
 /// Vehicle id → (length, width) [m]; vehicles not listed count as 5 m × 1.8 m.
