@@ -14,6 +14,7 @@ routes, *.sumocfg (with its <end>), ccpilot.json and expect.json:
   ramp_meter      a signal on the ego's on-ramp (red 30 s, green 7 s, yellow 3 s)
   single_lane     one lane, a slow leader, nothing to change to
   osm_kinks       an OSM-like kinked motorway (seeded) with a ramp running beside it
+  minor_junction  a side road joining a main road at a priority junction: the ego yields
 Every net is built by netconvert; a net that differs from the one on disk only in
 netconvert's timestamp is left untouched, so regenerating changes no file unless its
 inputs changed. Run from anywhere: /usr/bin/python3 sumo_scenarios/generate.py
@@ -819,6 +820,43 @@ def write_osm_kinks():
          **ROUTE_CHECKS, "max_a_lat": 1.0, "max_avg_j_lat": 1.0, "min_ttc_s": 3})
 
 
+# minor_junction: a side road joins a one-lane main road at a priority
+# junction with no acceleration lane; the ego turns right onto the main road.
+MINOR_JUNCTION_PLATOON = 12  # main-road cars 2.5 s apart, then a gap of 25 s
+
+
+def write_minor_junction():
+    name = "minor_junction"
+    write_nodes(name, "A main road east along y = 0 through the priority junction 'j'; a side road from the south.",
+                [("w", 0.0, 0.0, "priority"), ("j", 400.0, 0.0, "priority"), ("e", 900.0, 0.0, "priority"),
+                 ("s", 400.0, -300.0, "priority")])
+    write_edges(name, "The main road has priority 3, the side road 1: the side road's connections are minor.", [
+        ("main_in", "w", "j", 1, RURAL_MPS, None, ' priority="3"'),
+        ("main_out", "j", "e", 1, RURAL_MPS, None, ' priority="3"'),
+        ("side", "s", "j", 1, RURAL_MPS, None, ' priority="1"')])
+    write_connections(name, "Straight on along the main road; a right turn from the side road onto it.",
+                      [("main_in", "main_out", 0, 0), ("side", "main_out", 0, 0)])
+    end_s = 90.0
+    body = [EGO_VTYPE, vtype("car", RURAL_MPS),
+            '    <route id="main" edges="main_in main_out"/>',
+            '    <route id="turn" edges="side main_out"/>',
+            '    <vehicle id="ego" type="ego_car" route="turn" depart="0" departLane="0" departPos="150" '
+            'departSpeed="10"/>']
+    body += [f'    <vehicle id="main_{i}" type="car" route="main" depart="{2.5 * i:g}" departLane="0" '
+             f'departPos="0" departSpeed="{RURAL_MPS:g}"/>' for i in range(MINOR_JUNCTION_PLATOON)]
+    body += [f'    <vehicle id="late_{i}" type="car" route="main" depart="{2.5 * (MINOR_JUNCTION_PLATOON + i) + 25:g}" '
+             f'departLane="0" departPos="0" departSpeed="{RURAL_MPS:g}"/>' for i in range(4)]
+    write_routes(name, f"The ego on the side road reaches the junction while a platoon of {MINOR_JUNCTION_PLATOON} "
+                 "cars 2.5 s apart passes on the main road; a gap of 25 s follows, then four more cars.", body)
+    write_run_files(name, end_s,
+        "Minor junction: the ego on a side road turns right onto a one-lane main road at a priority junction with "
+        f"no acceleration lane, while a platoon of {MINOR_JUNCTION_PLATOON} cars 2.5 s apart passes at "
+        f"{RURAL_MPS:g} m/s: it yields (stops at the junction's entry) until the gap after the platoon.",
+        {"description": "Target: yields to the main road's traffic: no collision or overlap, the route completed "
+                        "through the gap after the platoon, no lane change.",
+         **ROUTE_CHECKS, "lane_changes": 0, "end_lane": 0})
+
+
 def netconvert(scenario, extra_inputs=()):
     """Builds <scenario>.net.xml. netconvert stamps the time into the file's
     header comment: a net that differs from the one on disk only there is left
@@ -862,6 +900,7 @@ def build_networks():
     for scenario in ("motorway_merge", "motorway_exit", "lane_drop", "long_route", "osm_kinks"):
         netconvert(scenario, [CONNECTIONS])
     netconvert("single_lane")
+    netconvert("minor_junction", [CONNECTIONS])
     netconvert("ramp_meter", [CONNECTIONS, TRAFFIC_LIGHTS])
 
 
@@ -875,4 +914,5 @@ if __name__ == "__main__":
     write_ramp_meter()
     write_long_route()
     write_osm_kinks()
+    write_minor_junction()
     build_networks()

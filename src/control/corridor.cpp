@@ -21,6 +21,7 @@ struct RawChain {
   std::vector<Eigen::Vector2d> points;
   std::vector<double> arc;  // cumulative length at each point
   std::vector<std::pair<double, CorridorLane::Piece>> pieces;  // raw arc where each starts
+  std::vector<bool> yields;  // per junction the chain crosses: its connection has no priority
   std::size_t first_edge = 0, last_edge = 0;
   std::size_t last_lane = 0;  // position of its last edge lane in that edge's lanes
 
@@ -82,6 +83,7 @@ std::vector<RawChain> buildChains(const std::vector<RouteEdge>& route) {
       from_used[link->from] = to_used[link->to] = true;
       RawChain& c = chains[open[link->from]];
       for (const NetLane& via : link->via) c.append(via, "");
+      if (!link->via.empty()) c.yields.push_back(!link->priority);
       c.append(next.lanes[link->to], next.id);
       c.last_edge = e + 1;
       c.last_lane = link->to;
@@ -166,6 +168,11 @@ const CorridorLane::Piece& CorridorLane::pieceAt(double u) const {
   return it == pieces.begin() ? pieces.front() : *std::prev(it);
 }
 
+const CorridorLane::Junction* CorridorLane::nextJunction(double s) const {
+  const auto it = std::find_if(junctions.begin(), junctions.end(), [&](const Junction& j) { return j.entry_s > s; });
+  return it == junctions.end() ? nullptr : &*it;
+}
+
 Corridor::Corridor(const std::vector<RouteEdge>& route, const CorridorOptions& options)
     : Corridor(build(route, options)) {}
 
@@ -180,7 +187,7 @@ Corridor::Parts Corridor::build(const std::vector<RouteEdge>& route, const Corri
   for (const RawChain& raw : chains) {
     const SmoothedPolyline smoothed = smoothPolyline(raw.points, options.smoothing);
     CorridorLane lane{SmoothCurve(smoothed.points), {}, 0.0, 0.0, raw.last_edge + 1 == route.size(),
-                      smoothed.max_deviation, {}, {}, {}};
+                      smoothed.max_deviation, {}, {}, {}, {}};
     // A piece's start: its raw arc carried onto the smoothed curve's
     // parameter through the resampled points (each knows its raw arc).
     std::vector<double> knot{0.0};
@@ -211,6 +218,20 @@ Corridor::Parts Corridor::build(const std::vector<RouteEdge>& route, const Corri
     }
     lane.s_begin = lane.offset_samples_s.front();
     lane.s_end = lane.offset_samples_s.back();
+    // Junctions: each run of internal lanes (no edge), from its first piece's
+    // start to the next edge lane's, carried onto the reference.
+    const auto reference_s = [&](double u) { return interpolate(lane.offset_samples_u, lane.offset_samples_s, u); };
+    for (std::size_t i = 0, crossed = 0; i < lane.pieces.size(); ++i) {
+      if (!lane.pieces[i].edge.empty() || (i > 0 && lane.pieces[i - 1].edge.empty())) continue;
+      std::size_t after = i;
+      while (after < lane.pieces.size() && lane.pieces[after].edge.empty()) ++after;
+      const double exit_u = after < lane.pieces.size() ? lane.pieces[after].begin : lane.centre.length();
+      lane.junctions.push_back({lane.pieces[i].id, i > 0 ? lane.pieces[i - 1].id : "",
+                                after < lane.pieces.size() ? lane.pieces[after].id : "",
+                                reference_s(lane.pieces[i].begin), reference_s(exit_u),
+                                crossed < raw.yields.size() ? !raw.yields[crossed] : true});
+      ++crossed;
+    }
     parts.lanes.push_back(std::move(lane));
   }
   return parts;

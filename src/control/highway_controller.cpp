@@ -31,6 +31,9 @@ constexpr double kStopBrakingFraction = 0.75;
 constexpr double kNoOvertakeBeforeLaneEndM = 2000.0;
 // No return to a lane that ends within this [m] (unless the route needs it).
 constexpr double kNoReturnBeforeLaneEndM = 1000.0;
+// A vehicle slower than this past a junction's exit counts as standing in the
+// way of whoever would leave the junction behind it [m/s].
+constexpr double kQueueSpeed = 2.0;
 
 // Relative increase of the peak sharpness over the current plan's that counts
 // as a sharper replan (the same path replanned differs by rounding only).
@@ -286,6 +289,19 @@ double HighwayController::longitudinalAcceleration(double s, double lateral, dou
       project(xy(manoeuvre_.target)).s > corridor_->lanes()[manoeuvre_.from].s_end)
     lane_end(manoeuvre_.from);
   if (stop_line_s_) stop_gap = std::min(stop_gap, *stop_line_s_ - s - 1.0);
+  // A junction is entered only with room to leave it (SUMO's drivers keep
+  // junctions clear too): a queue whose last vehicle stands less than the
+  // ego's length past the exit holds the ego at the entry, off the junction's
+  // lanes — if it can still stop there comfortably (else it is committed).
+  if (const CorridorLane::Junction* junction = target.nextJunction(s)) {
+    const double to_entry = junction->entry_s - s - 1.0;
+    const double room_needed = junction->exit_s + params_.ego_length + params_.standstill_gap;
+    if (speed_ * speed_ <= 2.0 * b * std::max(to_entry - params_.standstill_gap, 0.0))
+      for (const TrafficVehicle& v : traffic)
+        if (v.speed < kQueueSpeed && v.s > junction->entry_s && v.s - v.length < room_needed &&
+            overlapsLaterally(v.lateral, v.width, target.offsetAt(v.s), target.widthAt(v.s)))
+          stop_gap = std::min(stop_gap, to_entry);
+  }
   bool urgent_stop = false;
   if (std::isfinite(stop_gap)) {
     if (stop_gap < params_.standstill_gap) {

@@ -237,6 +237,30 @@ int Gui::Vehicle::getRouteIndex(const std::string& id) {
 std::vector<libsumo::TraCINextTLSData> Gui::Vehicle::getNextTLS(const std::string& id) {
   return guarded([&] { return libtraci::Vehicle::getNextTLS(id); });
 }
+double Gui::Vehicle::getLanePosition(const std::string& id) {
+  return guarded([&] { return libtraci::Vehicle::getLanePosition(id); });
+}
+double Gui::Lane::getLength(const std::string& id) {
+  return guarded([&] { return libtraci::Lane::getLength(id); });
+}
+std::vector<std::string> Gui::Lane::getFoes(const std::string& id, const std::string& to) {
+  return guarded([&] { return libtraci::Lane::getFoes(id, to); });
+}
+std::vector<std::string> Gui::Lane::getInternalFoes(const std::string& id) {
+  return guarded([&] { return libtraci::Lane::getInternalFoes(id); });
+}
+std::vector<std::string> Gui::Lane::getLastStepVehicleIDs(const std::string& id) {
+  return guarded([&] { return libtraci::Lane::getLastStepVehicleIDs(id); });
+}
+std::string Gui::Vehicle::getRouteID(const std::string& id) {
+  return guarded([&] { return libtraci::Vehicle::getRouteID(id); });
+}
+void Gui::Vehicle::setRoute(const std::string& id, const std::vector<std::string>& edges) {
+  guarded([&] { libtraci::Vehicle::setRoute(id, edges); });
+}
+std::string Gui::Vehicle::getParameter(const std::string& id, const std::string& key) {
+  return guarded([&] { return libtraci::Vehicle::getParameter(id, key); });
+}
 std::vector<libsumo::TraCIConnection> Gui::Lane::getLinks(const std::string& id) {
   return guarded([&] { return libtraci::Lane::getLinks(id); });
 }

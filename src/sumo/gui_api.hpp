@@ -67,6 +67,10 @@ struct Gui {
     static std::vector<std::string> getRoute(const std::string& id);
     static int getRouteIndex(const std::string& id);
     static std::vector<libsumo::TraCINextTLSData> getNextTLS(const std::string& id);
+    static double getLanePosition(const std::string& id);
+    static std::string getRouteID(const std::string& id);
+    static void setRoute(const std::string& id, const std::vector<std::string>& edges);
+    static std::string getParameter(const std::string& id, const std::string& key);
   };
   struct Lane {
     static std::vector<std::string> getAllowed(const std::string& id);
@@ -76,6 +80,10 @@ struct Gui {
     static double getMaxSpeed(const std::string& id);
     static std::vector<libsumo::TraCIConnection> getLinks(const std::string& id);
     static std::string getEdgeID(const std::string& id);
+    static double getLength(const std::string& id);
+    static std::vector<std::string> getFoes(const std::string& id, const std::string& to);
+    static std::vector<std::string> getInternalFoes(const std::string& id);
+    static std::vector<std::string> getLastStepVehicleIDs(const std::string& id);
   };
   struct Edge {
     static int getLaneNumber(const std::string& id);

@@ -61,7 +61,7 @@ std::vector<control::RouteEdge> routeEdges(const std::vector<std::string>& route
           internal = onward.empty() ? "" : onward.front().approachedInternal.empty() ? onward.front().approachedLane
                                                                                       : onward.front().approachedInternal;
         }
-        edge.links.push_back({from, std::size_t(to - next.lanes.begin()), via});
+        edge.links.push_back({from, std::size_t(to - next.lanes.begin()), via, link.hasPrio});
       }
     }
   }

@@ -36,6 +36,10 @@ constexpr double kRouteEndMarginM = 0.5;
 constexpr double kTrafficRangeM = 400.0;
 // Signals farther ahead than this are not looked at [m].
 constexpr double kSignalHorizonM = 400.0;
+// A vehicle with right of way closer to the junction than this much of its
+// travel is not crossed in front of (HCM's critical gap for a minor-road
+// right turn onto a two-lane major road: 6.2 s) [s].
+constexpr double kCriticalGapS = 6.2;
 
 // The run loop is a template over the SUMO API: libsumo in-process, or Gui
 // (gui_api.hpp), the same calls through libtraci to a sumo-gui window.
@@ -234,7 +238,7 @@ class ControlledVehicle {
       const auto p = corridor_->reference().project({v.x, v.y}, here.s - kTrafficRangeM, here.s + kTrafficRangeM);
       traffic.push_back({v.id, p.s, p.lateral, v.speed, v.length, v.width});
     }
-    controller_->setStopLine(stopLine(here.s));
+    controller_->setStopLine(stopLine(here));
     step_ = controller_->step(t, dt, traffic);
     controller_us_.push_back(step_.plan_time_us);
     // The edge the corridor puts it on is SUMO's hint (it halves the mapping
@@ -282,9 +286,35 @@ class ControlledVehicle {
   const std::set<std::string>& lanesOffRoute() const { return lanes_off_route_; }
 
  private:
-  /// The stop line of a signal ahead showing red (or yellow, where it can be
-  /// stopped for at the comfortable deceleration), in road coordinates.
-  std::optional<double> stopLine(double s) const {
+  /// Where it must stop, in road coordinates: the stop line of a signal
+  /// ahead showing red (or yellow, where it can be stopped for at the
+  /// comfortable deceleration), or the entry of a junction ahead where its
+  /// connection has no priority and a foe is there or coming.
+  std::optional<double> stopLine(const control::CurveProjection& here) const {
+    std::optional<double> stop = signalStopLine(here.s);
+    const control::CorridorLane& lane = corridor_->lanes()[corridor_->nearestLane(here.s, here.lateral)];
+    const control::CorridorLane::Junction* junction = lane.nextJunction(here.s);
+    if (junction && !junction->priority && junction->entry_s - here.s < kSignalHorizonM && !junctionClear(*junction))
+      stop = std::min(stop.value_or(kInf), junction->entry_s);
+    return stop;
+  }
+
+  /// Whether the foes SUMO's junction model names for the connection leave
+  /// it free: nobody on a crossing internal lane, and nobody on an incoming
+  /// lane with right of way who reaches the junction within the critical gap.
+  bool junctionClear(const control::CorridorLane::Junction& junction) const {
+    for (const auto& lane : Api::Lane::getInternalFoes(junction.via))
+      if (!Api::Lane::getLastStepVehicleIDs(lane).empty()) return false;
+    if (junction.from_lane.empty()) return true;
+    for (const auto& lane : Api::Lane::getFoes(junction.from_lane, junction.to_lane)) {
+      const double length = Api::Lane::getLength(lane);
+      for (const auto& v : Api::Lane::getLastStepVehicleIDs(lane))
+        if (length - Api::Vehicle::getLanePosition(v) < Api::Vehicle::getSpeed(v) * kCriticalGapS) return false;
+    }
+    return true;
+  }
+
+  std::optional<double> signalStopLine(double s) const {
     for (const auto& tls : Api::Vehicle::getNextTLS(id_)) {
       if (tls.dist > kSignalHorizonM) break;
       const bool red = tls.state == 'r' || tls.state == 'R' || tls.state == 'u';

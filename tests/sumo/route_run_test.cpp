@@ -97,6 +97,30 @@ TEST(RouteRun, KinkedPolylinesAreDrivenSmoothlyAndNeverOffRoute) {
   for (const auto& lane : r.summary["lanes_used"]) EXPECT_NE(lane.get<std::string>().rfind("ramp", 0), 0u) << lane;
 }
 
+TEST(RouteRun, MinorRoadYieldsToThePlatoonAndGoesInTheGapAfterIt) {
+  const RunResult r = run("minor_junction");
+  ASSERT_TRUE(r.ok) << r.message;
+  expectCompletedOnRoute(r.summary);
+  // The ego enters the junction only after the platoon's last car (main_11)
+  // has, and stands before it meanwhile (never on its internal lane).
+  const FcdData fcd = readFcd(r.out_dir / "fcd.xml");
+  const auto entered = [&](const std::string& id) {
+    for (const auto& s : fcd.vehicle(id))
+      if (s.lane.rfind(":j", 0) == 0) return s.t;
+    return -1.0;
+  };
+  const double last_of_platoon = entered("main_11"), ego_in = entered("ego");
+  ASSERT_GT(last_of_platoon, 0.0);
+  EXPECT_GT(ego_in, last_of_platoon);
+  EXPECT_LT(ego_in, entered("late_0"));
+  double stood_s = 0.0;
+  for (const auto& s : fcd.vehicle("ego")) {
+    if (s.speed_mps < 0.01) stood_s += 0.1;
+    if (s.speed_mps < 0.01) EXPECT_EQ(s.lane, "side_0") << "stood on " << s.lane << " at t = " << s.t;
+  }
+  EXPECT_GT(stood_s, 10.0);
+}
+
 TEST(RouteRun, UnreachableRouteIsAClearError) {
   // long_route's ego given a route whose edges do not connect.
   const fs::path dir = fs::temp_directory_path() / ("ccpilot_route_broken_" + std::to_string(::getpid()));

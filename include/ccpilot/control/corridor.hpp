@@ -37,6 +37,10 @@ struct RouteEdge {
   struct Link {
     std::size_t from = 0, to = 0;  ///< positions in this edge's and the next edge's `lanes`
     std::vector<NetLane> via;      ///< the junction's internal lanes between, in order (may be none)
+    /// Whether the connection has priority at its junction (else the vehicle
+    /// yields to the foes the junction names: a minor road, a ramp with no
+    /// acceleration lane).
+    bool priority = true;
   };
   std::vector<Link> links;  ///< empty on the route's last edge
 };
@@ -50,6 +54,15 @@ struct CorridorLane {
     double width = 3.2, speed_limit = 0.0;
     double begin = 0.0;      ///< where it starts along `centre` [m]
   };
+  /// A junction the lane crosses: its internal lanes, between the end of one
+  /// edge lane and the start of the next, in reference s.
+  struct Junction {
+    std::string via;       ///< the first internal lane's id
+    std::string from_lane, to_lane;  ///< the edge lanes it joins (from empty where the corridor starts inside it)
+    double entry_s = 0.0;  ///< where the lane enters the junction [m]
+    double exit_s = 0.0;   ///< where it leaves it [m]
+    bool priority = true;  ///< its connection has priority (else: yield)
+  };
   SmoothCurve centre;
   std::vector<Piece> pieces;  ///< in driving order
   double s_begin = 0.0, s_end = 0.0;  ///< extent along the reference [m]
@@ -57,6 +70,7 @@ struct CorridorLane {
   /// acceleration lane, a lane the route leaves).
   bool continues = false;
   double smoothing_deviation = 0.0;  ///< largest distance of `centre` from the net's polyline [m]
+  std::vector<Junction> junctions;   ///< in driving order
 
   /// Lateral position of its centre from the reference at reference s (clamped to its extent).
   double offsetAt(double s) const;
@@ -68,6 +82,8 @@ struct CorridorLane {
   const Piece& pieceAtReference(double s) const { return pieceAt(centreAt(s)); }
   double widthAt(double s) const { return pieceAtReference(s).width; }
   double speedLimitAt(double s) const { return pieceAtReference(s).speed_limit; }
+  /// The first junction whose entry lies beyond reference s, if any.
+  const Junction* nextJunction(double s) const;
 
   /// Samples along it: reference s (increasing), its lateral position d
   /// there, and the centre parameter u of the sample.

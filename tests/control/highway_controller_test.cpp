@@ -1,0 +1,66 @@
+// The controller on small synthetic corridors, closed loop (its own
+// kinematics, scripted traffic): the junction rules a vehicle placed by
+// moveToXY must keep itself.
+#include "ccpilot/control/highway_controller.hpp"
+
+#include <gtest/gtest.h>
+
+#include <memory>
+
+namespace ccpilot::control {
+namespace {
+
+NetLane straight(const std::string& id, double x0, double x1) {
+  NetLane lane{id, 0, 3.5, 30.0, {}};
+  for (double x = x0; x < x1; x += 50.0) lane.shape.emplace_back(x, 0.0);
+  lane.shape.emplace_back(x1, 0.0);
+  return lane;
+}
+
+// One lane: edge a (0-300 m), a 20 m junction, edge b (320-800 m).
+std::shared_ptr<const Corridor> junctionCorridor(bool priority = true) {
+  RouteEdge a{"a", {straight("a_0", 0, 300)}, {}}, b{"b", {straight("b_0", 320, 800)}, {}};
+  a.links.push_back({0, 0, {NetLane{":j_0_0", 0, 3.5, 30.0, {{300.0, 0.0}, {320.0, 0.0}}}}, priority});
+  return std::make_shared<const Corridor>(std::vector<RouteEdge>{a, b});
+}
+
+// Drives from x = 100 m at 15 m/s for 40 s behind a vehicle standing with its
+// front at `leader_front`; returns where the ego's front stops.
+double stoppedAt(double leader_front) {
+  HighwayController controller(junctionCorridor(), HighwayParams{}, {});
+  controller.reset({100.0, 0.0, 0.0, 0.0}, 15.0);
+  const std::vector<TrafficVehicle> traffic{{"queue", leader_front, 0.0, 0.0, 5.0, 1.8}};
+  for (double t = 0; t < 40.0; t += 0.1) controller.step(t, 0.1, traffic);
+  EXPECT_LT(controller.speed(), 0.05);
+  return controller.position().s;
+}
+
+TEST(CorridorJunctions, InternalLanesBecomeAJunctionInReferenceCoordinates) {
+  const auto corridor = junctionCorridor(false);
+  ASSERT_EQ(corridor->lanes().size(), 1u);
+  const auto& junctions = corridor->lanes()[0].junctions;
+  ASSERT_EQ(junctions.size(), 1u);
+  EXPECT_EQ(junctions[0].via, ":j_0_0");
+  EXPECT_NEAR(junctions[0].entry_s, 300.0, 0.5);
+  EXPECT_NEAR(junctions[0].exit_s, 320.0, 0.5);
+  EXPECT_FALSE(junctions[0].priority);
+  EXPECT_EQ(corridor->lanes()[0].nextJunction(299.0), &junctions[0]);
+  EXPECT_EQ(corridor->lanes()[0].nextJunction(301.0), nullptr);
+}
+
+TEST(JunctionRules, AQueueJustPastTheExitHoldsTheEgoBeforeTheJunction) {
+  // The last vehicle's back 1 m past the exit: no room for the ego after it.
+  const double s = stoppedAt(326.0);
+  EXPECT_LE(s, 300.0);
+  EXPECT_GT(s, 290.0);
+}
+
+TEST(JunctionRules, WithRoomPastTheExitTheEgoCrossesAndQueues) {
+  // The back 15 m past the exit: the ego fits after the junction and follows.
+  const double s = stoppedAt(340.0);
+  EXPECT_GT(s, 325.0);
+  EXPECT_LT(s, 335.0);
+}
+
+}  // namespace
+}  // namespace ccpilot::control
