@@ -30,6 +30,7 @@ struct RunArgs {
   double j_lat = 0.5, a_lat = 1.0;
   double pp_lookahead = control::HighwayParams{}.pure_pursuit_lookahead_time;
   bool no_plots = false;
+  double corridor_ahead = sumo::RunOptions{}.corridor_ahead_m;
 };
 
 control::CommandedChange parseLaneChange(const std::string& text) {
@@ -79,6 +80,10 @@ void addRunCommand(CLI::App& parent, CommandAction& run) {
   cmd->add_flag("--no-keep-right", a->no_keep_right, "do not return to the right after overtaking");
   cmd->add_option("--pp-lookahead", a->pp_lookahead, "pure pursuit look-ahead [s of travel]")
       ->check(CLI::PositiveNumber)->capture_default_str();
+  cmd->add_option("--corridor-ahead", a->corridor_ahead,
+                  "how far along the route the controller's corridor reaches [m]; built anew for the next "
+                  "stretch when half of it is left")
+      ->check(CLI::Range(500.0, 1e7))->capture_default_str();
   cmd->add_flag("--no-plots", a->no_plots, "do not draw the PNG plots (scripts/plot_run.py)");
   cmd->add_flag("--quiet", a->quiet, "no progress line");
   cmd->add_flag("--gui", a->gui, "run in a sumo-gui window in real time (quits at the end; see `ccpilot replay`)");
@@ -86,7 +91,8 @@ void addRunCommand(CLI::App& parent, CommandAction& run) {
       "ccpilot.json (optional, in the scenario directory beside its .sumocfg): a JSON object with\n"
       "  \"sumocfg\"      the .sumocfg to run, relative to the directory (needed when it holds several)\n"
       "  \"ego\"          the ego vehicle's id (default \"ego\"; --ego overrides it)\n"
-      "  \"end\"          simulation end time [s] (default 60; --end overrides it)\n"
+      "  \"end\"          simulation end time [s] (default: the .sumocfg's <end>, else until the ego\n"
+      "                 arrives; --end overrides it)\n"
       "  \"description\"  free text, ignored\n"
       "e.g. {\"sumocfg\": \"my.sumocfg\", \"ego\": \"car7\", \"end\": 90, \"description\": \"merge\"}");
   cmd->callback([a, &run] {
@@ -133,6 +139,7 @@ void addRunCommand(CLI::App& parent, CommandAction& run) {
       o.gui = a->gui;
       o.commands = commands;
       o.extra_sumo_args = sumo_args;
+      o.corridor_ahead_m = a->corridor_ahead;
       o.params.overtaking = !a->no_overtaking;
       o.params.keep_right = !a->no_keep_right;
       o.params.comfort.lateral_jerk_max = a->j_lat;

@@ -59,8 +59,13 @@ HighwayController::HighwayController(std::shared_ptr<const Corridor> corridor, H
   if (!corridor_ || corridor_->lanes().empty()) throw std::invalid_argument("the corridor has no lane for the ego");
   std::sort(commands_.begin(), commands_.end(),
             [](const CommandedChange& a, const CommandedChange& b) { return a.time < b.time; });
+  sampleCurvatureAhead();
+}
+
+void HighwayController::sampleCurvatureAhead() {
   // Each sample is the largest |κ| of its stretch (every metre of it), so a
   // junction's short turn is not stepped over.
+  curvature_ahead_.clear();
   for (const CorridorLane& lane : corridor_->lanes()) {
     std::vector<double>& samples = curvature_ahead_.emplace_back();
     for (double u = 0.0; u <= lane.centre.length() + kCurvatureSampleM; u += kCurvatureSampleM) {
@@ -69,6 +74,26 @@ HighwayController::HighwayController(std::shared_ptr<const Corridor> corridor, H
       samples.push_back(peak);
     }
   }
+}
+
+void HighwayController::setCorridor(std::shared_ptr<const Corridor> corridor) {
+  if (!corridor || corridor->lanes().empty()) throw std::invalid_argument("the corridor has no lane for the ego");
+  const CurveProjection here = corridor->project(xy(q_));
+  // A lane of the old corridor is the new one nearest its centre beside the ego.
+  const auto carried = [&](std::size_t lane) {
+    const CorridorLane& l = corridor_->lanes()[lane];
+    const Configuration c = l.centre.at(l.centreAt(std::clamp(here_.s, l.s_begin, l.s_end)));
+    const CurveProjection p = corridor->reference().project({c.x, c.y}, here.s - kSearchWindowM, here.s + kSearchWindowM);
+    return corridor->nearestLane(p.s, p.lateral);
+  };
+  manoeuvre_.from = carried(manoeuvre_.from);
+  manoeuvre_.to = carried(manoeuvre_.to);
+  if (merge_lane_) merge_lane_ = carried(*merge_lane_);
+  corridor_ = std::move(corridor);
+  here_ = here;
+  // The fixed end point stays where it is; its parameter is the new centre's.
+  manoeuvre_.target_s = onLane(manoeuvre_.to, xy(manoeuvre_.target)).s;
+  sampleCurvatureAhead();
 }
 
 void HighwayController::reset(const Configuration& q, double speed) {

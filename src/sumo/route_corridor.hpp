@@ -4,6 +4,7 @@
 // edges, their lanes it may use, and the connections and junction lanes
 // between them (control/corridor.hpp). A template, like the run loop.
 #include <algorithm>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -33,9 +34,9 @@ control::NetLane netLane(const std::string& id, int index) {
 /// names it.
 template <class Api>
 std::vector<control::RouteEdge> routeEdges(const std::vector<std::string>& route, std::size_t first,
-                                           const std::string& vclass) {
+                                           const std::string& vclass, std::size_t last = std::size_t(-1)) {
   std::vector<control::RouteEdge> edges;
-  for (std::size_t e = first; e < route.size(); ++e) {
+  for (std::size_t e = first; e < std::min(last, route.size()); ++e) {
     control::RouteEdge edge{route[e], {}, {}};
     const int count = Api::Edge::getLaneNumber(route[e]);
     for (int i = 0; i < count; ++i) {
@@ -66,6 +67,102 @@ std::vector<control::RouteEdge> routeEdges(const std::vector<std::string>& route
     }
   }
   return edges;
+}
+
+/// The corridor a vehicle drives on: over a window of its route's edges, from
+/// kBehindM behind it to at least `ahead_m` ahead, built anew when less than
+/// half of that is left ahead, so a route of 100 km costs no more at any time
+/// than a few km of it; and over its new route when SUMO reroutes it.
+template <class Api>
+class CorridorWindow {
+ public:
+  static constexpr double kBehindM = 500.0;  // traffic behind the ego is seen on it (the traffic range, 400 m)
+
+  /// `route`: the vehicle's route, on which it is at edge `index`.
+  CorridorWindow(std::vector<std::string> route, std::size_t index, std::string vclass, double ahead_m)
+      : vclass_(std::move(vclass)), ahead_m_(ahead_m), start_(index) {
+    append(std::move(route), 0);
+    build(index);
+  }
+
+  const std::shared_ptr<const control::Corridor>& corridor() const { return corridor_; }
+  /// The route as driven: its edges before a reroute, then the new route's.
+  const std::vector<std::string>& route() const { return route_; }
+  /// Where the vehicle started on route().
+  std::size_t start() const { return start_; }
+  /// The corridor reaches the route's end (else the lanes reaching its end go on).
+  bool reachesRouteEnd() const { return last_ == route_.size(); }
+  bool coversWholeRoute() const { return first_ == start_ && reachesRouteEnd(); }
+  int builds() const { return builds_; }
+
+  /// At `index` on SUMO's route, `s` along the corridor: true when it was
+  /// rebuilt (the next stretch), false while this one reaches far enough.
+  bool advance(std::size_t index, double s) {
+    position_ = offset_ + index;
+    if (reachesRouteEnd() || corridor_->length() - s > 0.5 * ahead_m_) return false;
+    build(offset_ + index);
+    return true;
+  }
+
+  /// SUMO gave the vehicle a route, on which it is at `index`: false when its
+  /// edges from there on are the ones followed already, else followed now.
+  bool follow(std::vector<std::string> route, std::size_t index) {
+    // Where the vehicle is on the route followed so far: its edge on the new
+    // route, at or after the last position known on the old one.
+    std::size_t here = std::min(position_, route_.size() - 1);
+    if (index < route.size()) {
+      const auto at = std::find(route_.begin() + std::ptrdiff_t(here), route_.end(), route[index]);
+      if (at != route_.end()) here = std::size_t(at - route_.begin());
+    }
+    if (index < route.size() && route.size() - index == route_.size() - here &&
+        std::equal(route.begin() + std::ptrdiff_t(index), route.end(), route_.begin() + std::ptrdiff_t(here)))
+      return false;
+    // The edges driven so far stay: the new route starts where the vehicle is.
+    route_.resize(here);
+    length_.resize(here);
+    const std::size_t kept = index < route.size() ? index : 0;
+    append(std::vector<std::string>(route.begin() + std::ptrdiff_t(kept), route.end()), here - kept);
+    build(here);
+    return true;
+  }
+
+ private:
+  void append(std::vector<std::string> edges, std::size_t offset) {
+    offset_ = offset;
+    for (auto& edge : edges) {
+      length_.push_back(Api::Lane::getLength(edge + "_0"));
+      route_.push_back(std::move(edge));
+    }
+  }
+
+  void build(std::size_t index) {
+    position_ = std::min(index, route_.size() - 1);
+    std::size_t first = position_, last = position_ + 1;
+    for (double behind = 0.0; first > start_ && behind < kBehindM;) behind += length_[--first];
+    for (double ahead = length_[position_]; last < route_.size() && ahead < ahead_m_;) ahead += length_[last++];
+    corridor_ = std::make_shared<const control::Corridor>(routeEdges<Api>(route_, first, vclass_, last));
+    first_ = first;
+    last_ = last;
+    ++builds_;
+  }
+
+  std::string vclass_;
+  double ahead_m_;
+  std::vector<std::string> route_;
+  std::vector<double> length_;
+  std::shared_ptr<const control::Corridor> corridor_;
+  std::size_t start_ = 0, offset_ = 0, position_ = 0, first_ = 0, last_ = 0;
+  int builds_ = 0;
+};
+
+/// Follows SUMO's rerouting of vehicle `id` (its route id changes when its
+/// route is replaced): true when `window` now follows a new route.
+template <class Api>
+bool followReroute(const std::string& id, std::string& route_id, CorridorWindow<Api>& window) {
+  std::string now = Api::Vehicle::getRouteID(id);
+  if (now == route_id) return false;
+  route_id = std::move(now);
+  return window.follow(Api::Vehicle::getRoute(id), std::size_t(std::max(Api::Vehicle::getRouteIndex(id), 0)));
 }
 
 }  // namespace ccpilot::sumo

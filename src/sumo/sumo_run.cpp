@@ -212,9 +212,11 @@ std::vector<SeenVehicle> readVehicles(VehicleSizes& sizes) {
 template <class Api>
 class ControlledVehicle {
  public:
-  ControlledVehicle(const std::string& id, std::shared_ptr<const control::Corridor> corridor,
-                    const RunOptions& options, std::ostream& ego_csv, std::ostream& plans_log)
-      : id_(id), ego_csv_(ego_csv), plans_log_(plans_log), corridor_(std::move(corridor)) {
+  /// `route`: its route, on which it is at edge `index`.
+  ControlledVehicle(const std::string& id, const std::vector<std::string>& route, std::size_t index,
+                    const std::string& vclass, const RunOptions& options, std::ostream& ego_csv, std::ostream& plans_log)
+      : id_(id), ego_csv_(ego_csv), plans_log_(plans_log), route_id_(Api::Vehicle::getRouteID(id)),
+        window_(route, index, vclass, options.corridor_ahead_m) {
     params_ = options.params;
     params_.ego_length = Api::Vehicle::getLength(id);
     params_.ego_width = Api::Vehicle::getWidth(id);
@@ -222,7 +224,7 @@ class ControlledVehicle {
     params_.speed_factor = Api::Vehicle::getSpeedFactor(id);
     params_.lateral = options.driver == EgoDriver::dcc ? control::LateralController::dcc
                                                        : control::LateralController::pure_pursuit;
-    controller_.emplace(corridor_, params_, options.commands);
+    controller_.emplace(window_.corridor(), params_, options.commands);
     const auto p = Api::Vehicle::getPosition(id);
     controller_->reset({p.x, p.y, fromSumoAngleDeg(Api::Vehicle::getAngle(id)), 0.0}, Api::Vehicle::getSpeed(id));
     Api::Vehicle::setLaneChangeMode(id, 0);
@@ -230,12 +232,14 @@ class ControlledVehicle {
   }
 
   void drive(double t, double dt, const std::vector<SeenVehicle>& world, GuiView* view) {
+    followRoute();
+    const control::Corridor& corridor = *window_.corridor();
     const control::CurveProjection here = controller_->position();
     std::vector<control::TrafficVehicle> traffic;
     for (const SeenVehicle& v : world) {
       if (v.id == id_ || std::hypot(v.x - controller_->state().x, v.y - controller_->state().y) > kTrafficRangeM)
         continue;
-      const auto p = corridor_->reference().project({v.x, v.y}, here.s - kTrafficRangeM, here.s + kTrafficRangeM);
+      const auto p = corridor.reference().project({v.x, v.y}, here.s - kTrafficRangeM, here.s + kTrafficRangeM);
       traffic.push_back({v.id, p.s, p.lateral, v.speed, v.length, v.width});
     }
     controller_->setStopLine(stopLine(here));
@@ -273,12 +277,14 @@ class ControlledVehicle {
   /// before the lane centres' end would hold it back (SUMO's fcd would read
   /// that as a deceleration).
   bool arrived(double dt) const {
-    return controller_->position().s + 2.0 * controller_->speed() * dt >= corridor_->length() - kRouteEndMarginM;
+    return window_.reachesRouteEnd() && controller_->position().s + 2.0 * controller_->speed() * dt >=
+                                            window_.corridor()->length() - kRouteEndMarginM;
   }
 
   const control::HighwayController& controller() const { return *controller_; }
   control::HighwayController& controller() { return *controller_; }
-  const control::Corridor& corridor() const { return *corridor_; }
+  const CorridorWindow<Api>& corridorWindow() const { return window_; }
+  int reroutes() const { return reroutes_; }
   const std::vector<double>& controllerMicroseconds() const { return controller_us_; }
   double minGap() const { return min_gap_; }
   double minTtc() const { return min_ttc_; }
@@ -290,9 +296,22 @@ class ControlledVehicle {
   /// ahead showing red (or yellow, where it can be stopped for at the
   /// comfortable deceleration), or the entry of a junction ahead where its
   /// connection has no priority and a foe is there or coming.
+  /// The next stretch of its route, or its new route when SUMO rerouted it.
+  void followRoute() {
+    if (followReroute(id_, route_id_, window_)) {
+      ++reroutes_;
+    } else if (!window_.advance(std::size_t(std::max(Api::Vehicle::getRouteIndex(id_), 0)),
+                                controller_->position().s)) {
+      return;
+    }
+    controller_->setCorridor(window_.corridor());
+    route_lanes_ = RouteLanes(*window_.corridor());
+  }
+
   std::optional<double> stopLine(const control::CurveProjection& here) const {
     std::optional<double> stop = signalStopLine(here.s);
-    const control::CorridorLane& lane = corridor_->lanes()[corridor_->nearestLane(here.s, here.lateral)];
+    const control::Corridor& corridor = *window_.corridor();
+    const control::CorridorLane& lane = corridor.lanes()[corridor.nearestLane(here.s, here.lateral)];
     const control::CorridorLane::Junction* junction = lane.nextJunction(here.s);
     if (junction && !junction->priority && junction->entry_s - here.s < kSignalHorizonM && !junctionClear(*junction))
       stop = std::min(stop.value_or(kInf), junction->entry_s);
@@ -330,9 +349,11 @@ class ControlledVehicle {
   std::string id_;
   std::ostream& ego_csv_;
   std::ostream& plans_log_;
-  std::shared_ptr<const control::Corridor> corridor_;
+  std::string route_id_;
+  CorridorWindow<Api> window_;
+  int reroutes_ = 0;
   control::HighwayParams params_;
-  RouteLanes route_lanes_{*corridor_};
+  RouteLanes route_lanes_{*window_.corridor()};
   std::set<std::string> lanes_off_route_;
   std::optional<control::HighwayController> controller_;
   control::ControlStep step_;
@@ -478,6 +499,10 @@ RunResult runWith(const Scenario& scenario, const RunOptions& options) {
                {"seed", options.seed}};
   std::shared_ptr<const control::Corridor> corridor;
   std::optional<ControlledVehicle<Api>> driven;
+  // The route SUMO drives the ego along, followed through reroutes (for the analysis).
+  std::optional<CorridorWindow<Api>> sumo_route;
+  std::string sumo_route_id;
+  int sumo_reroutes = 0;
   // Commands when SUMO drives the ego (the controller keeps its own).
   std::vector<control::CommandedChange> sumo_commands;
   std::vector<control::CommandOutcome> sumo_outcomes;
@@ -532,19 +557,17 @@ RunResult runWith(const Scenario& scenario, const RunOptions& options) {
     summary["ego_length_m"] = Api::Vehicle::getLength(ego);
     summary["ego_width_m"] = Api::Vehicle::getWidth(ego);
     const std::vector<std::string> route = Api::Vehicle::getRoute(ego);
+    const std::size_t route_index = std::size_t(std::max(Api::Vehicle::getRouteIndex(ego), 0));
+    const bool ccpilot_drives = options.driver != EgoDriver::sumo;
     try {
-      corridor = std::make_shared<const control::Corridor>(
-          routeEdges<Api>(route, std::size_t(std::max(Api::Vehicle::getRouteIndex(ego), 0)), vclass));
+      if (ccpilot_drives)
+        driven.emplace(ego, route, route_index, vclass, options, ego_csv, plans_log);
+      else
+        sumo_route.emplace(route, route_index, vclass, kInf), sumo_route_id = Api::Vehicle::getRouteID(ego);
     } catch (const control::CorridorError& e) {
       throw std::runtime_error("the route of '" + ego + "' cannot be followed: " + e.what());
     }
-    summary["route"] = {{"edges", route.size()},
-                        {"corridor_length_m", corridor->length()},
-                        {"corridor_lanes", corridor->lanes().size()}};
-    const bool ccpilot_drives = options.driver != EgoDriver::sumo;
-    if (ccpilot_drives) {
-      driven.emplace(ego, corridor, options, ego_csv, plans_log);
-    } else {
+    if (!ccpilot_drives) {
       sumo_commands = options.commands;
       std::stable_sort(sumo_commands.begin(), sumo_commands.end(),
                        [](const auto& a, const auto& b) { return a.time < b.time; });
@@ -607,6 +630,7 @@ RunResult runWith(const Scenario& scenario, const RunOptions& options) {
       if (driven) {
         driven->record(sim_time);
       } else {
+        if (followReroute(ego, sumo_route_id, *sumo_route)) ++sumo_reroutes;
         const auto p = Api::Vehicle::getPosition(ego);
         writeEgoRow(ego_csv, {sim_time, p.x, p.y, fromSumoAngleDeg(Api::Vehicle::getAngle(ego)), 0, 0,
                               Api::Vehicle::getSpeed(ego), Api::Vehicle::getAcceleration(ego), 0, 0,
@@ -630,6 +654,16 @@ RunResult runWith(const Scenario& scenario, const RunOptions& options) {
       }
     }
     if (options.progress && last_progress > 0) std::cerr << "\n";
+    // The analysis reads the whole route as driven in one corridor: the one
+    // the controller drove on where it spanned it, else built now.
+    const CorridorWindow<Api>& window = driven ? driven->corridorWindow() : *sumo_route;
+    corridor = window.coversWholeRoute() ? window.corridor()
+                                         : std::make_shared<const control::Corridor>(
+                                               routeEdges<Api>(window.route(), window.start(), vclass));
+    summary["route"] = {{"edges", window.route().size()}, {"corridor_builds", window.builds()},
+                        {"reroutes", driven ? driven->reroutes() : sumo_reroutes}};
+    summary["route"]["corridor_length_m"] = corridor->length();
+    summary["route"]["corridor_lanes"] = corridor->lanes().size();
     Api::Simulation::close();
     sumo_running = false;
     ego_csv.close();

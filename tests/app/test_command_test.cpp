@@ -30,15 +30,15 @@ TEST(TestCommand, ShippedScenariosPass) {
                             junit.string() + "'");
   EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
   const std::vector<std::string> scenarios{"curved_highway", "dense_traffic", "highway_overtake", "lane_change",
-                                           "lane_drop",      "long_route",    "motorway_exit",    "motorway_merge",
-                                           "osm_kinks",      "ramp_meter",    "single_lane"};
+                                           "lane_drop",      "long_route",    "minor_junction",   "motorway_exit",
+                                           "motorway_merge", "osm_kinks",     "ramp_meter",       "single_lane"};
   for (const auto& scenario : scenarios)
     EXPECT_NE(r.out.find("PASS " + scenario + " (dcc, "), std::string::npos) << scenario << "\n" << r.out;
-  EXPECT_NE(r.out.find("11 passed, 0 failed"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find(std::to_string(scenarios.size()) + " passed, 0 failed"), std::string::npos) << r.out;
   pugi::xml_document doc;
   ASSERT_TRUE(doc.load_file(junit.c_str())) << junit;
   const auto suite = doc.child("testsuites").child("testsuite");
-  EXPECT_EQ(suite.attribute("tests").as_int(), 11);
+  EXPECT_EQ(suite.attribute("tests").as_int(), int(scenarios.size()));
   EXPECT_EQ(suite.attribute("failures").as_int(), 0);
   for (const auto& scenario : scenarios)
     EXPECT_TRUE(fs::exists(dir.path() / "runs" / scenario / "summary.json")) << scenario;

@@ -5,7 +5,9 @@
 #include <libsumo/libsumo.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -119,6 +121,79 @@ TEST(RouteRun, MinorRoadYieldsToThePlatoonAndGoesInTheGapAfterIt) {
     if (s.speed_mps < 0.01) EXPECT_EQ(s.lane, "side_0") << "stood on " << s.lane << " at t = " << s.t;
   }
   EXPECT_GT(stood_s, 10.0);
+}
+
+TEST(RouteRun, LongRouteDrivenInStretchesAsOnOneCorridor) {
+  // long_route (3.8 km) on corridors reaching 1.5 km ahead, built anew as it
+  // goes: the same manoeuvres as on the one corridor over the whole route.
+  const RunResult whole = run("long_route");
+  RunOptions o;
+  o.corridor_ahead_m = 1500.0;
+  const RunResult stretches = run("long_route", o);
+  ASSERT_TRUE(whole.ok) << whole.message;
+  ASSERT_TRUE(stretches.ok) << stretches.message;
+  expectCompletedOnRoute(stretches.summary);
+  EXPECT_EQ(whole.summary["route"]["corridor_builds"], 1);
+  EXPECT_GE(stretches.summary["route"]["corridor_builds"].get<int>(), 3);
+  ASSERT_EQ(stretches.summary["lane_changes"].size(), whole.summary["lane_changes"].size());
+  for (std::size_t i = 0; i < whole.summary["lane_changes"].size(); ++i)
+    EXPECT_NEAR(stretches.summary["lane_changes"][i]["start_t"].get<double>(),
+                whole.summary["lane_changes"][i]["start_t"].get<double>(), 0.5);
+  ASSERT_EQ(stretches.summary["mandatory_changes"].size(), 1u);
+  EXPECT_EQ(stretches.summary["mandatory_changes"][0]["from_lane"], whole.summary["mandatory_changes"][0]["from_lane"]);
+  EXPECT_NEAR(stretches.summary["vehicle_frame"]["peak_avg_j_lat_0_5s"].get<double>(),
+              whole.summary["vehicle_frame"]["peak_avg_j_lat_0_5s"].get<double>(), 0.05);
+}
+
+// A 3 x 3 grid (netgenerate, 200 m blocks) where the ego's route takes a
+// detour; a rerouter on its second edge closes the detour's next edge, so
+// SUMO gives it the direct route when it gets there.
+fs::path reroutedGrid() {
+  const fs::path dir = fs::temp_directory_path() / ("ccpilot_reroute_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string netgenerate = "netgenerate --grid --grid.number 3 --grid.length 200 --default.lanenumber 1 "
+                                  "--no-turnarounds true -o " + (dir / "grid.net.xml").string() + " > /dev/null";
+  EXPECT_EQ(std::system(netgenerate.c_str()), 0);
+  std::ofstream(dir / "grid.rou.xml") << R"(<routes>
+    <vType id="ego_car" vClass="passenger" length="5" width="1.8" maxSpeed="36" speedDev="0" sigma="0"/>
+    <route id="detour" edges="B0A0 A0A1 A1A2 A2B2 B2C2 C2C1 C1C0"/>
+    <vehicle id="ego" type="ego_car" route="detour" depart="0" departPos="5" departSpeed="10"/>
+</routes>
+)";
+  std::ofstream(dir / "grid.add.xml") << R"(<additional>
+    <rerouter id="roadworks" edges="A0A1"><interval begin="0" end="1000"><closingReroute id="A1A2"/></interval></rerouter>
+</additional>
+)";
+  std::ofstream(dir / "grid.sumocfg") << R"(<configuration>
+    <input><net-file value="grid.net.xml"/><route-files value="grid.rou.xml"/><additional-files value="grid.add.xml"/></input>
+    <time><begin value="0"/><end value="200"/><step-length value="0.1"/></time>
+    <report><xml-validation value="never"/><xml-validation.net value="never"/><xml-validation.routes value="never"/></report>
+</configuration>
+)";
+  return dir;
+}
+
+TEST(RouteRun, RerouteBySumoIsFollowedOnANewCorridor) {
+  const fs::path dir = reroutedGrid();
+  for (const EgoDriver driver : {EgoDriver::dcc, EgoDriver::sumo}) {
+    RunOptions o;
+    o.driver = driver;
+    o.out_dir = dir / (driver == EgoDriver::dcc ? "dcc" : "sumo");
+    o.progress = false;
+    const RunResult r = runScenario(loadScenario(dir), o);
+    ASSERT_TRUE(r.ok) << r.message;
+    EXPECT_EQ(r.summary["route_completed"], true);
+    EXPECT_EQ(r.summary["route"]["stays_on_route"], true) << r.summary["route"].dump();
+    EXPECT_EQ(r.summary["collisions"], 0);
+    if (driver == EgoDriver::dcc) EXPECT_EQ(r.summary["route"]["off_route_steps"], 0);
+    EXPECT_EQ(r.summary["route"]["reroutes"], 1);
+    // Driven: B0A0, then the direct route A0A1 A1B1 B1C1 C1C0.
+    EXPECT_EQ(r.summary["route"]["edges"], 5);
+    const auto& used = r.summary["lanes_used"];
+    EXPECT_NE(std::find(used.begin(), used.end(), "B1C1_0"), used.end()) << used.dump();
+    EXPECT_EQ(std::find(used.begin(), used.end(), "A1A2_0"), used.end()) << used.dump();
+  }
 }
 
 TEST(RouteRun, UnreachableRouteIsAClearError) {

@@ -114,6 +114,11 @@ class HighwayController {
 
   /// Sets the ego's state before the first step.
   void reset(const geometry::Configuration& q, double speed);
+  /// Goes on on another corridor over the same roads (the next stretch of a
+  /// long route, a new route after rerouting): the ego's pose, speed, plan
+  /// and manoeuvre carry over, its lanes taken to the new corridor's lanes
+  /// under the same points.
+  void setCorridor(std::shared_ptr<const Corridor> corridor);
   /// Where the ego must stop this step, if anywhere (a red signal's stop line,
   /// reference s [m]); a lane's end it knows itself.
   void setStopLine(std::optional<double> s) { stop_line_s_ = s; }
@@ -188,6 +193,7 @@ class HighwayController {
   /// The speed up to which the manoeuvre's plan keeps j = v³σ ≤ j_max and the
   /// lateral acceleration it adds, v²|κ − κb|, ≤ a_max [m/s].
   double manoeuvreSpeedCap() const;
+  void sampleCurvatureAhead();
 
   std::shared_ptr<const Corridor> corridor_;
   std::vector<std::vector<double>> curvature_ahead_;  // per lane: |κ| every kCurvatureSampleM along its centre

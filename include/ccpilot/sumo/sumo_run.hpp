@@ -47,6 +47,9 @@ struct RunOptions {
   /// Appended to SUMO's command line as given, e.g. {"--step-length", "0.2"}
   /// (`run --sumo-opt step-length=0.2`); SUMO reports a name it does not know.
   std::vector<std::string> extra_sumo_args;
+  /// The controller's corridor reaches this far ahead along the route, and is
+  /// built anew for the next stretch when half of it is left (`run --corridor-ahead`) [m].
+  double corridor_ahead_m = 4000.0;
 };
 
 struct RunResult {
