@@ -31,6 +31,7 @@ constexpr double kSameSharpness = 1e-6;   // relative
 constexpr int kMaxIterations = 12;
 constexpr double kRefinement = 1e-3;        // iterate down to this fraction of the tolerance
 constexpr double kMinStepFraction = 1.0 / 64.0;  // backtracking gives up below this step
+constexpr double kMaxLengthOverDistance = 2.0;   // longest profile tried, over the start-goal distance
 
 // Where the start lies in the profile, i.e. which clothoids are still ahead:
 // all four, the middle pair (one clothoid of one slope through κb) and the
@@ -100,7 +101,19 @@ std::optional<Solved> solve(Phase phase, int side, Unknowns u, const Configurati
   const double log_high = std::log(bounds.sigma_max * kSharpnessSearchFactor);
   auto residual = [&](const Unknowns& x) -> Eigen::Vector3d {
     if (!(x[0] >= log_low && x[0] <= log_high)) return Eigen::Vector3d::Constant(kInf);
-    const Configuration end = profile(phase, side, x, k).end(start);
+    const Profile p = profile(phase, side, x, k);
+    // A profile much longer than the way to the goal, or turning more than a
+    // full circle, winds round (a small σ between distant curvatures): no
+    // lane change, and costly to evaluate (the cost grows with the turning).
+    double length = 0.0, turning = 0.0;
+    for (int i = 0; i < p.count; ++i) {
+      const Segment& g = p.segments[i];
+      length += std::abs(g.length);
+      turning += std::max(std::abs(g.kappa), std::abs(g.kappa + g.sigma * g.length)) * std::abs(g.length);
+    }
+    if (!(length <= kMaxLengthOverDistance * distance + 1.0 && turning <= 2.0 * kPi))
+      return Eigen::Vector3d::Constant(kInf);
+    const Configuration end = p.end(start);
     return {end.x - goal.x, end.y - goal.y, heading_scale * wrapAngle(end.theta - goal.theta)};
   };
   const double tolerance = 1e-10 * (1.0 + distance);

@@ -27,6 +27,9 @@ double headingShift(EndKind kind, double kappa, bool at_goal) {
   return (kind == EndKind::sitting) == at_goal ? half_square : -half_square;
 }
 
+// The ends' unwinding clothoids are at most this many times the start-goal distance long.
+constexpr double kMaxEndUnwindOverDistance = 8.0;
+
 // The line-free DCC for one choice of end treatments: four clothoids of one
 // sharpness σ and no lines, R(σ, θC) = 0 (eq. 17 with lA = lC = lB = 0).
 class LineFree {
@@ -40,10 +43,14 @@ class LineFree {
   LineFree(EndKind sk, EndKind gk, const Configuration& start, const Configuration& goal,
            const CurvatureBounds& bounds)
       : sk_(sk), gk_(gk), start_(start), goal_(goal), bounds_(bounds),
-        // Newton stays above a quarter of σmin: far below it the clothoids grow
-        // as κ/σ without limit and evaluating them costs as much. Above σmax it
-        // may go on, so that the message can say which sharpness the goal needs.
-        log_sigma_low_(std::log(bounds.sigma_min / 4.0)),
+        // Newton stays above a quarter of σmin, and where the clothoids that
+        // unwind the ends' curvature (κ/σ long) stay within a few times the
+        // distance: far below, they grow without limit and evaluating them
+        // costs as much. Above σmax it may go on, so that the message can say
+        // which sharpness the goal needs.
+        log_sigma_low_(std::log(std::max(
+            bounds.sigma_min / 4.0, (std::abs(start.kappa) + std::abs(goal.kappa)) /
+                                        (kMaxEndUnwindOverDistance * std::hypot(goal.x - start.x, goal.y - start.y))))),
         tolerance_(kLineFreeTolerance * (1.0 + std::hypot(goal.x - start.x, goal.y - start.y))) {}
 
   // R at (ln σ, θC), with turn A, B or both pinned to vanish (θC then unused);
