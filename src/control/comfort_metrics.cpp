@@ -1,10 +1,10 @@
 #include "ccpilot/control/comfort_metrics.hpp"
 
+#include "ccpilot/control/trajectory_derivatives.hpp"
+
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <cstddef>
-#include <numbers>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -12,10 +12,6 @@
 namespace ccpilot::control {
 namespace {
 
-/// Allowed deviation of any sampling step from the median step, relative.
-constexpr double kStepRelativeTolerance = 1e-3;
-constexpr std::size_t kMinSamples = 4;
-constexpr int kMaxStencilWidth = 5;
 
 template <typename... Parts>
 [[noreturn]] void reject(const Parts&... parts) {
@@ -30,8 +26,8 @@ void requireFinite(double value, const char* series, std::size_t index, const ch
 
 /// Validates the trajectory and returns its mean step.
 double validatedStep(const std::vector<TimedPose>& trajectory) {
-  if (trajectory.size() < kMinSamples)
-    reject("trajectory: need at least ", kMinSamples, " samples, got ", trajectory.size());
+  if (trajectory.size() < kMinComfortSamples)
+    reject("trajectory: need at least ", kMinComfortSamples, " samples, got ", trajectory.size());
   for (std::size_t i = 0; i < trajectory.size(); ++i) {
     const TimedPose& pose = trajectory[i];
     requireFinite(pose.t, "trajectory", i, "t");
@@ -71,55 +67,14 @@ void validate(const ComfortOptions& options, const std::vector<double>& road_lat
       reject("road_lateral_offset[", i, "] is not finite (", road_lateral_offset[i], ")");
 }
 
-/// Weight of each node (offsets from the evaluation point, in steps) in the
-/// `order`-th derivative of the interpolating polynomial at 0 (Fornberg 1988,
-/// "Generation of finite difference formulas on arbitrarily spaced grids").
-std::array<double, kMaxStencilWidth> stencilWeights(const std::array<double, kMaxStencilWidth>& nodes,
-                                                    int width, int order) {
-  // c[node][k]: weight of the node in the k-th derivative.
-  std::array<std::array<double, kMaxStencilWidth>, kMaxStencilWidth> c{};
-  c[0][0] = 1.0;
-  double previous_product = 1.0;
-  for (int i = 1; i < width; ++i) {
-    const int top = std::min(i, order);
-    double product = 1.0;
-    for (int j = 0; j < i; ++j) {
-      const double gap = nodes[i] - nodes[j];
-      product *= gap;
-      if (j == i - 1) {
-        for (int k = top; k >= 1; --k)
-          c[i][k] = previous_product * (k * c[i - 1][k - 1] - nodes[i - 1] * c[i - 1][k]) / product;
-        c[i][0] = -previous_product * nodes[i - 1] * c[i - 1][0] / product;
-      }
-      for (int k = top; k >= 1; --k) c[j][k] = (nodes[i] * c[j][k] - k * c[j][k - 1]) / gap;
-      c[j][0] = nodes[i] * c[j][0] / gap;
-    }
-    previous_product = product;
-  }
-  std::array<double, kMaxStencilWidth> weights{};
-  for (int i = 0; i < width; ++i) weights[i] = c[i][order];
-  return weights;
-}
-
 /// `order`-th time derivative (1..3) of a uniformly sampled series, with the stencils
 /// described in the header: centred where they fit, one-sided at the ends.
 std::vector<double> derivative(const std::vector<double>& values, int order, double step) {
   const int count = static_cast<int>(values.size());
-  const int centred_half_width = order == 3 ? 2 : 1;
-  const int edge_width = std::min(order + 2, count);
-  const double scale = std::pow(step, -order);
+  const double scale = inverseStepPower(step, order);
   std::vector<double> result(values.size());
-  for (int i = 0; i < count; ++i) {
-    const bool centred = i >= centred_half_width && i + centred_half_width < count;
-    const int width = centred ? 2 * centred_half_width + 1 : edge_width;
-    const int first = centred ? i - centred_half_width : std::clamp(i - width / 2, 0, count - width);
-    std::array<double, kMaxStencilWidth> nodes{};
-    for (int k = 0; k < width; ++k) nodes[k] = first + k - i;
-    const auto weights = stencilWeights(nodes, width, order);
-    double sum = 0.0;
-    for (int k = 0; k < width; ++k) sum += weights[k] * values[first + k];
-    result[i] = sum * scale;
-  }
+  for (int i = 0; i < count; ++i)
+    result[i] = applyStencil(derivativeStencil(count, i, order), scale, [&](int k) { return values[k]; });
   return result;
 }
 
@@ -165,8 +120,7 @@ std::vector<double> unwrappedHeading(const std::vector<TimedPose>& trajectory) {
   std::vector<double> heading(trajectory.size());
   heading[0] = trajectory[0].heading;
   for (std::size_t i = 1; i < trajectory.size(); ++i)
-    heading[i] = heading[i - 1] +
-                 std::remainder(trajectory[i].heading - trajectory[i - 1].heading, 2.0 * std::numbers::pi);
+    heading[i] = unwrappedHeadingAfter(heading[i - 1], trajectory[i - 1].heading, trajectory[i].heading);
   return heading;
 }
 
@@ -197,25 +151,19 @@ ComfortAnalysis analyzeComfort(const std::vector<TimedPose>& trajectory, const C
                        &series.longitudinal_jerk, &series.lateral_jerk, &series.curvature, &series.sharpness})
     column->resize(n);
   for (std::size_t i = 0; i < n; ++i) {
-    const double v = std::hypot(vx[i], vy[i]);
-    const bool moving = v > options.min_speed_mps;
-    // Frame along the direction of travel: unit tangent (ex, ey), left normal (−ey, ex).
-    const double ex = moving ? vx[i] / v : std::cos(heading[i]);
-    const double ey = moving ? vy[i] / v : std::sin(heading[i]);
-    const double a_long = ex * ax[i] + ey * ay[i];
-    const double a_lat = ex * ay[i] - ey * ax[i];
-    // The frame turns at a_lat / v (velocity frame) or at the yaw rate (heading
-    // frame); differentiating a_long = ê·a and a_lat = ê×a adds those rotation terms.
-    const double frame_rate = moving ? a_lat / v : series.yaw_rate[i];
-    series.speed[i] = v;
-    series.longitudinal_acceleration[i] = a_long;
-    series.lateral_acceleration[i] = a_lat;
-    series.longitudinal_jerk[i] = ex * jx[i] + ey * jy[i] + frame_rate * a_lat;
-    series.lateral_jerk[i] = ex * jy[i] - ey * jx[i] - frame_rate * a_long;
-    if (moving) {
+    const VehicleFrameKinematics k =
+        vehicleFrameKinematics({vx[i], vy[i], ax[i], ay[i], jx[i], jy[i]}, heading[i], series.yaw_rate[i],
+                               options.min_speed_mps);
+    series.speed[i] = k.speed;
+    series.longitudinal_acceleration[i] = k.longitudinal_acceleration;
+    series.lateral_acceleration[i] = k.lateral_acceleration;
+    series.longitudinal_jerk[i] = k.longitudinal_jerk;
+    series.lateral_jerk[i] = k.lateral_jerk;
+    if (k.moving) {
       // κ = a_lat/v², dκ/ds = (dκ/dt)/v with dv/dt = a_long.
+      const double v = k.speed, a_lat = k.lateral_acceleration;
       series.curvature[i] = a_lat / (v * v);
-      series.sharpness[i] = (series.lateral_jerk[i] / (v * v) - 2.0 * a_lat * a_long / (v * v * v)) / v;
+      series.sharpness[i] = (k.lateral_jerk / (v * v) - 2.0 * a_lat * k.longitudinal_acceleration / (v * v * v)) / v;
     }
   }
 
