@@ -53,12 +53,7 @@ double validatedStep(const std::vector<TimedPose>& trajectory) {
   return (trajectory.back().t - trajectory.front().t) / static_cast<double>(trajectory.size() - 1);
 }
 
-void validate(const ComfortOptions& options, const std::vector<double>& road_lateral_offset,
-              std::size_t sample_count) {
-  if (!(std::isfinite(options.jerk_average_window_s) && options.jerk_average_window_s > 0.0))
-    reject("options.jerk_average_window_s must be positive and finite, got ", options.jerk_average_window_s);
-  if (!(std::isfinite(options.min_speed_mps) && options.min_speed_mps >= 0.0))
-    reject("options.min_speed_mps must be non-negative and finite, got ", options.min_speed_mps);
+void validate(const std::vector<double>& road_lateral_offset, std::size_t sample_count) {
   if (road_lateral_offset.empty()) return;
   if (road_lateral_offset.size() != sample_count)
     reject("road_lateral_offset has ", road_lateral_offset.size(), " entries, trajectory has ", sample_count);
@@ -126,10 +121,18 @@ std::vector<double> unwrappedHeading(const std::vector<TimedPose>& trajectory) {
 
 }  // namespace
 
+void validateComfortOptions(const ComfortOptions& options) {
+  if (!(std::isfinite(options.jerk_average_window_s) && options.jerk_average_window_s > 0.0))
+    reject("options.jerk_average_window_s must be positive and finite, got ", options.jerk_average_window_s);
+  if (!(std::isfinite(options.min_speed_mps) && options.min_speed_mps >= 0.0))
+    reject("options.min_speed_mps must be non-negative and finite, got ", options.min_speed_mps);
+}
+
 ComfortAnalysis analyzeComfort(const std::vector<TimedPose>& trajectory, const ComfortOptions& options,
                                const std::vector<double>& road_lateral_offset) {
   const double step = validatedStep(trajectory);
-  validate(options, road_lateral_offset, trajectory.size());
+  validateComfortOptions(options);
+  validate(road_lateral_offset, trajectory.size());
   const std::size_t n = trajectory.size();
 
   std::vector<double> xs(n), ys(n);

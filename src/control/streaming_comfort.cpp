@@ -22,10 +22,7 @@ StreamingComfort::StreamingComfort(double step_s, const ComfortOptions& options)
     : step_(step_s), options_(options) {
   if (!(std::isfinite(step_s) && step_s > 0.0))
     throw std::invalid_argument("streaming comfort: step must be positive and finite, got " + std::to_string(step_s));
-  if (!(std::isfinite(options.jerk_average_window_s) && options.jerk_average_window_s > 0.0))
-    throw std::invalid_argument("streaming comfort: jerk_average_window_s must be positive and finite");
-  if (!(std::isfinite(options.min_speed_mps) && options.min_speed_mps >= 0.0))
-    throw std::invalid_argument("streaming comfort: min_speed_mps must be non-negative and finite");
+  validateComfortOptions(options);
   // As analyzeComfort: the window rounded to whole samples, at least one.
   window_ = static_cast<std::size_t>(std::max(1.0, std::round(options.jerk_average_window_s / step_s)));
   recent_abs_jerk_.assign(window_, 0.0);

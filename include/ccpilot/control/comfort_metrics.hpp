@@ -13,6 +13,8 @@
 // cubics, the third for quartics; with only 4 samples the third derivative uses all
 // four (first-order, exact for cubics). The first derivative is exact for quadratics
 // everywhere (a cubic's velocity is off by h^2 y'''/6, far below comfort resolution).
+// The stencils and the vehicle-frame projection are in trajectory_derivatives.hpp,
+// shared with StreamingComfort (streaming_comfort.hpp): the same figures online.
 #include <optional>
 #include <vector>
 
@@ -86,6 +88,10 @@ struct ComfortAnalysis {
   ComfortSeries series;
   ComfortSummary summary;
 };
+
+/// Throws std::invalid_argument unless the window is positive and the speed
+/// non-negative, both finite.
+void validateComfortOptions(const ComfortOptions& options);
 
 /// Derives the series and their summary from an executed trajectory.
 /// `road_lateral_offset` is empty or holds, per sample, the lateral offset [m] from a
