@@ -2,10 +2,11 @@
 """Checks the shipped scenarios without ccpilot: generate.py rebuilds every file
 byte-identically (run on a copy of sumo_scenarios/), and SUMO driving every
 vehicle itself (`sumo -c <name>.sumocfg`) runs each to its end with no warning
-or error, no teleport and no collision, the ego arriving at its route's end.
+or error, no teleport and no collision, the ego (ccpilot.json's "ego") arriving at its route's end.
 Exit 1 and a line per failure if any check fails.
 Run from anywhere: /usr/bin/python3 sumo_scenarios/check.py
 """
+import json
 import os
 import pathlib
 import shutil
@@ -53,7 +54,8 @@ def sumo_failures(directory):
         collisions = ET.parse(out / "collisions.xml").getroot().findall("collision")
         if collisions:
             failures.append(f"{name}: {len(collisions)} collisions")
-        ego = [t for t in ET.parse(out / "trips.xml").getroot().findall("tripinfo") if t.get("id") == "ego"]
+        ego_id = json.loads((directory / "ccpilot.json").read_text())["ego"]
+        ego = [t for t in ET.parse(out / "trips.xml").getroot().findall("tripinfo") if t.get("id") == ego_id]
         if not ego:
             failures.append(f"{name}: the ego did not arrive at its route's end")
         else:

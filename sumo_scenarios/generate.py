@@ -14,6 +14,8 @@ routes, *.sumocfg (with its <end>), ccpilot.json and expect.json:
   ramp_meter      a signal on the ego's on-ramp (red 30 s, green 7 s, yellow 3 s)
   single_lane     one lane, a slow leader, nothing to change to
   osm_kinks       an OSM-like kinked motorway (seeded) with a ramp running beside it
+  motorway_fleet  5 km of three straight lanes, car and truck flows: about 300 vehicles at once
+                  (issue #12, fleet runs; its ego is the first car of the flow, "cars.0")
 Every net is built by netconvert; a net that differs from the one on disk only in
 netconvert's timestamp is left untouched, so regenerating changes no file unless its
 inputs changed. Run from anywhere: /usr/bin/python3 sumo_scenarios/generate.py
@@ -255,7 +257,7 @@ def write_routes(scenario, comment, body):
     write_xml(scenario, ".rou.xml", "routes", "routes_file", comment, body)
 
 
-def write_run_files(scenario, end_s, description, expect):
+def write_run_files(scenario, end_s, description, expect, ego="ego"):
     """The .sumocfg (as the hand-written ones, plus its end), ccpilot.json and expect.json."""
     config = f"""<?xml version="1.0" encoding="UTF-8"?>
 <configuration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/sumoConfiguration.xsd">
@@ -285,7 +287,7 @@ def write_run_files(scenario, end_s, description, expect):
 </configuration>
 """
     write_scenario_file(scenario, ".sumocfg", config)
-    run = {"ego": "ego", "sumocfg": f"{scenario}.sumocfg", "description": description}
+    run = {"ego": ego, "sumocfg": f"{scenario}.sumocfg", "description": description}
     (HERE / scenario / "ccpilot.json").write_text(json.dumps(run, indent=2, ensure_ascii=False) + "\n")
     (HERE / scenario / "expect.json").write_text(json.dumps(expect, indent=2, ensure_ascii=False) + "\n")
 
@@ -819,6 +821,49 @@ def write_osm_kinks():
          **ROUTE_CHECKS, "max_a_lat": 1.0, "max_avg_j_lat": 1.0, "min_ttc_s": 3})
 
 
+# motorway_fleet (issue #12): many vehicles at once for fleet runs. 5 km of three
+# lanes over two straight edges; cars with a spread of desired speeds and a few
+# trucks enter as flows. Measured with plain sumo (docs/fleet.md): about 300
+# vehicles on the road once the first have reached its end.
+FLEET_EDGE_M = 2500.0
+FLEET_CARS_PER_H = 5800
+FLEET_TRUCKS_PER_H = 400
+FLEET_END_S = 600.0
+
+
+def write_motorway_fleet():
+    name = "motorway_fleet"
+    write_nodes(name, f"A straight three-lane motorway east along y = 0 (its left border), {2 * FLEET_EDGE_M:g} m.", [
+        ("west", 0.0, 0.0, "priority"), ("middle", FLEET_EDGE_M, 0.0, "priority"),
+        ("east", 2 * FLEET_EDGE_M, 0.0, "priority")])
+    write_edges(name, f"Two {FLEET_EDGE_M:g} m edges of three {LANE_WIDTH_M:g} m lanes.", [
+        ("motorway_west", "west", "middle", 3, MOTORWAY_MPS, None, ""),
+        ("motorway_east", "middle", "east", 3, MOTORWAY_MPS, None, "")])
+    body = [
+        # Desired speeds: the limit times a factor ~ N(1, 0.1) cut to [0.8, 1.2] (cars), N(1, 0.05) (trucks).
+        '    <vType id="car" vClass="passenger" length="4.6" width="1.8" maxSpeed="45" accel="2.6" decel="4.5" '
+        'sigma="0.2" speedFactor="normc(1,0.1,0.8,1.2)"/>',
+        '    <vType id="truck" vClass="truck" length="12" width="2.5" maxSpeed="25" accel="1.0" decel="4.0" '
+        'sigma="0.2" speedFactor="normc(1,0.05,0.9,1.1)"/>',
+        '    <route id="through" edges="motorway_west motorway_east"/>',
+        f'    <flow id="cars" type="car" route="through" begin="0" end="{FLEET_END_S:g}" '
+        f'vehsPerHour="{FLEET_CARS_PER_H}" departLane="free" departPos="base" departSpeed="max"/>',
+        f'    <flow id="trucks" type="truck" route="through" begin="1" end="{FLEET_END_S:g}" '
+        f'vehsPerHour="{FLEET_TRUCKS_PER_H}" departLane="0" departPos="base" departSpeed="max"/>']
+    write_routes(name, f"Cars ({FLEET_CARS_PER_H} per hour, on the freest lane) and trucks ({FLEET_TRUCKS_PER_H} per "
+                 "hour, on lane 0) from the west end, at the highest safe speed.", body)
+    write_run_files(name, FLEET_END_S,
+        f"Fleet motorway: {2 * FLEET_EDGE_M / 1000:g} km of three straight lanes over two edges; cars "
+        f"({FLEET_CARS_PER_H}/h, desired speeds 0.8-1.2 x {MOTORWAY_MPS:g} m/s) and trucks "
+        f"({FLEET_TRUCKS_PER_H}/h, 25 m/s) enter as flows and keep about 300 vehicles on the road after the "
+        "warm-up. For runs where ccpilot drives many of them (--ego-share, --ego-type).",
+        {"description": "Target at --ego-share 0.3: no collision or footprint overlap in the whole fleet, every "
+                        "controlled vehicle's peak 0.5 s-average lateral jerk within 0.5 m/s^3 on the straight "
+                        "road.",
+         "ego_share": 0.3, "fleet_collisions": 0, "fleet_footprint_overlaps": 0, "fleet_max_avg_j_lat": 0.5},
+        ego="cars.0")
+
+
 def netconvert(scenario, extra_inputs=()):
     """Builds <scenario>.net.xml. netconvert stamps the time into the file's
     header comment: a net that differs from the one on disk only there is left
@@ -857,7 +902,7 @@ TRAFFIC_LIGHTS = ("--tllogic-files", ".tll.xml")
 
 
 def build_networks():
-    for scenario in ("highway_overtake", "lane_change", "curved_highway", "dense_traffic"):
+    for scenario in ("highway_overtake", "lane_change", "curved_highway", "dense_traffic", "motorway_fleet"):
         netconvert(scenario)
     for scenario in ("motorway_merge", "motorway_exit", "lane_drop", "long_route", "osm_kinks"):
         netconvert(scenario, [CONNECTIONS])
@@ -875,4 +920,5 @@ if __name__ == "__main__":
     write_ramp_meter()
     write_long_route()
     write_osm_kinks()
+    write_motorway_fleet()
     build_networks()
