@@ -44,7 +44,7 @@ TEST(RunCommand, AMissingScenarioSaysWhereTheShippedOnesAre) {
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("scenario 'nowhere' does not exist (the shipped scenarios are in " CCPILOT_SOURCE_DIR
                        "/sumo_scenarios/: curved_highway, dense_traffic, highway_overtake, lane_change, lane_drop, "
-                       "long_route, motorway_exit, motorway_merge, osm_kinks, ramp_meter, single_lane)"),
+                       "long_route, motorway_exit, motorway_fleet, motorway_merge, osm_kinks, ramp_meter, single_lane)"),
             std::string::npos)
       << r.err;
 }

@@ -212,8 +212,8 @@ TEST(Expectations, VerdictLineAndJUnit) {
 
 TEST(Expectations, ShippedScenariosHaveValidExpectations) {
   const auto dirs = scenarioDirectories(kScenarios);
-  // The four one-edge scenarios and the seven over whole routes (issue 11).
-  ASSERT_EQ(dirs.size(), 11u);
+  // The four one-edge scenarios, the seven over whole routes (issue 11) and motorway_fleet (issue 12).
+  ASSERT_EQ(dirs.size(), 12u);
   EXPECT_EQ(dirs.front().filename(), "curved_highway");
   for (const auto& dir : dirs) EXPECT_NO_THROW(loadExpectations(dir)) << dir;
   EXPECT_THROW(loadExpectations(kScenarios), ExpectationError);  // no expect.json at the top

@@ -27,7 +27,8 @@ class SpatialGrid {
   void build(std::span<const PlanePoint> points);
 
   /// Appends to `out` (after clearing it) the index of every point p with
-  /// (p.x - x)^2 + (p.y - y)^2 <= radius^2, in no particular order.
+  /// (p.x - x)^2 + (p.y - y)^2 <= radius^2, in no particular order. Visits the
+  /// cells of the query's bounding square: about (2 radius / cell + 1)^2 of them.
   /// Throws std::invalid_argument unless radius is finite and non-negative.
   void query(double x, double y, double radius_m, std::vector<std::size_t>& out) const;
 
