@@ -19,36 +19,14 @@
 #include "ccpilot/sumo/fcd_reader.hpp"
 #include "ccpilot/sumo/run_analysis.hpp"
 #include "ccpilot/sumo/sumo_frame.hpp"
+#include "controlled_vehicle.hpp"
 #include "gui_api.hpp"
 #include "route_corridor.hpp"
+#include "run_support.hpp"
 
 namespace ccpilot::sumo {
-namespace fs = std::filesystem;
-using nlohmann::json;
 
 namespace {
-
-constexpr double kInf = std::numeric_limits<double>::infinity();
-// Within this of its route's end [m] the ego driven by ccpilot has arrived
-// (lane centres end there, so it would otherwise stand still).
-constexpr double kRouteEndMarginM = 0.5;
-// Vehicles farther than this from the ego are not its traffic [m].
-constexpr double kTrafficRangeM = 400.0;
-// Signals farther ahead than this are not looked at [m].
-constexpr double kSignalHorizonM = 400.0;
-// A vehicle with right of way closer to the junction than this much of its
-// travel is not crossed in front of (HCM's critical gap for a minor-road
-// right turn onto a two-lane major road: 6.2 s) [s].
-constexpr double kCriticalGapS = 6.2;
-
-// The run loop is a template over the SUMO API: libsumo in-process, or Gui
-// (gui_api.hpp), the same calls through libtraci to a sumo-gui window.
-struct InProcess {
-  using Simulation = libsumo::Simulation;
-  using Vehicle = libsumo::Vehicle;
-  using Lane = libsumo::Lane;
-  using Edge = libsumo::Edge;
-};
 
 json readJson(const fs::path& file) {
   std::ifstream in(file);
@@ -60,83 +38,10 @@ json readJson(const fs::path& file) {
   }
 }
 
-struct EgoRow {
-  double t, x, y, theta, kappa, sigma, v, a_long, a_lat, j_lat;
-  int lane;
-  double lateral_offset;
-  std::string manoeuvre, planner_status;
-  double plan_time_us, min_gap, min_ttc;
-};
-
-void writeEgoHeader(std::ostream& out) {
-  out << "t,x,y,theta,kappa,sigma,v,a_long,a_lat,j_lat,lane,lateral_offset,manoeuvre,planner_status,"
-         "plan_time_us,min_gap,min_ttc\n";
-}
-
-void writeEgoRow(std::ostream& out, const EgoRow& r) {
-  out << std::setprecision(10) << r.t << ',' << r.x << ',' << r.y << ',' << r.theta << ',' << r.kappa
-      << ',' << r.sigma << ',' << r.v << ',' << r.a_long << ',' << r.a_lat << ',' << r.j_lat << ','
-      << r.lane << ',' << r.lateral_offset << ',' << r.manoeuvre << ',' << r.planner_status << ','
-      << r.plan_time_us << ',' << r.min_gap << ',' << r.min_ttc << '\n';
-}
-
-// One plans.jsonl line, {"manoeuvre", "segments": [[length, kappa, sigma]…],
-// "start": {kappa, theta, x, y}, "t"}, with keys in the order nlohmann::json
-// writes them and numbers in shortest round-trip form: written directly, as
-// it runs every step (building the json objects cost 3 µs a line).
-void writePlanLine(std::ostream& out, double t, const geometry::Path& plan, const std::string& manoeuvre) {
-  char buffer[32];
-  auto number = [&](double value) {
-    if (!std::isfinite(value)) {
-      out << "null";
-      return;
-    }
-    out.write(buffer, std::to_chars(buffer, buffer + sizeof buffer, value).ptr - buffer);
-  };
-  out << "{\"manoeuvre\":" << json(manoeuvre).dump() << ",\"segments\":[";
-  const char* separator = "";
-  for (const geometry::Segment& seg : plan.segments()) {
-    out << separator << '[';
-    number(seg.length);
-    out << ',';
-    number(seg.kappa);
-    out << ',';
-    number(seg.sigma);
-    out << ']';
-    separator = ",";
-  }
-  const geometry::Configuration& p0 = plan.start();
-  out << "],\"start\":{\"kappa\":";
-  number(p0.kappa);
-  out << ",\"theta\":";
-  number(p0.theta);
-  out << ",\"x\":";
-  number(p0.x);
-  out << ",\"y\":";
-  number(p0.y);
-  out << "},\"t\":";
-  number(t);
-  out << "}\n";
-}
-
-double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(v.size() / 2), v.end());
-  return v[v.size() / 2];
-}
-
 json lateralJson(const control::LateralComfort& c) {
   return {{"peak_abs_a_lat", c.peak_abs_acceleration}, {"rms_a_lat", c.rms_acceleration},
           {"peak_abs_j_lat", c.peak_abs_jerk},        {"peak_avg_j_lat_0_5s", c.peak_average_abs_jerk},
           {"rms_j_lat", c.rms_jerk}};
-}
-
-int countCollisions(const fs::path& file) {
-  pugi::xml_document doc;
-  if (!doc.load_file(file.c_str())) return 0;  // SUMO writes nothing when there were none
-  int n = 0;
-  for ([[maybe_unused]] auto c : doc.child("collisions").children("collision")) ++n;
-  return n;
 }
 
 // Ego-vs-other footprint overlaps in the fcd: collisions SUMO may not see
@@ -163,16 +68,6 @@ int countFootprintOverlaps(const FcdData& fcd, const std::string& ego, double eg
   return overlaps;
 }
 
-std::string driverName(EgoDriver d, SumoLaneChange lc) {
-  switch (d) {
-    case EgoDriver::dcc: return "dcc";
-    case EgoDriver::pure_pursuit: return "pp";
-    case EgoDriver::sumo:
-      return lc == SumoLaneChange::instant ? "sumo-instant" : lc == SumoLaneChange::duration ? "sumo-duration" : "sumo-sl2015";
-  }
-  return "?";
-}
-
 // summary.json "commands": what became of each commanded lane change.
 json commandsJson(const std::vector<control::CommandOutcome>& outcomes) {
   json list = json::array();
@@ -181,186 +76,6 @@ json commandsJson(const std::vector<control::CommandOutcome>& outcomes) {
                     {"status", o.status}, {"why", o.why}, {"decided_t", o.decided_at}});
   return list;
 }
-
-std::string fixed(double v, int digits) {
-  std::ostringstream s;
-  s << std::fixed << std::setprecision(digits) << v;
-  return s.str();
-}
-
-
-/// Every vehicle in the simulation this step, read once (front bumper).
-struct SeenVehicle {
-  std::string id;
-  double x = 0.0, y = 0.0, speed = 0.0, length = 5.0, width = 1.8;
-};
-
-template <class Api>
-std::vector<SeenVehicle> readVehicles(VehicleSizes& sizes) {
-  std::vector<SeenVehicle> seen;
-  for (const auto& id : Api::Vehicle::getIDList()) {
-    if (!sizes.count(id)) sizes[id] = {Api::Vehicle::getLength(id), Api::Vehicle::getWidth(id)};
-    const auto p = Api::Vehicle::getPosition(id);
-    seen.push_back({id, p.x, p.y, Api::Vehicle::getSpeed(id), sizes[id].first, sizes[id].second});
-  }
-  return seen;
-}
-
-/// A vehicle ccpilot drives: its route corridor, its controller and its logs.
-/// Each step: drive() plans and places it, SUMO steps, record() reads back
-/// where SUMO put it and logs the row.
-template <class Api>
-class ControlledVehicle {
- public:
-  /// `route`: its route, on which it is at edge `index`.
-  ControlledVehicle(const std::string& id, const std::vector<std::string>& route, std::size_t index,
-                    const std::string& vclass, const RunOptions& options, std::ostream& ego_csv, std::ostream& plans_log)
-      : id_(id), ego_csv_(ego_csv), plans_log_(plans_log), route_id_(Api::Vehicle::getRouteID(id)),
-        window_(route, index, vclass, options.corridor_ahead_m) {
-    params_ = options.params;
-    params_.ego_length = Api::Vehicle::getLength(id);
-    params_.ego_width = Api::Vehicle::getWidth(id);
-    params_.max_speed = Api::Vehicle::getMaxSpeed(id);
-    params_.speed_factor = Api::Vehicle::getSpeedFactor(id);
-    params_.lateral = options.driver == EgoDriver::dcc ? control::LateralController::dcc
-                                                       : control::LateralController::pure_pursuit;
-    controller_.emplace(window_.corridor(), params_, options.commands);
-    const auto p = Api::Vehicle::getPosition(id);
-    controller_->reset({p.x, p.y, fromSumoAngleDeg(Api::Vehicle::getAngle(id)), 0.0}, Api::Vehicle::getSpeed(id));
-    Api::Vehicle::setLaneChangeMode(id, 0);
-    Api::Vehicle::setSpeedMode(id, 0);
-  }
-
-  void drive(double t, double dt, const std::vector<SeenVehicle>& world, GuiView* view) {
-    followRoute();
-    const control::Corridor& corridor = *window_.corridor();
-    const control::CurveProjection here = controller_->position();
-    std::vector<control::TrafficVehicle> traffic;
-    for (const SeenVehicle& v : world) {
-      if (v.id == id_ || std::hypot(v.x - controller_->state().x, v.y - controller_->state().y) > kTrafficRangeM)
-        continue;
-      const auto p = corridor.reference().project({v.x, v.y}, here.s - kTrafficRangeM, here.s + kTrafficRangeM);
-      traffic.push_back({v.id, p.s, p.lateral, v.speed, v.length, v.width});
-    }
-    controller_->setStopLine(stopLine(here));
-    step_ = controller_->step(t, dt, traffic);
-    controller_us_.push_back(step_.plan_time_us);
-    // The edge the corridor puts it on is SUMO's hint (it halves the mapping
-    // onto the route); on a junction's lane, none.
-    const bool on_edge = !step_.lane_id.empty() && step_.lane_id.front() != ':';
-    Api::Vehicle::moveToXY(id_, on_edge ? step_.lane_id.substr(0, step_.lane_id.rfind('_')) : "",
-                           on_edge ? step_.lane : -1, step_.q.x, step_.q.y, toSumoAngleDeg(step_.q.theta),
-                           kMoveToXYExactPoseOnRoute);
-    if (view) view->showPlan(step_.plan, step_.manoeuvre);
-    writePlanLine(plans_log_, t, step_.plan, step_.manoeuvre);
-    min_gap_ = std::min(min_gap_, step_.min_gap);
-    min_ttc_ = std::min(min_ttc_, step_.min_ttc);
-  }
-
-  /// After SUMO's step to time t: the lane SUMO put it on, and its row.
-  void record(double t) {
-    const std::string lane = Api::Vehicle::getLaneID(id_);
-    const bool on_route = lane.empty() || route_lanes_.classify(lane) != RouteLanes::Kind::off_route;
-    if (!on_route) {
-      ++off_route_steps_;
-      lanes_off_route_.insert(lane);
-    }
-    const double v = step_.speed;
-    writeEgoRow(ego_csv_, {t, step_.q.x, step_.q.y, step_.q.theta, step_.q.kappa, step_.sigma, v, step_.acceleration,
-                           v * v * step_.q.kappa,
-                           v * v * v * step_.sigma + 2.0 * v * step_.acceleration * step_.q.kappa, step_.lane,
-                           step_.lateral_offset, step_.manoeuvre, step_.planner_status, step_.plan_time_us,
-                           step_.min_gap, step_.min_ttc});
-  }
-
-  /// At its route's end: within two steps' travel of it, so the run ends
-  /// before the lane centres' end would hold it back (SUMO's fcd would read
-  /// that as a deceleration).
-  bool arrived(double dt) const {
-    return window_.reachesRouteEnd() && controller_->position().s + 2.0 * controller_->speed() * dt >=
-                                            window_.corridor()->length() - kRouteEndMarginM;
-  }
-
-  const control::HighwayController& controller() const { return *controller_; }
-  control::HighwayController& controller() { return *controller_; }
-  const CorridorWindow<Api>& corridorWindow() const { return window_; }
-  int reroutes() const { return reroutes_; }
-  const std::vector<double>& controllerMicroseconds() const { return controller_us_; }
-  double minGap() const { return min_gap_; }
-  double minTtc() const { return min_ttc_; }
-  std::size_t offRouteSteps() const { return off_route_steps_; }
-  const std::set<std::string>& lanesOffRoute() const { return lanes_off_route_; }
-
- private:
-  /// Where it must stop, in road coordinates: the stop line of a signal
-  /// ahead showing red (or yellow, where it can be stopped for at the
-  /// comfortable deceleration), or the entry of a junction ahead where its
-  /// connection has no priority and a foe is there or coming.
-  /// The next stretch of its route, or its new route when SUMO rerouted it.
-  void followRoute() {
-    if (followReroute(id_, route_id_, window_)) {
-      ++reroutes_;
-    } else if (!window_.advance(std::size_t(std::max(Api::Vehicle::getRouteIndex(id_), 0)),
-                                controller_->position().s)) {
-      return;
-    }
-    controller_->setCorridor(window_.corridor());
-    route_lanes_ = RouteLanes(*window_.corridor());
-  }
-
-  std::optional<double> stopLine(const control::CurveProjection& here) const {
-    std::optional<double> stop = signalStopLine(here.s);
-    const control::Corridor& corridor = *window_.corridor();
-    const control::CorridorLane& lane = corridor.lanes()[corridor.nearestLane(here.s, here.lateral)];
-    const control::CorridorLane::Junction* junction = lane.nextJunction(here.s);
-    if (junction && !junction->priority && junction->entry_s - here.s < kSignalHorizonM && !junctionClear(*junction))
-      stop = std::min(stop.value_or(kInf), junction->entry_s);
-    return stop;
-  }
-
-  /// Whether the foes SUMO's junction model names for the connection leave
-  /// it free: nobody on a crossing internal lane, and nobody on an incoming
-  /// lane with right of way who reaches the junction within the critical gap.
-  bool junctionClear(const control::CorridorLane::Junction& junction) const {
-    for (const auto& lane : Api::Lane::getInternalFoes(junction.via))
-      if (!Api::Lane::getLastStepVehicleIDs(lane).empty()) return false;
-    if (junction.from_lane.empty()) return true;
-    for (const auto& lane : Api::Lane::getFoes(junction.from_lane, junction.to_lane)) {
-      const double length = Api::Lane::getLength(lane);
-      for (const auto& v : Api::Lane::getLastStepVehicleIDs(lane))
-        if (length - Api::Vehicle::getLanePosition(v) < Api::Vehicle::getSpeed(v) * kCriticalGapS) return false;
-    }
-    return true;
-  }
-
-  std::optional<double> signalStopLine(double s) const {
-    for (const auto& tls : Api::Vehicle::getNextTLS(id_)) {
-      if (tls.dist > kSignalHorizonM) break;
-      const bool red = tls.state == 'r' || tls.state == 'R' || tls.state == 'u';
-      const bool yellow = tls.state == 'y' || tls.state == 'Y';
-      const double v = controller_->speed();
-      if (red || (yellow && v * v <= 2.0 * params_.comfortable_deceleration * std::max(tls.dist - 1.0, 0.0)))
-        return s + tls.dist;
-      break;  // the next signal is green: the ones after it are for later
-    }
-    return std::nullopt;
-  }
-
-  std::string id_;
-  std::ostream& ego_csv_;
-  std::ostream& plans_log_;
-  std::string route_id_;
-  CorridorWindow<Api> window_;
-  int reroutes_ = 0;
-  control::HighwayParams params_;
-  RouteLanes route_lanes_{*window_.corridor()};
-  std::set<std::string> lanes_off_route_;
-  std::optional<control::HighwayController> controller_;
-  control::ControlStep step_;
-  std::vector<double> controller_us_;
-  double min_gap_ = kInf, min_ttc_ = kInf;
-  std::size_t off_route_steps_ = 0;
-};
 
 }  // namespace
 
@@ -399,11 +114,6 @@ Scenario loadScenario(const fs::path& path) {
   return s;
 }
 
-namespace {
-
-/// The SUMO command line of a run: the scenario's .sumocfg, ccpilot's outputs,
-/// the baseline's lane-change model; --end only where the user or ccpilot.json
-/// sets one (else the .sumocfg's own begin, end and step length hold).
 std::vector<std::string> sumoCommand(const Scenario& scenario, const RunOptions& options, const fs::path& out_dir,
                                      std::optional<double> end_time) {
   std::vector<std::string> args{"sumo", "-c", scenario.sumocfg.string(),
@@ -422,6 +132,8 @@ std::vector<std::string> sumoCommand(const Scenario& scenario, const RunOptions&
   args.insert(args.end(), options.extra_sumo_args.begin(), options.extra_sumo_args.end());
   return args;
 }
+
+namespace {
 
 // The corridor's lanes, for plots and replay: id, SUMO index, width, median
 // offset from the reference and the centreline every 10 m.

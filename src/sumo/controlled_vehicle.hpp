@@ -1,0 +1,175 @@
+#pragma once
+// A vehicle ccpilot drives in a SUMO run: its corridor along its route, its
+// controller, and its rows in ego.csv and plans.jsonl. A template over the
+// SUMO API like the run loops (run_support.hpp).
+#include <memory>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "ccpilot/control/highway_controller.hpp"
+#include "ccpilot/sumo/sumo_frame.hpp"
+#include "gui_api.hpp"
+#include "route_corridor.hpp"
+#include "run_support.hpp"
+
+namespace ccpilot::sumo {
+
+/// A vehicle ccpilot drives: its route corridor, its controller and its logs.
+/// Each step: drive() plans and places it, SUMO steps, record() reads back
+/// where SUMO put it and logs the row.
+template <class Api>
+class ControlledVehicle {
+ public:
+  /// `route`: its route, on which it is at edge `index`.
+  ControlledVehicle(const std::string& id, const std::vector<std::string>& route, std::size_t index,
+                    const std::string& vclass, const RunOptions& options, std::ostream& ego_csv, std::ostream& plans_log)
+      : id_(id), ego_csv_(ego_csv), plans_log_(plans_log), route_id_(Api::Vehicle::getRouteID(id)),
+        window_(route, index, vclass, options.corridor_ahead_m) {
+    params_ = options.params;
+    params_.ego_length = Api::Vehicle::getLength(id);
+    params_.ego_width = Api::Vehicle::getWidth(id);
+    params_.max_speed = Api::Vehicle::getMaxSpeed(id);
+    params_.speed_factor = Api::Vehicle::getSpeedFactor(id);
+    params_.lateral = options.driver == EgoDriver::dcc ? control::LateralController::dcc
+                                                       : control::LateralController::pure_pursuit;
+    controller_.emplace(window_.corridor(), params_, options.commands);
+    const auto p = Api::Vehicle::getPosition(id);
+    controller_->reset({p.x, p.y, fromSumoAngleDeg(Api::Vehicle::getAngle(id)), 0.0}, Api::Vehicle::getSpeed(id));
+    Api::Vehicle::setLaneChangeMode(id, 0);
+    Api::Vehicle::setSpeedMode(id, 0);
+  }
+
+  void drive(double t, double dt, const std::vector<SeenVehicle>& world, GuiView* view) {
+    followRoute();
+    const control::Corridor& corridor = *window_.corridor();
+    const control::CurveProjection here = controller_->position();
+    std::vector<control::TrafficVehicle> traffic;
+    for (const SeenVehicle& v : world) {
+      if (v.id == id_ || std::hypot(v.x - controller_->state().x, v.y - controller_->state().y) > kTrafficRangeM)
+        continue;
+      const auto p = corridor.reference().project({v.x, v.y}, here.s - kTrafficRangeM, here.s + kTrafficRangeM);
+      traffic.push_back({v.id, p.s, p.lateral, v.speed, v.length, v.width});
+    }
+    controller_->setStopLine(stopLine(here));
+    step_ = controller_->step(t, dt, traffic);
+    controller_us_.push_back(step_.plan_time_us);
+    // The edge the corridor puts it on is SUMO's hint (it halves the mapping
+    // onto the route); on a junction's lane, none.
+    const bool on_edge = !step_.lane_id.empty() && step_.lane_id.front() != ':';
+    Api::Vehicle::moveToXY(id_, on_edge ? step_.lane_id.substr(0, step_.lane_id.rfind('_')) : "",
+                           on_edge ? step_.lane : -1, step_.q.x, step_.q.y, toSumoAngleDeg(step_.q.theta),
+                           kMoveToXYExactPoseOnRoute);
+    if (view) view->showPlan(step_.plan, step_.manoeuvre);
+    writePlanLine(plans_log_, t, step_.plan, step_.manoeuvre);
+    min_gap_ = std::min(min_gap_, step_.min_gap);
+    min_ttc_ = std::min(min_ttc_, step_.min_ttc);
+  }
+
+  /// After SUMO's step to time t: the lane SUMO put it on, and its row.
+  void record(double t) {
+    const std::string lane = Api::Vehicle::getLaneID(id_);
+    const bool on_route = lane.empty() || route_lanes_.classify(lane) != RouteLanes::Kind::off_route;
+    if (!on_route) {
+      ++off_route_steps_;
+      lanes_off_route_.insert(lane);
+    }
+    const double v = step_.speed;
+    writeEgoRow(ego_csv_, {t, step_.q.x, step_.q.y, step_.q.theta, step_.q.kappa, step_.sigma, v, step_.acceleration,
+                           v * v * step_.q.kappa,
+                           v * v * v * step_.sigma + 2.0 * v * step_.acceleration * step_.q.kappa, step_.lane,
+                           step_.lateral_offset, step_.manoeuvre, step_.planner_status, step_.plan_time_us,
+                           step_.min_gap, step_.min_ttc});
+  }
+
+  /// At its route's end: within two steps' travel of it, so the run ends
+  /// before the lane centres' end would hold it back (SUMO's fcd would read
+  /// that as a deceleration).
+  bool arrived(double dt) const {
+    return window_.reachesRouteEnd() && controller_->position().s + 2.0 * controller_->speed() * dt >=
+                                            window_.corridor()->length() - kRouteEndMarginM;
+  }
+
+  const control::HighwayController& controller() const { return *controller_; }
+  control::HighwayController& controller() { return *controller_; }
+  const CorridorWindow<Api>& corridorWindow() const { return window_; }
+  int reroutes() const { return reroutes_; }
+  const std::vector<double>& controllerMicroseconds() const { return controller_us_; }
+  double minGap() const { return min_gap_; }
+  double minTtc() const { return min_ttc_; }
+  std::size_t offRouteSteps() const { return off_route_steps_; }
+  const std::set<std::string>& lanesOffRoute() const { return lanes_off_route_; }
+
+ private:
+  /// Where it must stop, in road coordinates: the stop line of a signal
+  /// ahead showing red (or yellow, where it can be stopped for at the
+  /// comfortable deceleration), or the entry of a junction ahead where its
+  /// connection has no priority and a foe is there or coming.
+  /// The next stretch of its route, or its new route when SUMO rerouted it.
+  void followRoute() {
+    if (followReroute(id_, route_id_, window_)) {
+      ++reroutes_;
+    } else if (!window_.advance(std::size_t(std::max(Api::Vehicle::getRouteIndex(id_), 0)),
+                                controller_->position().s)) {
+      return;
+    }
+    controller_->setCorridor(window_.corridor());
+    route_lanes_ = RouteLanes(*window_.corridor());
+  }
+
+  std::optional<double> stopLine(const control::CurveProjection& here) const {
+    std::optional<double> stop = signalStopLine(here.s);
+    const control::Corridor& corridor = *window_.corridor();
+    const control::CorridorLane& lane = corridor.lanes()[corridor.nearestLane(here.s, here.lateral)];
+    const control::CorridorLane::Junction* junction = lane.nextJunction(here.s);
+    if (junction && !junction->priority && junction->entry_s - here.s < kSignalHorizonM && !junctionClear(*junction))
+      stop = std::min(stop.value_or(kInf), junction->entry_s);
+    return stop;
+  }
+
+  /// Whether the foes SUMO's junction model names for the connection leave
+  /// it free: nobody on a crossing internal lane, and nobody on an incoming
+  /// lane with right of way who reaches the junction within the critical gap.
+  bool junctionClear(const control::CorridorLane::Junction& junction) const {
+    for (const auto& lane : Api::Lane::getInternalFoes(junction.via))
+      if (!Api::Lane::getLastStepVehicleIDs(lane).empty()) return false;
+    if (junction.from_lane.empty()) return true;
+    for (const auto& lane : Api::Lane::getFoes(junction.from_lane, junction.to_lane)) {
+      const double length = Api::Lane::getLength(lane);
+      for (const auto& v : Api::Lane::getLastStepVehicleIDs(lane))
+        if (length - Api::Vehicle::getLanePosition(v) < Api::Vehicle::getSpeed(v) * kCriticalGapS) return false;
+    }
+    return true;
+  }
+
+  std::optional<double> signalStopLine(double s) const {
+    for (const auto& tls : Api::Vehicle::getNextTLS(id_)) {
+      if (tls.dist > kSignalHorizonM) break;
+      const bool red = tls.state == 'r' || tls.state == 'R' || tls.state == 'u';
+      const bool yellow = tls.state == 'y' || tls.state == 'Y';
+      const double v = controller_->speed();
+      if (red || (yellow && v * v <= 2.0 * params_.comfortable_deceleration * std::max(tls.dist - 1.0, 0.0)))
+        return s + tls.dist;
+      break;  // the next signal is green: the ones after it are for later
+    }
+    return std::nullopt;
+  }
+
+  std::string id_;
+  std::ostream& ego_csv_;
+  std::ostream& plans_log_;
+  std::string route_id_;
+  CorridorWindow<Api> window_;
+  int reroutes_ = 0;
+  control::HighwayParams params_;
+  RouteLanes route_lanes_{*window_.corridor()};
+  std::set<std::string> lanes_off_route_;
+  std::optional<control::HighwayController> controller_;
+  control::ControlStep step_;
+  std::vector<double> controller_us_;
+  double min_gap_ = kInf, min_ttc_ = kInf;
+  std::size_t off_route_steps_ = 0;
+};
+
+}  // namespace ccpilot::sumo

@@ -1,0 +1,166 @@
+#pragma once
+// What the SUMO run loops share (internal to the adapter): the API types they
+// are templates over, the vehicles read each step, ego.csv and plans.jsonl
+// rows, small formatting helpers, and the SUMO command line.
+#include <libsumo/libsumo.h>
+#include <pugixml.hpp>
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <filesystem>
+#include <iomanip>
+#include <limits>
+#include <optional>
+#include <ostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "ccpilot/geometry/path.hpp"
+#include "ccpilot/sumo/run_analysis.hpp"
+#include "ccpilot/sumo/sumo_run.hpp"
+
+namespace ccpilot::sumo {
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+// Within this of its route's end [m] the ego driven by ccpilot has arrived
+// (lane centres end there, so it would otherwise stand still).
+constexpr double kRouteEndMarginM = 0.5;
+// Vehicles farther than this from the ego are not its traffic [m].
+constexpr double kTrafficRangeM = 400.0;
+// Signals farther ahead than this are not looked at [m].
+constexpr double kSignalHorizonM = 400.0;
+// A vehicle with right of way closer to the junction than this much of its
+// travel is not crossed in front of (HCM's critical gap for a minor-road
+// right turn onto a two-lane major road: 6.2 s) [s].
+constexpr double kCriticalGapS = 6.2;
+
+// The run loop is a template over the SUMO API: libsumo in-process, or Gui
+// (gui_api.hpp), the same calls through libtraci to a sumo-gui window.
+struct InProcess {
+  using Simulation = libsumo::Simulation;
+  using Vehicle = libsumo::Vehicle;
+  using Lane = libsumo::Lane;
+  using Edge = libsumo::Edge;
+};
+
+struct EgoRow {
+  double t, x, y, theta, kappa, sigma, v, a_long, a_lat, j_lat;
+  int lane;
+  double lateral_offset;
+  std::string manoeuvre, planner_status;
+  double plan_time_us, min_gap, min_ttc;
+};
+
+inline void writeEgoHeader(std::ostream& out) {
+  out << "t,x,y,theta,kappa,sigma,v,a_long,a_lat,j_lat,lane,lateral_offset,manoeuvre,planner_status,"
+         "plan_time_us,min_gap,min_ttc\n";
+}
+
+inline void writeEgoRow(std::ostream& out, const EgoRow& r) {
+  out << std::setprecision(10) << r.t << ',' << r.x << ',' << r.y << ',' << r.theta << ',' << r.kappa
+      << ',' << r.sigma << ',' << r.v << ',' << r.a_long << ',' << r.a_lat << ',' << r.j_lat << ','
+      << r.lane << ',' << r.lateral_offset << ',' << r.manoeuvre << ',' << r.planner_status << ','
+      << r.plan_time_us << ',' << r.min_gap << ',' << r.min_ttc << '\n';
+}
+
+// One plans.jsonl line, {"manoeuvre", "segments": [[length, kappa, sigma]…],
+// "start": {kappa, theta, x, y}, "t"}, with keys in the order nlohmann::json
+// writes them and numbers in shortest round-trip form: written directly, as
+// it runs every step (building the json objects cost 3 µs a line).
+inline void writePlanLine(std::ostream& out, double t, const geometry::Path& plan, const std::string& manoeuvre) {
+  char buffer[32];
+  auto number = [&](double value) {
+    if (!std::isfinite(value)) {
+      out << "null";
+      return;
+    }
+    out.write(buffer, std::to_chars(buffer, buffer + sizeof buffer, value).ptr - buffer);
+  };
+  out << "{\"manoeuvre\":" << json(manoeuvre).dump() << ",\"segments\":[";
+  const char* separator = "";
+  for (const geometry::Segment& seg : plan.segments()) {
+    out << separator << '[';
+    number(seg.length);
+    out << ',';
+    number(seg.kappa);
+    out << ',';
+    number(seg.sigma);
+    out << ']';
+    separator = ",";
+  }
+  const geometry::Configuration& p0 = plan.start();
+  out << "],\"start\":{\"kappa\":";
+  number(p0.kappa);
+  out << ",\"theta\":";
+  number(p0.theta);
+  out << ",\"x\":";
+  number(p0.x);
+  out << ",\"y\":";
+  number(p0.y);
+  out << "},\"t\":";
+  number(t);
+  out << "}\n";
+}
+
+inline double median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(v.size() / 2), v.end());
+  return v[v.size() / 2];
+}
+
+inline int countCollisions(const fs::path& file) {
+  pugi::xml_document doc;
+  if (!doc.load_file(file.c_str())) return 0;  // SUMO writes nothing when there were none
+  int n = 0;
+  for ([[maybe_unused]] auto c : doc.child("collisions").children("collision")) ++n;
+  return n;
+}
+
+inline std::string driverName(EgoDriver d, SumoLaneChange lc) {
+  switch (d) {
+    case EgoDriver::dcc: return "dcc";
+    case EgoDriver::pure_pursuit: return "pp";
+    case EgoDriver::sumo:
+      return lc == SumoLaneChange::instant ? "sumo-instant" : lc == SumoLaneChange::duration ? "sumo-duration" : "sumo-sl2015";
+  }
+  return "?";
+}
+
+inline std::string fixed(double v, int digits) {
+  std::ostringstream s;
+  s << std::fixed << std::setprecision(digits) << v;
+  return s.str();
+}
+
+
+/// Every vehicle in the simulation this step, read once (front bumper).
+struct SeenVehicle {
+  std::string id;
+  double x = 0.0, y = 0.0, speed = 0.0, length = 5.0, width = 1.8;
+};
+
+template <class Api>
+std::vector<SeenVehicle> readVehicles(VehicleSizes& sizes) {
+  std::vector<SeenVehicle> seen;
+  for (const auto& id : Api::Vehicle::getIDList()) {
+    if (!sizes.count(id)) sizes[id] = {Api::Vehicle::getLength(id), Api::Vehicle::getWidth(id)};
+    const auto p = Api::Vehicle::getPosition(id);
+    seen.push_back({id, p.x, p.y, Api::Vehicle::getSpeed(id), sizes[id].first, sizes[id].second});
+  }
+  return seen;
+}
+
+
+/// The SUMO command line of a run: the scenario's .sumocfg, ccpilot's outputs,
+/// the baseline's lane-change model; --end only where the user or ccpilot.json
+/// sets one (else the .sumocfg's own begin, end and step length hold).
+std::vector<std::string> sumoCommand(const Scenario& scenario, const RunOptions& options, const fs::path& out_dir,
+                                     std::optional<double> end_time);
+
+}  // namespace ccpilot::sumo
