@@ -31,7 +31,48 @@ struct RunArgs {
   double pp_lookahead = control::HighwayParams{}.pure_pursuit_lookahead_time;
   bool no_plots = false;
   double corridor_ahead = sumo::RunOptions{}.corridor_ahead_m;
+  std::string ego_type;
+  std::optional<double> ego_share;
 };
+
+/// "a,b,c" -> {"a", "b", "c"}; an empty id is an error.
+std::vector<std::string> idList(const std::string& text) {
+  std::vector<std::string> ids;
+  std::stringstream in(text);
+  for (std::string id; std::getline(in, id, ',');) {
+    if (id.empty()) throw CLI::ValidationError("--ego", "empty vehicle id in '" + text + "'");
+    ids.push_back(id);
+  }
+  return ids;
+}
+
+// What a fleet run printed: who drove, the fleet's figures from what SUMO executed.
+void printFleet(const std::string& scenario, const sumo::RunResult& r) {
+  const auto& s = r.summary;
+  const auto& fleet = s["fleet"];
+  const auto& controlled = fleet["statistics"]["controlled"];
+  const auto stat = [&](const char* figure, const char* which) {
+    const auto& v = controlled[figure][which];
+    std::ostringstream text;
+    text << std::setprecision(3);
+    if (v.is_null()) text << "-";
+    else text << v.get<double>();
+    return text.str();
+  };
+  std::cout << std::setprecision(3) << "ccpilot run " << scenario << " (" << s["controller"].get<std::string>()
+            << ", fleet): " << r.message << "\n"
+            << "  controlled " << fleet["controlled"].size() << " (at most " << fleet["max_controlled_at_once"]
+            << " at once, of " << fleet["max_vehicles_at_once"] << " vehicles), dropped " << fleet["dropped"].size()
+            << ", collisions " << s["collisions"] << ", footprint overlaps " << s["footprint_overlaps"] << "\n"
+            << "  controlled, from the poses SUMO executed: peak 0.5 s avg |j_lat| mean " << stat("peak_avg_abs_j_lat", "mean")
+            << " / p95 " << stat("peak_avg_abs_j_lat", "p95") << " / max " << stat("peak_avg_abs_j_lat", "max")
+            << " m/s^3, peak |a_lat| max " << stat("peak_abs_a_lat", "max") << " m/s^2\n"
+            << "  controller " << fleet["controller_us_per_step_median"].get<double>()
+            << " us per vehicle and step (median), wall time " << s["wall_time_s"].get<double>()
+            << " s, real-time factor " << s["real_time_factor"].get<double>() << "\n"
+            << "outputs: " << r.out_dir.string()
+            << "/ (fcd.xml, collisions.xml, vehicles.csv, summary.json, plans.jsonl; see the README's Outputs)\n";
+}
 
 control::CommandedChange parseLaneChange(const std::string& text) {
   const auto colon = text.find(':');
@@ -56,7 +97,14 @@ void addRunCommand(CLI::App& parent, CommandAction& run) {
                   "scenario directory (one .sumocfg) or .sumocfg file; a relative one not found here names a shipped "
                   "scenario (e.g. lane_change)")
       ->capture_default_str();
-  cmd->add_option("--ego", a->ego, "ego vehicle id (default: the scenario's ccpilot.json, else 'ego')");
+  cmd->add_option("--ego", a->ego,
+                  "ego vehicle id (default: the scenario's ccpilot.json, else 'ego'); several, comma-separated: "
+                  "a fleet, each driven by its own controller");
+  cmd->add_option("--ego-type", a->ego_type, "fleet: ccpilot drives every vehicle of this vType as it departs");
+  cmd->add_option("--ego-share", a->ego_share,
+                  "fleet: ccpilot drives each departing passenger vehicle with this probability, drawn from --seed "
+                  "(the same vehicles every run)")
+      ->check(CLI::Range(0.0, 1.0));
   cmd->add_option("--controller", a->controller, "who drives the ego: dcc, pp (pure pursuit) or sumo")
       ->check(CLI::IsMember({"dcc", "pp", "sumo"}))->capture_default_str();
   cmd->add_option("--sumo-lc", a->sumo_lc,
@@ -107,7 +155,8 @@ void addRunCommand(CLI::App& parent, CommandAction& run) {
         throw CLI::ValidationError("--sumo-opt", e.what());
       }
     }
-    run = [a, commands, sumo_args] {
+    const std::vector<std::string> egos = a->ego.empty() ? std::vector<std::string>{} : idList(a->ego);
+    run = [a, commands, sumo_args, egos] {
       if (a->gui) {
         try {
           sumo::screenSize();
@@ -131,7 +180,10 @@ void addRunCommand(CLI::App& parent, CommandAction& run) {
       o.sumo_lane_change = a->sumo_lc == "instant" ? sumo::SumoLaneChange::instant
                            : a->sumo_lc == "duration" ? sumo::SumoLaneChange::duration
                                                       : sumo::SumoLaneChange::sl2015;
-      o.ego_id = a->ego;
+      if (egos.size() > 1) o.fleet_ids = egos;
+      else o.ego_id = a->ego;
+      o.fleet_vtype = a->ego_type;
+      o.fleet_share = a->ego_share;
       o.end_time = a->end;
       o.out_dir = a->out;
       o.seed = a->seed;
@@ -149,6 +201,10 @@ void addRunCommand(CLI::App& parent, CommandAction& run) {
       if (!r.ok) {
         std::cerr << "ccpilot run: error: " << r.message << "\n  partial outputs in " << r.out_dir.string() << "/\n";
         return kExitFailure;
+      }
+      if (o.fleet()) {
+        printFleet(scenario.name, r);
+        return kExitOk;
       }
       const auto& s = r.summary;
       const auto figure = [&](const char* frame, const char* key) { return s[frame][key].get<double>(); };

@@ -116,6 +116,11 @@ int TrafficFigures::laneChangesBetween(const LastLane& from, const TrafficSample
   return is_continuation_(from_lane, to_lane) ? 0 : 1;
 }
 
+int TrafficFigures::laneChangesOf(std::string_view id) const {
+  const auto known = last_lane_.find(id);
+  return known == last_lane_.end() ? 0 : known->second.lane_changes;
+}
+
 void TrafficFigures::addStep(std::span<const TrafficSample> vehicles) {
   for (const auto& v : vehicles) {
     if (!std::isfinite(v.speed_mps))
@@ -131,11 +136,13 @@ void TrafficFigures::addStep(std::span<const TrafficSample> vehicles) {
     group.speed_sum_mps += v.speed_mps;
     const auto known = last_lane_.find(v.id);
     if (known == last_lane_.end()) {
-      last_lane_.emplace(std::string(v.id), LastLane{std::string(v.edge_id), v.lane_index});
+      last_lane_.emplace(std::string(v.id), LastLane{std::string(v.edge_id), v.lane_index, 0});
       continue;
     }
     LastLane& last = known->second;
-    group.lane_changes += static_cast<std::size_t>(laneChangesBetween(last, v));
+    const int changes = laneChangesBetween(last, v);
+    group.lane_changes += static_cast<std::size_t>(changes);
+    last.lane_changes += changes;
     last.edge_id = v.edge_id;
     last.lane_index = v.lane_index;
   }

@@ -34,6 +34,9 @@ constexpr double kNoReturnBeforeLaneEndM = 1000.0;
 // A vehicle slower than this past a junction's exit counts as standing in the
 // way of whoever would leave the junction behind it [m/s].
 constexpr double kQueueSpeed = 2.0;
+// A lane change that has taken the ego less than this off its lane's centre
+// is called off by keeping that lane [m].
+constexpr double kBarelyBegunM = 0.3;
 
 // Relative increase of the peak sharpness over the current plan's that counts
 // as a sharper replan (the same path replanned differs by rounding only).
@@ -459,6 +462,13 @@ void HighwayController::decide(double t, double s, double lateral,
       if (startChange(back, speed_, false, false, "")) {
         manoeuvre_.kind = Manoeuvre::Kind::abort;
         --counts_.lane_changes_started;  // an abort is not a new lane change
+        ++counts_.lane_changes_aborted;
+      } else if (std::abs(onLane(back, xy(q_)).lateral) < kBarelyBegunM) {
+        // Barely begun (no path back so short): lane keeping on the lane it
+        // is still on takes it back to the centre.
+        manoeuvre_ = Manoeuvre{};
+        manoeuvre_.from = manoeuvre_.to = back;
+        manoeuvre_.target_s = lanePosition(back, xy(q_));
         ++counts_.lane_changes_aborted;
       }
     }

@@ -22,10 +22,20 @@ namespace ccpilot::sumo {
 template <class Api>
 class ControlledVehicle {
  public:
+  /// Where it writes: ego.csv rows (none without a stream), a plans.jsonl
+  /// line every `plan_every` steps (and whenever a manoeuvre starts), and
+  /// its controller's time each step into `latency`.
+  struct Logs {
+    std::ostream* ego_csv = nullptr;
+    std::ostream* plans = nullptr;
+    int plan_every = 1;
+    LatencyHistogram* latency = nullptr;
+  };
+
   /// `route`: its route, on which it is at edge `index`.
   ControlledVehicle(const std::string& id, const std::vector<std::string>& route, std::size_t index,
-                    const std::string& vclass, const RunOptions& options, std::ostream& ego_csv, std::ostream& plans_log)
-      : id_(id), ego_csv_(ego_csv), plans_log_(plans_log), route_id_(Api::Vehicle::getRouteID(id)),
+                    const std::string& vclass, const RunOptions& options, Logs logs)
+      : id_(id), logs_(logs), route_id_(Api::Vehicle::getRouteID(id)),
         window_(route, index, vclass, options.corridor_ahead_m) {
     params_ = options.params;
     params_.ego_length = Api::Vehicle::getLength(id);
@@ -41,20 +51,30 @@ class ControlledVehicle {
     Api::Vehicle::setSpeedMode(id, 0);
   }
 
-  void drive(double t, double dt, const std::vector<SeenVehicle>& world, GuiView* view) {
+  /// Plans and places it among `nearby` (the vehicles within the traffic
+  /// range; itself among them or not). A ccpilot-driven vehicle changing
+  /// lanes is seen in its target lane as well, from now on: no one else
+  /// takes the gap it is heading for.
+  void drive(double t, double dt, const std::vector<const SeenVehicle*>& nearby, GuiView* view) {
     followRoute();
     const control::Corridor& corridor = *window_.corridor();
     const control::CurveProjection here = controller_->position();
     std::vector<control::TrafficVehicle> traffic;
-    for (const SeenVehicle& v : world) {
-      if (v.id == id_ || std::hypot(v.x - controller_->state().x, v.y - controller_->state().y) > kTrafficRangeM)
-        continue;
-      const auto p = corridor.reference().project({v.x, v.y}, here.s - kTrafficRangeM, here.s + kTrafficRangeM);
-      traffic.push_back({v.id, p.s, p.lateral, v.speed, v.length, v.width});
+    const auto project = [&](double x, double y) {
+      return corridor.reference().project({x, y}, here.s - kTrafficRangeM, here.s + kTrafficRangeM);
+    };
+    for (const SeenVehicle* v : nearby) {
+      if (v->id == id_) continue;
+      const auto p = project(v->x, v->y);
+      traffic.push_back({v->id, p.s, p.lateral, v->speed, v->length, v->width});
+      if (v->changing_to)
+        traffic.push_back({v->id + "@target", p.s, project(v->changing_to->x(), v->changing_to->y()).lateral, v->speed,
+                           v->length, v->width});
     }
     controller_->setStopLine(stopLine(here));
+    const std::string before = step_.manoeuvre;
     step_ = controller_->step(t, dt, traffic);
-    controller_us_.push_back(step_.plan_time_us);
+    if (logs_.latency) logs_.latency->add(step_.plan_time_us);
     // The edge the corridor puts it on is SUMO's hint (it halves the mapping
     // onto the route); on a junction's lane, none.
     const bool on_edge = !step_.lane_id.empty() && step_.lane_id.front() != ':';
@@ -62,9 +82,18 @@ class ControlledVehicle {
                            on_edge ? step_.lane : -1, step_.q.x, step_.q.y, toSumoAngleDeg(step_.q.theta),
                            kMoveToXYExactPoseOnRoute);
     if (view) view->showPlan(step_.plan, step_.manoeuvre);
-    writePlanLine(plans_log_, t, step_.plan, step_.manoeuvre);
+    if (logs_.plans && (steps_ % logs_.plan_every == 0 || step_.manoeuvre != before))
+      writePlanLine(*logs_.plans, id_, t, step_.plan, step_.manoeuvre);
+    ++steps_;
     min_gap_ = std::min(min_gap_, step_.min_gap);
     min_ttc_ = std::min(min_ttc_, step_.min_ttc);
+  }
+
+  /// Where its lane change ends (the plan's fixed end point), while it makes one.
+  std::optional<Eigen::Vector2d> changingTo() const {
+    if (step_.manoeuvre != "change_left" && step_.manoeuvre != "change_right") return std::nullopt;
+    const geometry::Configuration end = step_.plan.end();
+    return Eigen::Vector2d(end.x, end.y);
   }
 
   /// After SUMO's step to time t: the lane SUMO put it on, and its row.
@@ -75,8 +104,9 @@ class ControlledVehicle {
       ++off_route_steps_;
       lanes_off_route_.insert(lane);
     }
+    if (!logs_.ego_csv) return;
     const double v = step_.speed;
-    writeEgoRow(ego_csv_, {t, step_.q.x, step_.q.y, step_.q.theta, step_.q.kappa, step_.sigma, v, step_.acceleration,
+    writeEgoRow(*logs_.ego_csv, {t, step_.q.x, step_.q.y, step_.q.theta, step_.q.kappa, step_.sigma, v, step_.acceleration,
                            v * v * step_.q.kappa,
                            v * v * v * step_.sigma + 2.0 * v * step_.acceleration * step_.q.kappa, step_.lane,
                            step_.lateral_offset, step_.manoeuvre, step_.planner_status, step_.plan_time_us,
@@ -95,17 +125,12 @@ class ControlledVehicle {
   control::HighwayController& controller() { return *controller_; }
   const CorridorWindow<Api>& corridorWindow() const { return window_; }
   int reroutes() const { return reroutes_; }
-  const std::vector<double>& controllerMicroseconds() const { return controller_us_; }
   double minGap() const { return min_gap_; }
   double minTtc() const { return min_ttc_; }
   std::size_t offRouteSteps() const { return off_route_steps_; }
   const std::set<std::string>& lanesOffRoute() const { return lanes_off_route_; }
 
  private:
-  /// Where it must stop, in road coordinates: the stop line of a signal
-  /// ahead showing red (or yellow, where it can be stopped for at the
-  /// comfortable deceleration), or the entry of a junction ahead where its
-  /// connection has no priority and a foe is there or coming.
   /// The next stretch of its route, or its new route when SUMO rerouted it.
   void followRoute() {
     if (followReroute(id_, route_id_, window_)) {
@@ -118,6 +143,10 @@ class ControlledVehicle {
     route_lanes_ = RouteLanes(*window_.corridor());
   }
 
+  /// Where it must stop, in road coordinates: the stop line of a signal
+  /// ahead showing red (or yellow, where it can be stopped for at the
+  /// comfortable deceleration), or the entry of a junction ahead where its
+  /// connection has no priority and a foe is there or coming.
   std::optional<double> stopLine(const control::CurveProjection& here) const {
     std::optional<double> stop = signalStopLine(here.s);
     const control::Corridor& corridor = *window_.corridor();
@@ -157,8 +186,7 @@ class ControlledVehicle {
   }
 
   std::string id_;
-  std::ostream& ego_csv_;
-  std::ostream& plans_log_;
+  Logs logs_;
   std::string route_id_;
   CorridorWindow<Api> window_;
   int reroutes_ = 0;
@@ -167,7 +195,7 @@ class ControlledVehicle {
   std::set<std::string> lanes_off_route_;
   std::optional<control::HighwayController> controller_;
   control::ControlStep step_;
-  std::vector<double> controller_us_;
+  long steps_ = 0;
   double min_gap_ = kInf, min_ttc_ = kInf;
   std::size_t off_route_steps_ = 0;
 };

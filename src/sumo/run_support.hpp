@@ -17,10 +17,12 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
 #include "ccpilot/geometry/path.hpp"
 #include "ccpilot/sumo/run_analysis.hpp"
+#include "ccpilot/sumo/sumo_frame.hpp"
 #include "ccpilot/sumo/sumo_run.hpp"
 
 namespace ccpilot::sumo {
@@ -69,11 +71,12 @@ inline void writeEgoRow(std::ostream& out, const EgoRow& r) {
       << r.plan_time_us << ',' << r.min_gap << ',' << r.min_ttc << '\n';
 }
 
-// One plans.jsonl line, {"manoeuvre", "segments": [[length, kappa, sigma]…],
+// One plans.jsonl line, {"id", "manoeuvre", "segments": [[length, kappa, sigma]…],
 // "start": {kappa, theta, x, y}, "t"}, with keys in the order nlohmann::json
 // writes them and numbers in shortest round-trip form: written directly, as
 // it runs every step (building the json objects cost 3 µs a line).
-inline void writePlanLine(std::ostream& out, double t, const geometry::Path& plan, const std::string& manoeuvre) {
+inline void writePlanLine(std::ostream& out, const std::string& id, double t, const geometry::Path& plan,
+                          const std::string& manoeuvre) {
   char buffer[32];
   auto number = [&](double value) {
     if (!std::isfinite(value)) {
@@ -82,7 +85,8 @@ inline void writePlanLine(std::ostream& out, double t, const geometry::Path& pla
     }
     out.write(buffer, std::to_chars(buffer, buffer + sizeof buffer, value).ptr - buffer);
   };
-  out << "{\"manoeuvre\":" << json(manoeuvre).dump() << ",\"segments\":[";
+  out << "{\"id\":" << json(id).dump();
+  out << ",\"manoeuvre\":" << json(manoeuvre).dump() << ",\"segments\":[";
   const char* separator = "";
   for (const geometry::Segment& seg : plan.segments()) {
     out << separator << '[';
@@ -106,12 +110,6 @@ inline void writePlanLine(std::ostream& out, double t, const geometry::Path& pla
   out << "},\"t\":";
   number(t);
   out << "}\n";
-}
-
-inline double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(v.size() / 2), v.end());
-  return v[v.size() / 2];
 }
 
 inline int countCollisions(const fs::path& file) {
@@ -139,28 +137,70 @@ inline std::string fixed(double v, int digits) {
 }
 
 
-/// Every vehicle in the simulation this step, read once (front bumper).
+/// Every vehicle in the simulation this step, read once (front bumper), and
+/// the lane change a ccpilot-driven one is making: where its plan ends.
 struct SeenVehicle {
   std::string id;
   double x = 0.0, y = 0.0, speed = 0.0, length = 5.0, width = 1.8;
+  double heading = 0.0;  ///< [rad], CCW from +x
+  std::string edge;      ///< only when read with lanes
+  int lane = -1;
+  std::optional<Eigen::Vector2d> changing_to;
 };
 
 template <class Api>
-std::vector<SeenVehicle> readVehicles(VehicleSizes& sizes) {
+std::vector<SeenVehicle> readVehicles(VehicleSizes& sizes, bool with_lanes = false) {
   std::vector<SeenVehicle> seen;
   for (const auto& id : Api::Vehicle::getIDList()) {
-    if (!sizes.count(id)) sizes[id] = {Api::Vehicle::getLength(id), Api::Vehicle::getWidth(id)};
+    auto size = sizes.find(id);
+    if (size == sizes.end())
+      size = sizes.emplace(id, std::make_pair(Api::Vehicle::getLength(id), Api::Vehicle::getWidth(id))).first;
     const auto p = Api::Vehicle::getPosition(id);
-    seen.push_back({id, p.x, p.y, Api::Vehicle::getSpeed(id), sizes[id].first, sizes[id].second});
+    SeenVehicle& v = seen.emplace_back();
+    v.id = id;
+    v.x = p.x;
+    v.y = p.y;
+    v.speed = Api::Vehicle::getSpeed(id);
+    v.length = size->second.first;
+    v.width = size->second.second;
+    v.heading = fromSumoAngleDeg(Api::Vehicle::getAngle(id));
+    if (with_lanes) {
+      v.edge = Api::Vehicle::getRoadID(id);
+      v.lane = Api::Vehicle::getLaneIndex(id);
+    }
   }
   return seen;
 }
 
+/// Controller times [µs] in 0.01 µs bins up to 100 µs (beyond: the last bin),
+/// so a fleet's median costs no memory that grows with the run.
+class LatencyHistogram {
+ public:
+  void add(double us) {
+    ++bins_[std::size_t(std::clamp(us / kBin, 0.0, double(kBins - 1)))];
+    ++count_;
+  }
+  double median() const {
+    std::size_t seen = 0;
+    for (std::size_t i = 0; i < kBins; ++i)
+      if ((seen += bins_[i]) * 2 > count_) return (double(i) + 0.5) * kBin;
+    return 0.0;
+  }
+
+ private:
+  static constexpr double kBin = 0.01;
+  static constexpr std::size_t kBins = 10000;
+  std::vector<std::size_t> bins_ = std::vector<std::size_t>(kBins, 0);
+  std::size_t count_ = 0;
+};
 
 /// The SUMO command line of a run: the scenario's .sumocfg, ccpilot's outputs,
 /// the baseline's lane-change model; --end only where the user or ccpilot.json
 /// sets one (else the .sumocfg's own begin, end and step length hold).
 std::vector<std::string> sumoCommand(const Scenario& scenario, const RunOptions& options, const fs::path& out_dir,
                                      std::optional<double> end_time);
+
+/// A run that drives several vehicles (RunOptions::fleet()), in fleet_run.cpp.
+RunResult runFleet(const Scenario& scenario, const RunOptions& options);
 
 }  // namespace ccpilot::sumo

@@ -222,6 +222,7 @@ RunResult runWith(const Scenario& scenario, const RunOptions& options) {
   bool sumo_running = false, arrived = false;
   std::size_t steps = 0;
   VehicleSizes sizes;
+  LatencyHistogram latency;
   try {
     fs::create_directories(result.out_dir);
     std::ofstream ego_csv(result.out_dir / "ego.csv");
@@ -273,7 +274,8 @@ RunResult runWith(const Scenario& scenario, const RunOptions& options) {
     const bool ccpilot_drives = options.driver != EgoDriver::sumo;
     try {
       if (ccpilot_drives)
-        driven.emplace(ego, route, route_index, vclass, options, ego_csv, plans_log);
+        driven.emplace(ego, route, route_index, vclass, options,
+                       typename ControlledVehicle<Api>::Logs{&ego_csv, &plans_log, 1, &latency});
       else
         sumo_route.emplace(route, route_index, vclass, kInf), sumo_route_id = Api::Vehicle::getRouteID(ego);
     } catch (const control::CorridorError& e) {
@@ -299,7 +301,11 @@ RunResult runWith(const Scenario& scenario, const RunOptions& options) {
       sim_time = Api::Simulation::getTime();
       const std::vector<SeenVehicle> world = readVehicles<Api>(sizes);
       if (driven) {
-        driven->drive(sim_time, dt, world, view ? &*view : nullptr);
+        std::vector<const SeenVehicle*> nearby;
+        const auto& q = driven->controller().state();
+        for (const SeenVehicle& v : world)
+          if (std::hypot(v.x - q.x, v.y - q.y) <= kTrafficRangeM) nearby.push_back(&v);
+        driven->drive(sim_time, dt, nearby, view ? &*view : nullptr);
       } else if (!sumo_commands.empty() && sim_time >= sumo_commands.front().time) {
         const control::CommandedChange command = sumo_commands.front();
         const std::string edge = Api::Vehicle::getRoadID(ego);
@@ -412,7 +418,7 @@ RunResult runWith(const Scenario& scenario, const RunOptions& options) {
     summary["controller_view"] = {
         {"min_gap_m", std::isfinite(driven->minGap()) ? json(driven->minGap()) : json(nullptr)},
         {"min_ttc_s", std::isfinite(driven->minTtc()) ? json(driven->minTtc()) : json(nullptr)}};
-    summary["controller_us_per_step_median"] = median(driven->controllerMicroseconds());
+    summary["controller_us_per_step_median"] = latency.median();
     // Where SUMO mapped the ego after each move, if ever off its route.
     summary["route"]["off_route_steps"] = driven->offRouteSteps();
     summary["route"]["lanes_off_route_after_move"] = driven->lanesOffRoute();
@@ -444,6 +450,7 @@ RunResult runWith(const Scenario& scenario, const RunOptions& options) {
 }  // namespace
 
 RunResult runScenario(const Scenario& scenario, const RunOptions& options) {
+  if (options.fleet()) return runFleet(scenario, options);
   return options.gui ? runWith<Gui>(scenario, options) : runWith<InProcess>(scenario, options);
 }
 

@@ -94,6 +94,8 @@ class TrafficFigures {
   const Group& uncontrolled() const { return groups_[0]; }
   double observedSeconds() const { return static_cast<double>(steps_) * step_s_; }
   std::size_t trackedVehicles() const { return last_lane_.size(); }
+  /// Lane changes counted for a vehicle still tracked (0 for one that is not).
+  int laneChangesOf(std::string_view id) const;
 
   /// {"road_length_m", "observed_s", "controlled": G, "uncontrolled": G} with
   /// G = {"vehicle_steps", "mean_speed_mps" (null without samples), "arrivals",
@@ -104,6 +106,7 @@ class TrafficFigures {
   struct LastLane {
     std::string edge_id;
     int lane_index = 0;
+    int lane_changes = 0;
   };
   int laneChangesBetween(const LastLane& from, const TrafficSample& to) const;
 

@@ -50,6 +50,14 @@ struct RunOptions {
   /// The controller's corridor reaches this far ahead along the route, and is
   /// built anew for the next stretch when half of it is left (`run --corridor-ahead`) [m].
   double corridor_ahead_m = 4000.0;
+  /// A fleet: ccpilot drives these vehicles (two or more ids), every vehicle
+  /// of this vType, and each departing passenger vehicle with this
+  /// probability (drawn from `seed`: the same vehicles every run) — `run
+  /// --ego A,B`, `--ego-type`, `--ego-share`. None of them: the single ego.
+  std::vector<std::string> fleet_ids;
+  std::string fleet_vtype;
+  std::optional<double> fleet_share;
+  bool fleet() const { return fleet_ids.size() > 1 || !fleet_vtype.empty() || fleet_share.has_value(); }
 };
 
 struct RunResult {
