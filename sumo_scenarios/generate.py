@@ -894,10 +894,11 @@ def write_motorway_fleet():
         f"({FLEET_CARS_PER_H}/h, desired speeds 0.8-1.2 x {MOTORWAY_MPS:g} m/s) and trucks "
         f"({FLEET_TRUCKS_PER_H}/h, 25 m/s) enter as flows and keep about 300 vehicles on the road after the "
         "warm-up. For runs where ccpilot drives many of them (--ego-share, --ego-type).",
-        {"description": "Target at --ego-share 0.3: no collision or footprint overlap in the whole fleet, every "
-                        "controlled vehicle's peak 0.5 s-average lateral jerk within 0.5 m/s^3 on the straight "
-                        "road.",
-         "ego_share": 0.3, "fleet_collisions": 0, "fleet_footprint_overlaps": 0, "fleet_max_avg_j_lat": 0.5},
+        {"description": "Target at --ego-share 0.3, over the first 300 s (the road full from about 200 s on): "
+                        "no collision or footprint overlap in the whole fleet, every controlled vehicle's peak "
+                        "0.5 s-average lateral jerk within 0.5 m/s^3 on the straight road.",
+         "ego_share": 0.3, "end": 300, "fleet_min_controlled": 100, "fleet_collisions": 0,
+         "fleet_footprint_overlaps": 0, "fleet_max_avg_j_lat": 0.5},
         ego="cars.0")
 
 

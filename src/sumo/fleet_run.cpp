@@ -290,9 +290,8 @@ class FleetRun {
   void leaveAndRecord(double t) {
     for (const auto& id : Api::Simulation::getArrivedIDList()) {
       if (!observed_.count(id)) continue;
+      // SUMO's arrival (its arrivalPos may lie before the route's end).
       traffic_->addArrival(id, observed_.at(id).controlled);
-      if (fleet_.count(id) && !fleet_.at(id)->arrived(dt_))
-        dropped_.push_back({id, t, "removed by SUMO before the end of its route"});
       finish(id);
     }
     for (const auto& id : Api::Simulation::getStartingTeleportIDList()) {

@@ -26,6 +26,8 @@ const std::vector<ExpectationKey>& expectationKeys() {
       {"commands", "[{\"t\": number >= 0, \"to\": \"left\" | \"right\"}, ...]", "commanded lane changes (--lane-change)"},
       {"end", "number > 0", "simulation end [s] (default: the scenario's)"},
       {"seed", "integer", "SUMO random seed (default 42)"},
+      {"ego_share", "number in [0, 1]",
+       "a fleet: ccpilot drives each departing passenger vehicle with this probability (--ego-share)"},
       {"overtaking", "true | false", "false: the controller never overtakes on its own (--no-overtaking)"},
       {"keep_right", "true | false", "false: no return to the right after overtaking (--no-keep-right)"},
       {"overtakes", "integer >= 0", "completed overtakes, exactly (out of a vehicle's lane, back in ahead of it)"},
@@ -49,6 +51,12 @@ const std::vector<ExpectationKey>& expectationKeys() {
        "whether SUMO kept the ego on lanes of its route (its edges and their junction lanes) all along"},
       {"command_outcomes", "[\"done\" | \"refused\" | \"timed_out\", ...]",
        "what became of each commanded lane change, in the order they were decided, exactly"},
+      {"fleet_min_controlled", "integer >= 0", "a fleet: at least this many vehicles driven by ccpilot"},
+      {"fleet_collisions", "integer >= 0", "a fleet: at most this many collisions in SUMO's collision output"},
+      {"fleet_footprint_overlaps", "integer >= 0",
+       "a fleet: at most this many footprint overlaps of a controlled vehicle with another (vehicle-steps)"},
+      {"fleet_max_avg_j_lat", "number > 0",
+       "a fleet: every controlled vehicle's peak 0.5 s average |lateral jerk| [m/s^3] at most, vehicle frame"},
   };
   return keys;
 }
@@ -157,6 +165,8 @@ ScenarioExpectations parseExpectations(const json& expect, const std::string& so
   }
   e.end_s = p.number("end", false);
   e.seed = p.count("seed", true);
+  e.ego_share = p.number("ego_share", true);
+  if (e.ego_share && *e.ego_share > 1.0) p.fail("ego_share", "must be a probability in [0, 1]");
   e.overtaking = p.boolean("overtaking").value_or(true);
   e.keep_right = p.boolean("keep_right").value_or(true);
   e.overtakes = p.count("overtakes");
@@ -175,6 +185,10 @@ ScenarioExpectations parseExpectations(const json& expect, const std::string& so
   e.enters_forbidden_lane = p.boolean("enters_forbidden_lane");
   e.route_completed = p.boolean("route_completed");
   e.stays_on_route = p.boolean("stays_on_route");
+  e.fleet_min_controlled = p.count("fleet_min_controlled");
+  e.fleet_collisions = p.count("fleet_collisions");
+  e.fleet_footprint_overlaps = p.count("fleet_footprint_overlaps");
+  e.fleet_max_avg_j_lat = p.number("fleet_max_avg_j_lat", false);
   if (expect.contains("command_outcomes")) {
     const json& list = expect["command_outcomes"];
     const auto known = [](const json& v) { return v == "done" || v == "refused" || v == "timed_out"; };
@@ -188,7 +202,8 @@ ScenarioExpectations parseExpectations(const json& expect, const std::string& so
   const bool any_check = e.overtakes || e.lane_changes || e.collisions || e.footprint_overlaps || e.max_a_lat ||
                          e.max_j_lat || e.max_avg_j_lat || e.end_lane || e.min_gap_m || e.min_ttc_s ||
                          e.min_lane_change_s || e.max_lane_change_s || e.enters_forbidden_lane ||
-                         e.command_outcomes || e.route_completed || e.stays_on_route;
+                         e.command_outcomes || e.route_completed || e.stays_on_route || e.fleet_min_controlled ||
+                         e.fleet_collisions || e.fleet_footprint_overlaps || e.fleet_max_avg_j_lat;
   if (!any_check) throw ExpectationError(source + ": no check (give at least one of overtakes, collisions, max_a_lat, ...)");
   return e;
 }
@@ -220,6 +235,11 @@ std::vector<std::string> expectationRunArgs(const ScenarioExpectations& e) {
     args.insert(args.end(), {"--end", text.str()});
   }
   if (e.seed) args.insert(args.end(), {"--seed", std::to_string(*e.seed)});
+  if (e.ego_share) {
+    std::ostringstream text;
+    text << std::setprecision(10) << *e.ego_share;
+    args.insert(args.end(), {"--ego-share", text.str()});
+  }
   if (!e.overtaking) args.push_back("--no-overtaking");
   if (!e.keep_right) args.push_back("--no-keep-right");
   return args;
@@ -263,13 +283,20 @@ std::vector<CheckResult> checkExpectations(const ScenarioExpectations& e, const 
     if (e.within_s) detail += " by t = " + figure(*e.within_s) + " s (" + std::to_string(all) + " in the whole run)";
     results.push_back({key, ok, detail});
   };
-  const auto at_most = [&](const std::string& key, const std::optional<int>& limit) {
+  // A count in the summary against an upper (is_max) or lower bound.
+  const auto count_bound = [&](const std::string& key, const std::optional<int>& limit, bool is_max,
+                               std::initializer_list<const char*> path) {
     if (!limit) return;
-    const json* value = entry(summary, {key.c_str()});
+    const json* value = entry(summary, path);
     if (!value || !value->is_number_integer()) return missing(key, "count " + key);
-    const int measured = value->get<int>();
-    const bool ok = measured <= *limit;
-    results.push_back({key, ok, key + " " + std::to_string(measured) + (ok ? " <= " : " > ") + std::to_string(*limit)});
+    const long measured = value->get<long>();
+    const bool ok = is_max ? measured <= *limit : measured >= *limit;
+    results.push_back({key, ok,
+                       key + " " + std::to_string(measured) + (ok ? (is_max ? " <= " : " >= ") : (is_max ? " > " : " < ")) +
+                           std::to_string(*limit)});
+  };
+  const auto at_most = [&](const std::string& key, const std::optional<int>& limit) {
+    count_bound(key, limit, true, {key.c_str()});
   };
 
   events("overtakes", e.overtakes, {"fcd", "overtakes"});
@@ -346,6 +373,21 @@ std::vector<CheckResult> checkExpectations(const ScenarioExpectations& e, const 
   flag("enters_forbidden_lane", e.enters_forbidden_lane, {"entered_forbidden_lane"});
   flag("route_completed", e.route_completed, {"route_completed"});
   flag("stays_on_route", e.stays_on_route, {"route", "stays_on_route"});
+  if (e.fleet_min_controlled) {
+    const json* controlled = entry(summary, {"fleet", "controlled"});
+    if (!controlled || !controlled->is_array()) {
+      missing("fleet_min_controlled", "fleet.controlled list (not a fleet run?)");
+    } else {
+      const bool ok = int(controlled->size()) >= *e.fleet_min_controlled;
+      results.push_back({"fleet_min_controlled", ok,
+                         "fleet_min_controlled " + std::to_string(controlled->size()) + (ok ? " >= " : " < ") +
+                             std::to_string(*e.fleet_min_controlled)});
+    }
+  }
+  count_bound("fleet_collisions", e.fleet_collisions, true, {"collisions"});
+  count_bound("fleet_footprint_overlaps", e.fleet_footprint_overlaps, true, {"fleet", "footprint_overlaps"});
+  bound("fleet_max_avg_j_lat", e.fleet_max_avg_j_lat, true,
+        {"fleet", "statistics", "controlled", "peak_avg_abs_j_lat", "max"}, " m/s^3");
   return results;
 }
 

@@ -31,7 +31,8 @@ TEST(TestCommand, ShippedScenariosPass) {
   EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
   const std::vector<std::string> scenarios{"curved_highway", "dense_traffic", "highway_overtake", "lane_change",
                                            "lane_drop",      "long_route",    "minor_junction",   "motorway_exit",
-                                           "motorway_merge", "osm_kinks",     "ramp_meter",       "single_lane"};
+                                           "motorway_fleet", "motorway_merge", "osm_kinks",    "ramp_meter",
+                                           "single_lane"};
   for (const auto& scenario : scenarios)
     EXPECT_NE(r.out.find("PASS " + scenario + " (dcc, "), std::string::npos) << scenario << "\n" << r.out;
   EXPECT_NE(r.out.find(std::to_string(scenarios.size()) + " passed, 0 failed"), std::string::npos) << r.out;

@@ -55,6 +55,7 @@ TEST(Expectations, ParsesEveryKey) {
                        {"commands", {{{"t", 5}, {"to", "left"}}, {{"t", 20.5}, {"to", "right"}}}},
                        {"end", 30},
                        {"seed", 7},
+                       {"ego_share", 0.25},
                        {"overtaking", false},
                        {"keep_right", false},
                        {"overtakes", 1},
@@ -73,7 +74,11 @@ TEST(Expectations, ParsesEveryKey) {
                        {"enters_forbidden_lane", false},
                        {"route_completed", true},
                        {"stays_on_route", true},
-                       {"command_outcomes", {"done", "refused"}}};
+                       {"command_outcomes", {"done", "refused"}},
+                       {"fleet_min_controlled", 10},
+                       {"fleet_collisions", 0},
+                       {"fleet_footprint_overlaps", 0},
+                       {"fleet_max_avg_j_lat", 0.5}};
   ASSERT_EQ(expect.size(), expectationKeys().size()) << "every documented key is exercised";
   const ScenarioExpectations e = parseExpectations(expect, "expect.json");
   EXPECT_EQ(e.controller, "pp");
@@ -89,9 +94,12 @@ TEST(Expectations, ParsesEveryKey) {
   EXPECT_EQ(e.max_avg_j_lat, 0.6);
   EXPECT_EQ(e.end_lane, 1);
   EXPECT_EQ(e.enters_forbidden_lane, false);
-  EXPECT_EQ(expectationRunArgs(e), (std::vector<std::string>{"--controller", "pp", "--ego", "car7", "--lane-change",
-                                                              "5:left", "--lane-change", "20.5:right", "--end", "30",
-                                                              "--seed", "7", "--no-overtaking", "--no-keep-right"}));
+  EXPECT_EQ(e.fleet_min_controlled, 10);
+  EXPECT_EQ(e.fleet_max_avg_j_lat, 0.5);
+  EXPECT_EQ(expectationRunArgs(e),
+            (std::vector<std::string>{"--controller", "pp", "--ego", "car7", "--lane-change", "5:left", "--lane-change",
+                                      "20.5:right", "--end", "30", "--seed", "7", "--ego-share", "0.25",
+                                      "--no-overtaking", "--no-keep-right"}));
 }
 
 TEST(Expectations, UnknownKeyIsNamedWithTheKnownOnes) {
@@ -157,6 +165,25 @@ TEST(Expectations, FailedChecksSayWhatWasMeasured) {
   json off_road = summary();
   off_road["fcd"]["end_lane"] = nullptr;
   EXPECT_EQ(check({{"end_lane", 1}}, off_road)[0].detail, "end_lane off the lanes != 1");
+}
+
+TEST(Expectations, FleetChecksReadTheFleetsFigures) {
+  const json fleet = {{"status", "ok"},
+                      {"collisions", 1},
+                      {"fleet",
+                       {{"controlled", {"a", "b", "c"}},
+                        {"footprint_overlaps", 0},
+                        {"statistics", {{"controlled", {{"peak_avg_abs_j_lat", {{"max", 0.42}}}}}}}}}};
+  const auto results = check({{"fleet_min_controlled", 4}, {"fleet_collisions", 0}, {"fleet_footprint_overlaps", 0},
+                              {"fleet_max_avg_j_lat", 0.4}},
+                             fleet);
+  ASSERT_EQ(results.size(), 4u);
+  EXPECT_EQ(results[0].detail, "fleet_min_controlled 3 < 4");
+  EXPECT_EQ(results[1].detail, "fleet_collisions 1 > 0");
+  EXPECT_TRUE(results[2].passed);
+  EXPECT_EQ(results[3].detail, "fleet_max_avg_j_lat 0.420 m/s^3 > 0.400 m/s^3");
+  // A single-ego summary has no fleet: the check fails, saying so.
+  EXPECT_FALSE(check({{"fleet_min_controlled", 1}})[0].passed);
 }
 
 TEST(Expectations, WithinCountsOnlyManoeuvresEndedByThen) {

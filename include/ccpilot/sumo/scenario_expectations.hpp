@@ -41,6 +41,7 @@ struct ScenarioExpectations {
   std::vector<Command> commands;  ///< commanded lane changes
   std::optional<double> end_s;
   std::optional<int> seed;
+  std::optional<double> ego_share;  ///< a fleet run (--ego-share)
   bool overtaking = true, keep_right = true;
   // What the run must show.
   std::optional<int> overtakes, lane_changes;  ///< exact counts, of those ended by within_s
@@ -52,6 +53,9 @@ struct ScenarioExpectations {
   std::optional<double> min_lane_change_s, max_lane_change_s;
   std::optional<bool> enters_forbidden_lane, route_completed, stays_on_route;
   std::optional<std::vector<std::string>> command_outcomes;  ///< done | refused | timed_out, in order
+  // A fleet's figures.
+  std::optional<int> fleet_min_controlled, fleet_collisions, fleet_footprint_overlaps;  ///< at least; at most
+  std::optional<double> fleet_max_avg_j_lat;
 };
 
 /// Parses an expect.json object; `source` (the file) prefixes every message.
