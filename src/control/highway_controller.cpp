@@ -510,7 +510,7 @@ void HighwayController::decide(double t, double s, double lateral,
       corridor_->remaining(here, s) > kNoOvertakeBeforeLaneEndM &&
       corridor_->remaining(*left, s) > kNoOvertakeBeforeLaneEndM) {
     if (const auto speed = laneChangeSpeed(*left, s, duration, traffic)) {
-      startChange(*left, *speed, true, false, leader->id);
+      startChange(*left, *speed, true, false, std::string(leader->id));
       return;
     }
   }

@@ -1,6 +1,7 @@
 #include "ccpilot/control/smooth_curve.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -72,18 +73,28 @@ CurveProjection SmoothCurve::project(const Eigen::Vector2d& p, double s_from, do
   // Closest polyline segment first, then Newton on (r(s) − p)·r'(s) = 0. The
   // segments are searched chunk by chunk, nearest bounding box first, and a
   // chunk whose box is farther than the best segment so far holds no better one.
-  std::vector<std::pair<double, const Chunk*>> order;
-  order.reserve(chunks_.size());
-  for (const Chunk& chunk : chunks_)
-    if (t_[chunk.last] >= s_from && t_[chunk.first] <= s_to)
-      order.emplace_back(chunk.box.squaredExteriorDistance(p), &chunk);
-  if (order.empty()) {  // the window lies beyond an end: the nearest end chunk
+  // The chunks are in order along the curve: those of the window by bisection.
+  const auto first = std::partition_point(chunks_.begin(), chunks_.end(),
+                                          [&](const Chunk& c) { return t_[c.last] < s_from; });
+  const auto last = std::partition_point(first, chunks_.end(), [&](const Chunk& c) { return t_[c.first] <= s_to; });
+  // Most windows span a few chunks: sorted in place on the stack (called per
+  // vehicle and step, a heap allocation here cost as much as the search).
+  constexpr std::size_t kOnStack = 32;
+  std::array<std::pair<double, const Chunk*>, kOnStack> local;
+  std::vector<std::pair<double, const Chunk*>> many;
+  const std::size_t count = std::max<std::size_t>(std::size_t(last - first), 1);
+  if (count > kOnStack) many.resize(count);
+  std::pair<double, const Chunk*>* order = count > kOnStack ? many.data() : local.data();
+  std::size_t n = 0;
+  for (auto chunk = first; chunk != last; ++chunk) order[n++] = {chunk->box.squaredExteriorDistance(p), &*chunk};
+  if (n == 0) {  // the window lies beyond an end: the nearest end chunk
     const Chunk& end = s_from > length() ? chunks_.back() : chunks_.front();
-    order.emplace_back(end.box.squaredExteriorDistance(p), &end);
+    order[n++] = {end.box.squaredExteriorDistance(p), &end};
   }
-  std::sort(order.begin(), order.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::sort(order, order + n, [](const auto& a, const auto& b) { return a.first < b.first; });
   double best_distance = std::numeric_limits<double>::infinity(), s = 0.0;
-  for (const auto& [box_distance, chunk] : order) {
+  for (std::size_t k = 0; k < n; ++k) {
+    const auto& [box_distance, chunk] = order[k];
     if (box_distance > best_distance) break;
     for (std::size_t i = chunk->first; i < chunk->last; ++i) {
       const Eigen::Vector2d seg = points_[i + 1] - points_[i];

@@ -30,13 +30,15 @@ class ControlledVehicle {
     std::ostream* plans = nullptr;
     int plan_every = 1;
     LatencyHistogram* latency = nullptr;
+    CorridorCache* corridors = nullptr;  ///< shared corridors (a fleet's)
+    double traffic_range_m = kTrafficRangeM;  ///< the vehicles it is given are within this
   };
 
   /// `route`: its route, on which it is at edge `index`.
   ControlledVehicle(const std::string& id, const std::vector<std::string>& route, std::size_t index,
                     const std::string& vclass, const RunOptions& options, Logs logs)
       : id_(id), logs_(logs), route_id_(Api::Vehicle::getRouteID(id)),
-        window_(route, index, vclass, options.corridor_ahead_m) {
+        window_(route, index, vclass, options.corridor_ahead_m, logs.corridors) {
     params_ = options.params;
     params_.ego_length = Api::Vehicle::getLength(id);
     params_.ego_width = Api::Vehicle::getWidth(id);
@@ -51,29 +53,31 @@ class ControlledVehicle {
     Api::Vehicle::setSpeedMode(id, 0);
   }
 
-  /// Plans and places it among `nearby` (the vehicles within the traffic
-  /// range; itself among them or not). A ccpilot-driven vehicle changing
-  /// lanes is seen in its target lane as well, from now on: no one else
-  /// takes the gap it is heading for.
-  void drive(double t, double dt, const std::vector<const SeenVehicle*>& nearby, GuiView* view) {
+  /// Plans and places it among the vehicles `nearby` (indices into `world`:
+  /// those within the traffic range, itself among them or not), projected
+  /// onto its corridor through `projections`. A ccpilot-driven vehicle
+  /// changing lanes is seen in its target lane as well, from now on: no one
+  /// else takes the gap it is heading for.
+  void drive(double t, double dt, const std::vector<SeenVehicle>& world, const std::vector<std::size_t>& nearby,
+             TrafficProjections& projections, GuiView* view) {
     followRoute();
-    const control::Corridor& corridor = *window_.corridor();
+    const std::shared_ptr<const control::Corridor>& corridor = window_.corridor();
     const control::CurveProjection here = controller_->position();
-    std::vector<control::TrafficVehicle> traffic;
-    const auto project = [&](double x, double y) {
-      return corridor.reference().project({x, y}, here.s - kTrafficRangeM, here.s + kTrafficRangeM);
-    };
-    for (const SeenVehicle* v : nearby) {
-      if (v->id == id_) continue;
-      const auto p = project(v->x, v->y);
-      traffic.push_back({v->id, p.s, p.lateral, v->speed, v->length, v->width});
-      if (v->changing_to)
-        traffic.push_back({v->id + "@target", p.s, project(v->changing_to->x(), v->changing_to->y()).lateral, v->speed,
-                           v->length, v->width});
+    const double window = logs_.traffic_range_m + 50.0;  // a vehicle's s differs from its distance on curves
+    traffic_.clear();
+    for (std::size_t i : nearby) {
+      const SeenVehicle& v = world[i];
+      if (v.id == id_) continue;
+      const auto& p = projections.of(corridor, i, 0, {v.x, v.y}, here.s - window, here.s + window);
+      traffic_.push_back({v.id, p.s, p.lateral, v.speed, v.length, v.width});
+      if (v.changing_to)
+        traffic_.push_back({v.id, p.s,
+                            projections.of(corridor, i, 1, *v.changing_to, here.s - window, here.s + window).lateral,
+                            v.speed, v.length, v.width});
     }
     controller_->setStopLine(stopLine(here));
     const std::string before = step_.manoeuvre;
-    step_ = controller_->step(t, dt, traffic);
+    step_ = controller_->step(t, dt, traffic_);
     if (logs_.latency) logs_.latency->add(step_.plan_time_us);
     // The edge the corridor puts it on is SUMO's hint (it halves the mapping
     // onto the route); on a junction's lane, none.
@@ -195,6 +199,7 @@ class ControlledVehicle {
   std::set<std::string> lanes_off_route_;
   std::optional<control::HighwayController> controller_;
   control::ControlStep step_;
+  std::vector<control::TrafficVehicle> traffic_;  // this step's, kept for its capacity
   long steps_ = 0;
   double min_gap_ = kInf, min_ttc_ = kInf;
   std::size_t off_route_steps_ = 0;

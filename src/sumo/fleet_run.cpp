@@ -146,7 +146,7 @@ class FleetRun {
       sumo_running = false;
       plans_.close();
       result.ok = true;
-      result.message = "completed: " + std::to_string(controlled_ids_.size()) + " vehicles driven by ccpilot";
+      result.message = "completed: " + std::to_string(controlled_order_.size()) + " vehicles driven by ccpilot";
     } catch (const std::exception& e) {
       result.ok = false;
       result.message = e.what();
@@ -164,7 +164,8 @@ class FleetRun {
       control::writeVehiclesCsv(csv, figures_);
     }
     // summary.json "ego": the scenario's ego when ccpilot drove it, else the first it drove (replay follows it).
-    const bool ego_controlled = controlled_ids_.count(scenario_.ego_id) > 0;
+    const bool ego_controlled =
+        std::find(controlled_order_.begin(), controlled_order_.end(), scenario_.ego_id) != controlled_order_.end();
     summary["ego"] = ego_controlled ? json(scenario_.ego_id)
                      : controlled_order_.empty() ? json(nullptr)
                                                  : json(controlled_order_.front());
@@ -215,14 +216,14 @@ class FleetRun {
       const bool selected = selection_.drives({id, vtype, vclass});
       observed_.emplace(id, Observed{control::StreamingComfort(dt_), selected});
       if (!selected) continue;
-      controlled_ids_.insert(id);
       controlled_order_.push_back(id);
       if (options_.driver == EgoDriver::sumo) continue;
       try {
         fleet_.emplace(id, std::make_unique<ControlledVehicle<Api>>(
                                id, Api::Vehicle::getRoute(id),
                                std::size_t(std::max(Api::Vehicle::getRouteIndex(id), 0)), vclass, options_,
-                               typename ControlledVehicle<Api>::Logs{nullptr, &plans_, kFleetPlanEvery, &latency_}));
+                               typename ControlledVehicle<Api>::Logs{nullptr, &plans_, kFleetPlanEvery, &latency_,
+                                                                     &corridors_, kFleetTrafficRangeM}));
       } catch (const std::exception& e) {
         // Its route cannot be followed: SUMO drives it, and the summary says why.
         dropped_.push_back({id, Api::Simulation::getTime(), std::string("not driven: ") + e.what()});
@@ -232,32 +233,38 @@ class FleetRun {
 
   /// The poses SUMO executed in the last step (fcd time `t`): comfort per
   /// vehicle, the traffic figures, and footprint overlaps of the controlled.
-  void observe(std::vector<SeenVehicle>& world, double t) {
+  void observe(const std::vector<SeenVehicle>& world, double t) {
+    observed_of_.assign(world.size(), nullptr);
+    driver_of_.assign(world.size(), nullptr);
     std::vector<control::TrafficSample> samples;
     samples.reserve(world.size());
     std::vector<control::PlanePoint> points;
     points.reserve(world.size());
-    for (const SeenVehicle& v : world) {
+    for (std::size_t i = 0; i < world.size(); ++i) {
+      const SeenVehicle& v = world[i];
       points.push_back({v.x, v.y});
       const auto known = observed_.find(v.id);
       if (known == observed_.end()) continue;
+      observed_of_[i] = &known->second;
+      if (const auto driven = fleet_.find(v.id); driven != fleet_.end()) driver_of_[i] = driven->second.get();
       known->second.comfort.push(t, v.x, v.y, v.heading);
       samples.push_back({v.id, known->second.controlled, v.speed, v.edge, std::max(v.lane, 0)});
     }
     if (t >= 0.0) traffic_->addStep(samples);
     grid_.build(points);
+    projections_.nextStep(world.size());
     max_present_ = std::max(max_present_, world.size());
     max_controlled_ = std::max(max_controlled_, fleet_.size());
-    std::vector<std::size_t> near;
+    const auto controlled = [&](std::size_t i) { return observed_of_[i] && observed_of_[i]->controlled; };
     for (std::size_t i = 0; i < world.size(); ++i) {
+      if (!controlled(i)) continue;
       const SeenVehicle& a = world[i];
-      if (!controlled_ids_.count(a.id)) continue;
-      grid_.query(a.x, a.y, kOverlapRangeM, near);
+      grid_.query(a.x, a.y, kOverlapRangeM, near_);
       const auto fa = vehicleFootprint({a.x, a.y}, a.heading, a.length, a.width);
-      for (std::size_t j : near) {
-        const SeenVehicle& b = world[j];
+      for (std::size_t j : near_) {
         // A pair of controlled vehicles is counted once.
-        if (j == i || (controlled_ids_.count(b.id) && b.id < a.id)) continue;
+        if (j == i || (controlled(j) && j < i)) continue;
+        const SeenVehicle& b = world[j];
         if (footprintsOverlap(fa, vehicleFootprint({b.x, b.y}, b.heading, b.length, b.width))) ++overlaps_;
       }
     }
@@ -269,18 +276,13 @@ class FleetRun {
   void driveAll(std::vector<SeenVehicle>& world, double t) {
     std::vector<std::pair<double, std::size_t>> order;
     for (std::size_t i = 0; i < world.size(); ++i)
-      if (fleet_.count(world[i].id))
+      if (driver_of_[i])
         order.emplace_back(-(world[i].x * std::cos(world[i].heading) + world[i].y * std::sin(world[i].heading)), i);
     std::sort(order.begin(), order.end());
-    std::vector<std::size_t> near;
-    std::vector<const SeenVehicle*> nearby;
     for (const auto& [key, i] : order) {
-      ControlledVehicle<Api>& vehicle = *fleet_.at(world[i].id);
-      grid_.query(world[i].x, world[i].y, kFleetTrafficRangeM, near);
-      nearby.clear();
-      for (std::size_t j : near) nearby.push_back(&world[j]);
-      vehicle.drive(t, dt_, nearby, nullptr);
-      world[i].changing_to = vehicle.changingTo();
+      grid_.query(world[i].x, world[i].y, kFleetTrafficRangeM, near_);
+      driver_of_[i]->drive(t, dt_, world, near_, projections_, nullptr);
+      world[i].changing_to = driver_of_[i]->changingTo();
     }
   }
 
@@ -356,10 +358,15 @@ class FleetRun {
   LatencyHistogram latency_;
   control::SpatialGrid grid_{kFleetTrafficRangeM / 2};
   Continuations<Api> continuations_;
+  CorridorCache corridors_;
   std::optional<control::TrafficFigures> traffic_;
-  std::map<std::string, std::unique_ptr<ControlledVehicle<Api>>> fleet_;
+  control::StringMap<std::unique_ptr<ControlledVehicle<Api>>> fleet_;
   control::StringMap<Observed> observed_;
-  std::set<std::string> controlled_ids_;
+  // This step's world: each vehicle's record and driver (none: not observed, SUMO drives it).
+  std::vector<Observed*> observed_of_;
+  std::vector<ControlledVehicle<Api>*> driver_of_;
+  std::vector<std::size_t> near_;
+  TrafficProjections projections_;
   std::vector<std::string> controlled_order_;
   std::vector<control::VehicleFigures> figures_;
   std::vector<Dropped> dropped_;

@@ -4,6 +4,7 @@
 // edges, their lanes it may use, and the connections and junction lanes
 // between them (control/corridor.hpp). A template, like the run loop.
 #include <algorithm>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -69,6 +70,29 @@ std::vector<control::RouteEdge> routeEdges(const std::vector<std::string>& route
   return edges;
 }
 
+/// Corridors already built, shared: the vehicles of a fleet driving the same
+/// edges (one flow's route) drive on one corridor, built once. Held while a
+/// vehicle uses it.
+class CorridorCache {
+ public:
+  template <class Build>
+  std::shared_ptr<const control::Corridor> get(const std::string& key, Build&& build) {
+    if (auto known = known_.find(key); known != known_.end())
+      if (auto corridor = known->second.lock()) return corridor;
+    auto corridor = build();
+    if (known_.size() > 2 * kept_) {  // forget the ones no vehicle holds any more
+      std::erase_if(known_, [](const auto& entry) { return entry.second.expired(); });
+      kept_ = known_.size();
+    }
+    known_[key] = corridor;
+    return corridor;
+  }
+
+ private:
+  std::map<std::string, std::weak_ptr<const control::Corridor>> known_;
+  std::size_t kept_ = 16;
+};
+
 /// The corridor a vehicle drives on: over a window of its route's edges, from
 /// kBehindM behind it to at least `ahead_m` ahead, built anew when less than
 /// half of that is left ahead, so a route of 100 km costs no more at any time
@@ -79,8 +103,10 @@ class CorridorWindow {
   static constexpr double kBehindM = 500.0;  // traffic behind the ego is seen on it (the traffic range, 400 m)
 
   /// `route`: the vehicle's route, on which it is at edge `index`.
-  CorridorWindow(std::vector<std::string> route, std::size_t index, std::string vclass, double ahead_m)
-      : vclass_(std::move(vclass)), ahead_m_(ahead_m), start_(index) {
+  /// `cache`: where corridors over the same edges are shared (none: each its own).
+  CorridorWindow(std::vector<std::string> route, std::size_t index, std::string vclass, double ahead_m,
+                 CorridorCache* cache = nullptr)
+      : vclass_(std::move(vclass)), ahead_m_(ahead_m), cache_(cache), start_(index) {
     append(std::move(route), 0);
     build(index);
   }
@@ -140,7 +166,16 @@ class CorridorWindow {
     std::size_t first = position_, last = position_ + 1;
     for (double behind = 0.0; first > start_ && behind < kBehindM;) behind += length_[--first];
     for (double ahead = length_[position_]; last < route_.size() && ahead < ahead_m_;) ahead += length_[last++];
-    corridor_ = std::make_shared<const control::Corridor>(routeEdges<Api>(route_, first, vclass_, last));
+    const auto build = [&] {
+      return std::make_shared<const control::Corridor>(routeEdges<Api>(route_, first, vclass_, last));
+    };
+    if (cache_) {
+      std::string key = vclass_;
+      for (std::size_t e = first; e < last; ++e) key += '\n' + route_[e];
+      corridor_ = cache_->get(key, build);
+    } else {
+      corridor_ = build();
+    }
     first_ = first;
     last_ = last;
     ++builds_;
@@ -148,6 +183,7 @@ class CorridorWindow {
 
   std::string vclass_;
   double ahead_m_;
+  CorridorCache* cache_;
   std::vector<std::string> route_;
   std::vector<double> length_;
   std::shared_ptr<const control::Corridor> corridor_;

@@ -11,6 +11,8 @@
 #include <filesystem>
 #include <iomanip>
 #include <limits>
+#include <map>
+#include <memory>
 #include <optional>
 #include <ostream>
 #include <sstream>
@@ -20,6 +22,7 @@
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
+#include "ccpilot/control/corridor.hpp"
 #include "ccpilot/geometry/path.hpp"
 #include "ccpilot/sumo/run_analysis.hpp"
 #include "ccpilot/sumo/sumo_frame.hpp"
@@ -171,6 +174,47 @@ std::vector<SeenVehicle> readVehicles(VehicleSizes& sizes, bool with_lanes = fal
   }
   return seen;
 }
+
+/// Where the vehicles seen this step lie on the corridors of those looking at
+/// them, each projected once per corridor and step: a fleet's vehicles share
+/// corridors (one per flow's route) and each is seen by tens of others.
+class TrafficProjections {
+ public:
+  /// A new step with `vehicles` seen (indices into its SeenVehicle list).
+  void nextStep(std::size_t vehicles) {
+    ++step_;
+    slots_ = 2 * vehicles;
+    if (step_ % 100 == 0)  // corridors no vehicle drives on any more
+      std::erase_if(by_corridor_, [](const auto& entry) { return entry.second.corridor.use_count() == 1; });
+  }
+  /// Point `which` (0: the vehicle, 1: its lane change's end) of vehicle
+  /// `index` at `p`, on `corridor`, searched between s_from and s_to.
+  const control::CurveProjection& of(const std::shared_ptr<const control::Corridor>& corridor, std::size_t index,
+                                     int which, const Eigen::Vector2d& p, double s_from, double s_to) {
+    Seen& seen = by_corridor_[corridor.get()];
+    if (!seen.corridor) seen.corridor = corridor;  // held, so its address is not reused within the run
+    if (seen.entries.size() < slots_) seen.entries.resize(slots_);
+    Entry& e = seen.entries[2 * index + std::size_t(which)];
+    if (e.step != step_) {
+      e.projection = corridor->reference().project(p, s_from, s_to);
+      e.step = step_;
+    }
+    return e.projection;
+  }
+
+ private:
+  struct Entry {
+    long step = -1;
+    control::CurveProjection projection;
+  };
+  struct Seen {
+    std::shared_ptr<const control::Corridor> corridor;
+    std::vector<Entry> entries;
+  };
+  std::map<const control::Corridor*, Seen> by_corridor_;
+  long step_ = 0;
+  std::size_t slots_ = 0;
+};
 
 /// Controller times [µs] in 0.01 µs bins up to 100 µs (beyond: the last bin),
 /// so a fleet's median costs no memory that grows with the run.

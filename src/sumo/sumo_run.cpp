@@ -223,6 +223,7 @@ RunResult runWith(const Scenario& scenario, const RunOptions& options) {
   std::size_t steps = 0;
   VehicleSizes sizes;
   LatencyHistogram latency;
+  TrafficProjections projections;
   try {
     fs::create_directories(result.out_dir);
     std::ofstream ego_csv(result.out_dir / "ego.csv");
@@ -301,11 +302,12 @@ RunResult runWith(const Scenario& scenario, const RunOptions& options) {
       sim_time = Api::Simulation::getTime();
       const std::vector<SeenVehicle> world = readVehicles<Api>(sizes);
       if (driven) {
-        std::vector<const SeenVehicle*> nearby;
+        std::vector<std::size_t> nearby;
         const auto& q = driven->controller().state();
-        for (const SeenVehicle& v : world)
-          if (std::hypot(v.x - q.x, v.y - q.y) <= kTrafficRangeM) nearby.push_back(&v);
-        driven->drive(sim_time, dt, nearby, view ? &*view : nullptr);
+        for (std::size_t i = 0; i < world.size(); ++i)
+          if (std::hypot(world[i].x - q.x, world[i].y - q.y) <= kTrafficRangeM) nearby.push_back(i);
+        projections.nextStep(world.size());
+        driven->drive(sim_time, dt, world, nearby, projections, view ? &*view : nullptr);
       } else if (!sumo_commands.empty() && sim_time >= sumo_commands.front().time) {
         const control::CommandedChange command = sumo_commands.front();
         const std::string edge = Api::Vehicle::getRoadID(ego);

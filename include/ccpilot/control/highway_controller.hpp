@@ -8,6 +8,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "ccpilot/control/corridor.hpp"
@@ -19,7 +20,7 @@ namespace ccpilot::control {
 /// Another vehicle, or a standing obstacle (a red signal's stop line), in
 /// road coordinates (front bumper).
 struct TrafficVehicle {
-  std::string id;
+  std::string_view id;  ///< valid for the step it is given in
   double s = 0.0, lateral = 0.0, speed = 0.0, length = 5.0, width = 1.8;
 };
 
