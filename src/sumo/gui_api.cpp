@@ -295,7 +295,7 @@ void Gui::Route::add(const std::string& id, const std::vector<std::string>& edge
 namespace {
 
 const std::string kView = "View #0";
-const std::string kPlanPolygon = "ccpilot_plan", kManoeuvreLabel = "ccpilot_manoeuvre";
+const std::string kManoeuvreLabel = "ccpilot_manoeuvre";
 const libsumo::TraCIColor kEgoColour(230, 20, 20), kPlanColour(0, 170, 255), kLabelColour(0, 0, 0, 0);
 constexpr double kPlanSampleStep = 1.0;  // [m] between drawn points of the planned path
 constexpr double kPlanLineWidth = 0.3;   // [m]
@@ -414,17 +414,9 @@ void GuiView::followEgo(const std::string& ego, double x, double y, const std::s
   });
 }
 
-void GuiView::showPlan(const geometry::Path& plan, const std::string& manoeuvre) {
-  if (plan.empty()) {
-    if (plan_shown_) {
-      guarded([&] {
-        libtraci::Polygon::remove(kPlanPolygon, kPlanLayer);
-        libtraci::POI::remove(kManoeuvreLabel);
-      });
-      plan_shown_ = false;
-    }
-    return;
-  }
+namespace {
+
+libsumo::TraCIPositionVector planShape(const geometry::Path& plan) {
   libsumo::TraCIPositionVector shape;
   for (const auto& sample : plan.sample(kPlanSampleStep)) {
     libsumo::TraCIPosition p;
@@ -432,19 +424,77 @@ void GuiView::showPlan(const geometry::Path& plan, const std::string& manoeuvre)
     p.y = sample.q.y;
     shape.value.push_back(p);
   }
+  return shape;
+}
+
+libsumo::TraCIColor traciColour(Rgb c) { return libsumo::TraCIColor(c.r, c.g, c.b); }
+
+}  // namespace
+
+void GuiView::showPlan(const geometry::Path& plan, const std::string& manoeuvre) {
+  if (plan.empty()) {
+    if (plan_shown_) {
+      guarded([&] {
+        libtraci::Polygon::remove(kEgoPlanPolygon, kPlanLayer);
+        libtraci::POI::remove(kManoeuvreLabel);
+      });
+      plan_shown_ = false;
+    }
+    return;
+  }
+  const auto shape = planShape(plan);
   const auto& q = plan.start();
   const double label_x = q.x - kLabelOffset * std::sin(q.theta), label_y = q.y + kLabelOffset * std::cos(q.theta);
   guarded([&] {
     if (!plan_shown_) {
-      libtraci::Polygon::add(kPlanPolygon, shape, kPlanColour, false, "plan", kPlanLayer, kPlanLineWidth);
+      libtraci::Polygon::add(kEgoPlanPolygon, shape, kPlanColour, false, "plan", kPlanLayer, kPlanLineWidth);
       libtraci::POI::add(kManoeuvreLabel, label_x, label_y, kLabelColour, manoeuvre, kPlanLayer);
       return;
     }
-    libtraci::Polygon::setShape(kPlanPolygon, shape);
+    libtraci::Polygon::setShape(kEgoPlanPolygon, shape);
     libtraci::POI::setPosition(kManoeuvreLabel, label_x, label_y);
     libtraci::POI::setType(kManoeuvreLabel, manoeuvre);
   });
   plan_shown_ = true;
+}
+
+void GuiView::colourControlled(const std::string& vehicle, std::size_t index) {
+  const Rgb colour = fleetColour(index);
+  colour_of_[vehicle] = colour;
+  guarded([&] { libtraci::Vehicle::setColor(vehicle, traciColour(colour)); });
+}
+
+void GuiView::showFleetPlans(const std::map<std::string, FleetPlan>& plans) {
+  guarded([&] {
+    for (auto shown = fleet_plans_shown_.begin(); shown != fleet_plans_shown_.end();) {
+      if (plans.count(shown->first)) {
+        ++shown;
+        continue;
+      }
+      libtraci::Polygon::remove(fleetPlanPolygon(shown->first), kPlanLayer);
+      shown = fleet_plans_shown_.erase(shown);
+    }
+    // Hundreds of controlled vehicles replan about once a second each: only
+    // the lines that changed since the last frame are sent.
+    for (const auto& [vehicle, plan] : plans) {
+      const auto [shown, added] = fleet_plans_shown_.try_emplace(vehicle, plan.revision);
+      if (!added && shown->second == plan.revision) continue;
+      shown->second = plan.revision;
+      const auto shape = planShape(*plan.path);
+      if (!added) {
+        libtraci::Polygon::setShape(fleetPlanPolygon(vehicle), shape);
+        continue;
+      }
+      const auto colour = colour_of_.find(vehicle);
+      libtraci::Polygon::add(fleetPlanPolygon(vehicle), shape,
+                             traciColour(colour != colour_of_.end() ? colour->second : fleetColour(0)), false,
+                             "plan", kPlanLayer, kPlanLineWidth);
+    }
+  });
+}
+
+std::vector<std::string> GuiView::polygonIds() const {
+  return guarded([&] { return libtraci::Polygon::getIDList(); });
 }
 
 void GuiView::setView() const {

@@ -11,6 +11,7 @@
 
 #include <chrono>
 #include <filesystem>
+#include <map>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -97,9 +98,18 @@ struct Gui {
 /// centred on the ego in every frame, the ego red, the lane it is on
 /// highlighted, the lane markings (drawn by sumo-gui from the gui-settings file
 /// below), other vehicles with their ids, the path planned at the step as a
-/// line from the ego and the manoeuvre as a label beside it.
+/// line from the ego and the manoeuvre as a label beside it; in a fleet, the
+/// other controlled vehicles each in its own colour (kFleetPalette) with its
+/// current plan as a line of that colour.
 class GuiView {
  public:
+  /// A controlled vehicle's current plan; `revision` tells plans apart (the
+  /// time it was planned at): a line is sent to sumo-gui only when it changes.
+  struct FleetPlan {
+    const geometry::Path* path = nullptr;
+    long revision = 0;
+  };
+
   /// quit_at_end: sumo-gui exits when the client closes (screenshots, tests);
   /// otherwise the window stays open until the user closes it. Without
   /// view.window the window is the X screen's size (NoDisplayError if none).
@@ -116,6 +126,15 @@ class GuiView {
   void followEgo(const std::string& ego, double x, double y, const std::string& lane);
   /// Draws `plan` (empty: hides the line) and labels it with `manoeuvre`.
   void showPlan(const geometry::Path& plan, const std::string& manoeuvre);
+  /// Colours controlled vehicle `vehicle`, just added, with fleetColour(index)
+  /// (the followed ego is red instead: followEgo).
+  void colourControlled(const std::string& vehicle, std::size_t index);
+  /// Before a step: one line per vehicle of `plans` (the controlled vehicles
+  /// but the ego) in its colour; the lines of vehicles not in `plans` go.
+  void showFleetPlans(const std::map<std::string, FleetPlan>& plans);
+  /// The ids of sumo-gui's polygons: kEgoPlanPolygon for the ego's plan,
+  /// fleetPlanPolygon(id) for the other controlled vehicles'.
+  std::vector<std::string> polygonIds() const;
   /// Saves the view as PNG after the next simulation step.
   void screenshot(const std::filesystem::path& png);
   /// After that step: waits until sumo-gui has saved every screenshot asked
@@ -133,6 +152,8 @@ class GuiView {
   ViewOptions view_;
   WindowSize window_;
   bool plan_shown_ = false;
+  std::map<std::string, Rgb> colour_of_;         ///< controlled vehicles but the ego
+  std::map<std::string, long> fleet_plans_shown_;  ///< vehicle -> revision drawn
   bool prepared_ = false;
   std::string ego_lane_;
   std::vector<std::filesystem::path> pending_screenshots_;

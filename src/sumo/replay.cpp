@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
+#include <unordered_map>
 #include <unistd.h>
 
 #include "ccpilot/geometry/path.hpp"
@@ -129,8 +130,25 @@ struct PlannedStep {
   std::string manoeuvre;
 };
 
-std::map<long, PlannedStep> readPlans(const fs::path& file) {
-  std::map<long, PlannedStep> plans;
+/// One vehicle's plans.jsonl lines by time key.
+using PlanHistory = std::map<long, PlannedStep>;
+
+// A fleet run writes a vehicle's plan at most once a second (and when a
+// manoeuvre starts): its latest line is current for this long.
+constexpr long kPlanLifetimeKeys = 1000;  // 1.0 s
+
+/// The line of `history` current at time `key`: the latest at or before it,
+/// at most kPlanLifetimeKeys old; null if there is none or its path is empty.
+const PlanHistory::value_type* currentPlan(const PlanHistory& history, long key) {
+  auto after = history.upper_bound(key);
+  if (after == history.begin()) return nullptr;
+  const auto& latest = *std::prev(after);
+  return key - latest.first <= kPlanLifetimeKeys && !latest.second.path.empty() ? &latest : nullptr;
+}
+
+/// The plans by vehicle ("id"; a line without one is `ego`'s, as in single-ego runs).
+std::map<std::string, PlanHistory> readPlans(const fs::path& file, const std::string& ego) {
+  std::map<std::string, PlanHistory> plans;
   std::ifstream in(file);
   if (!in) return plans;  // a run driven by SUMO itself plans nothing
   int line_number = 0;
@@ -139,12 +157,16 @@ std::map<long, PlannedStep> readPlans(const fs::path& file) {
     if (line.empty()) continue;
     try {
       const json j = json::parse(line);
+      const std::string vehicle = j.contains("id") ? j.at("id").get<std::string>() : ego;
+      if (vehicle.empty())
+        throw ReplayInputError(file.string() + ":" + std::to_string(line_number) +
+                               ": a line without \"id\", and summary.json names no \"ego\" it could belong to");
       const auto& start = j.at("start");
       std::vector<geometry::Segment> segments;
       for (const auto& s : j.at("segments")) segments.push_back({s.at(0), s.at(1), s.at(2)});
-      plans[timeKey(j.at("t"))] = {geometry::Path({start.at("x"), start.at("y"), start.at("theta"), start.at("kappa")},
-                                                  std::move(segments)),
-                                   j.at("manoeuvre")};
+      plans[vehicle][timeKey(j.at("t"))] = {
+          geometry::Path({start.at("x"), start.at("y"), start.at("theta"), start.at("kappa")}, std::move(segments)),
+          j.at("manoeuvre")};
     } catch (const json::exception& e) {
       throw ReplayInputError(file.string() + ":" + std::to_string(line_number) + ": " + e.what());
     }
@@ -155,12 +177,15 @@ std::map<long, PlannedStep> readPlans(const fs::path& file) {
 /// Everything replay takes from OUTDIR, checked.
 struct Recording {
   fs::path sumocfg;
-  std::string ego;
+  std::string ego;  ///< summary.json's "ego"; empty if it names none
+  /// The vehicles ccpilot drove, in fleet order: summary.json's "fleet":
+  /// {"controlled"}, or the ego in a single-ego run.
+  std::vector<std::string> controlled;
   double ego_length = 0.0;  ///< [m]; 0 if the summary lacks it (the view then centres the front bumper)
   Network net;
   std::vector<fs::path> route_files;
   FcdData fcd;
-  std::map<long, PlannedStep> plans;
+  std::map<std::string, PlanHistory> plans;
 };
 
 Recording readRecording(const fs::path& out_dir) {
@@ -173,7 +198,12 @@ Recording readRecording(const fs::path& out_dir) {
     if (!in) throw ReplayInputError("'" + out_dir.string() + "' has no summary.json: is it a `ccpilot run` output?");
     summary = json::parse(in);
     r.sumocfg = summary.at("sumocfg").get<std::string>();
-    r.ego = summary.at("ego").get<std::string>();
+    const auto fleet = summary.find("fleet");
+    // A single-ego run names its ego; a fleet run may not.
+    if (fleet == summary.end() || (summary.contains("ego") && !summary["ego"].is_null()))
+      r.ego = summary.at("ego").get<std::string>();
+    r.controlled = fleet != summary.end() ? fleet->at("controlled").get<std::vector<std::string>>()
+                                          : std::vector<std::string>{r.ego};
     r.ego_length = summary.value("ego_length_m", 0.0);
   } catch (const json::exception& e) {
     throw ReplayInputError(summary_file.string() + ": " + e.what());
@@ -203,7 +233,7 @@ Recording readRecording(const fs::path& out_dir) {
                                            : "on lane '" + s.lane + "', which is not in") +
                                " the network " + r.net.file.string() + ": the run used another network");
     }
-  r.plans = readPlans(out_dir / "plans.jsonl");
+  r.plans = readPlans(out_dir / "plans.jsonl", r.ego);
   return r;
 }
 
@@ -215,8 +245,8 @@ class ReplayedTraffic {
  public:
   ReplayedTraffic(const Network& net, const VehicleTypes& types) : net_(net), types_(types) {}
 
-  /// Before the step: the vehicles of `frame`, at their recorded poses.
-  void place(const Frame& frame) {
+  /// Before the step: the vehicles of `frame`, at their recorded poses. Returns those added.
+  std::vector<std::string> place(const Frame& frame) {
     std::set<std::string> present;
     for (const auto& entry : frame) present.insert(entry.first);
     for (auto it = shown_.begin(); it != shown_.end();) {
@@ -227,10 +257,15 @@ class ReplayedTraffic {
       Gui::Vehicle::remove(*it);
       it = shown_.erase(it);
     }
+    std::vector<std::string> added;
     for (const auto& [id, sample] : frame) {
-      if (shown_.insert(id).second) add(id, sample->lane);
+      if (shown_.insert(id).second) {
+        add(id, sample->lane);
+        added.push_back(id);
+      }
       Gui::Vehicle::moveToXY(id, "", -1, sample->x, sample->y, sample->angle_deg, kMoveToXYKeepExactPose);
     }
+    return added;
   }
 
   /// After the step: how far each vehicle of `frame` is from its recorded pose.
@@ -263,6 +298,40 @@ class ReplayedTraffic {
   const Network& net_;
   const VehicleTypes& types_;
   std::set<std::string> shown_, routes_, seen_;
+};
+
+/// The vehicle the view follows: summary.json's ego when the fcd has it;
+/// otherwise the controlled vehicle followed so far while it is in the frame,
+/// else the frame's first controlled vehicle in fleet order.
+class Following {
+ public:
+  explicit Following(const Recording& rec) {
+    for (const auto& id : rec.controlled) rank_.emplace(id, rank_.size());
+    fixed_ = !rec.ego.empty() && rec.fcd.vehicles.count(rec.ego);
+    if (fixed_) id_ = rec.ego;
+  }
+  bool fixed() const { return fixed_; }
+  /// The vehicle followed (empty before any controlled vehicle appeared).
+  const std::string& id() const { return id_; }
+  /// The followed vehicle's entry in `frame` (null if it is not there), after
+  /// switching to another controlled vehicle of the frame if need be.
+  const Frame::value_type* in(const Frame& frame) {
+    const Frame::value_type* first = nullptr;
+    std::size_t first_rank = 0;
+    for (const auto& entry : frame) {
+      if (entry.first == id_) return &entry;
+      if (fixed_) continue;
+      const auto rank = rank_.find(entry.first);
+      if (rank != rank_.end() && (!first || rank->second < first_rank)) first = &entry, first_rank = rank->second;
+    }
+    if (first) id_ = first->first;
+    return first;
+  }
+
+ private:
+  std::unordered_map<std::string, std::size_t> rank_;
+  std::string id_;
+  bool fixed_ = false;
 };
 
 /// A scratch file removed at scope exit.
@@ -357,16 +426,39 @@ ReplayResult replayRun(const fs::path& out_dir, const ReplayOptions& options) {
 
   // The view is centred on the ego's middle; until it appears in the window,
   // on where it first does (or was last, if it left before --begin).
-  const auto middle = [&](const FcdSample& s) {
-    return vehicleMiddle({s.x, s.y}, fromSumoAngleDeg(s.angle_deg), rec.ego_length);
+  Following following(rec);
+  std::string first_followed = following.id();
+  if (!following.fixed()) {
+    std::cerr << "ccpilot replay: "
+              << (rec.ego.empty() ? std::string("summary.json names no ego")
+                                  : "the ego '" + rec.ego + "' of summary.json is not in fcd.xml")
+              << ": the view follows the first controlled vehicle (summary.json \"fleet\") in the frame\n";
+    Following ahead = following;
+    for (auto it = first; it != last && first_followed.empty(); ++it)
+      if (const auto* entry = ahead.in(it->second)) first_followed = entry->first;
+  }
+  // sumo-gui knows each vehicle's length once it is added; the summary has the ego's.
+  std::map<std::string, double> lengths;
+  if (!rec.ego.empty()) lengths[rec.ego] = rec.ego_length;
+  // in_gui: the vehicle is in sumo-gui (else an unknown length is taken to be the ego's).
+  const auto middle = [&](const FcdSample& s, const std::string& id, bool in_gui) {
+    auto length = lengths.find(id);
+    if (length == lengths.end() && in_gui) length = lengths.emplace(id, Gui::Vehicle::getLength(id)).first;
+    return vehicleMiddle({s.x, s.y}, fromSumoAngleDeg(s.angle_deg),
+                         length != lengths.end() ? length->second : rec.ego_length);
   };
-  Eigen::Vector2d ego_centre = middle(*first->second.front().second);  // no ego in the fcd: some vehicle
-  if (const auto it = rec.fcd.vehicles.find(rec.ego); it != rec.fcd.vehicles.end() && !it->second.empty()) {
+  // No ego in the fcd: some vehicle.
+  Eigen::Vector2d ego_centre = middle(*first->second.front().second, first->second.front().first, false);
+  if (const auto it = rec.fcd.vehicles.find(first_followed); it != rec.fcd.vehicles.end() && !it->second.empty()) {
     const auto& samples = it->second;
     const auto next = std::find_if(samples.begin(), samples.end(),
                                    [&](const FcdSample& s) { return timeKey(s.t) >= first_key; });
-    ego_centre = middle(next != samples.end() ? *next : samples.back());
+    ego_centre = middle(next != samples.end() ? *next : samples.back(), first_followed, false);
   }
+  // The palette's colours go to the controlled vehicles in fleet order, but the followed ego (red).
+  std::unordered_map<std::string, std::size_t> colour_index;
+  for (const auto& id : rec.controlled)
+    if (!(following.fixed() && id == rec.ego)) colour_index.emplace(id, colour_index.size());
 
   ReplayResult result;
   const ScratchFile types_file{fs::temp_directory_path() /
@@ -390,17 +482,29 @@ ReplayResult replayRun(const fs::path& out_dir, const ReplayOptions& options) {
     // Pacing is for the window only: screenshots and videos go as fast as sumo-gui draws.
     StepPacer pacer(std::chrono::duration<double>(interactive && options.speed ? dt / *options.speed : 0.0));
     const Frame no_vehicles;
+    std::map<std::string, GuiView::FleetPlan> fleet_plans;
     for (long key = first_key; key <= last_key; key += step_keys, ++result.steps) {
       now = key / kTimeKeysPerSecond;
       const auto at = frames.find(key);
       const Frame& frame = at == frames.end() ? no_vehicles : at->second;
-      traffic.place(frame);
-      const auto ego = std::find_if(frame.begin(), frame.end(), [&](const auto& e) { return e.first == rec.ego; });
-      if (ego != frame.end()) ego_centre = middle(*ego->second);
-      view.followEgo(rec.ego, ego_centre.x(), ego_centre.y(), ego != frame.end() ? ego->second->lane : "");
-      const auto plan = rec.plans.find(key);
-      view.showPlan(plan != rec.plans.end() && ego != frame.end() ? plan->second.path : geometry::Path{},
-                    plan != rec.plans.end() ? plan->second.manoeuvre : "");
+      for (const auto& id : traffic.place(frame))
+        if (const auto index = colour_index.find(id); index != colour_index.end())
+          view.colourControlled(id, index->second);
+      const auto* ego = following.in(frame);
+      const auto plan_of = [&](const std::string& id) {
+        const auto history = rec.plans.find(id);
+        return history != rec.plans.end() ? currentPlan(history->second, key) : nullptr;
+      };
+      const auto* ego_plan = ego ? plan_of(ego->first) : nullptr;
+      view.showPlan(ego_plan ? ego_plan->second.path : geometry::Path{}, ego_plan ? ego_plan->second.manoeuvre : "");
+      fleet_plans.clear();
+      for (const auto& entry : frame)
+        if (&entry != ego && colour_index.count(entry.first))
+          if (const auto* plan = plan_of(entry.first))
+            fleet_plans.emplace(entry.first, GuiView::FleetPlan{&plan->second.path, plan->first});
+      view.showFleetPlans(fleet_plans);
+      if (ego) ego_centre = middle(*ego->second, ego->first, true);
+      view.followEgo(following.id(), ego_centre.x(), ego_centre.y(), ego ? ego->second->lane : "");
       const bool final_step = key + step_keys > last_key;
       fs::path video_frame;
       if (video && video_frames[result.steps] > 0) {
@@ -410,7 +514,7 @@ ReplayResult replayRun(const fs::path& out_dir, const ReplayOptions& options) {
       if (!options.screenshot_dir.empty() && (result.steps % std::size_t(options.every) == 0 || final_step)) {
         char name[32];
         std::snprintf(name, sizeof name, "t%07.2f.png", now);
-        result.screenshots.push_back({now, options.screenshot_dir / name});
+        result.screenshots.push_back({now, options.screenshot_dir / name, view.polygonIds()});
         view.screenshot(result.screenshots.back().file);
       }
       Gui::Simulation::step();

@@ -12,6 +12,9 @@
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <regex>
+#include <set>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -220,6 +223,16 @@ std::size_t sampleCount(const FcdData& fcd) {
   return n;
 }
 
+// The vehicles of GuiView's fleet palette (gui_view.hpp) that the fleet tests colour.
+Rgb toRgb(ccpilot::sumo::Rgb c) { return {c.r, c.g, c.b}; }
+
+/// Whether `image` shows a pixel of any fleet palette colour.
+bool showsFleetColour(const Image& image) {
+  for (const auto& c : kFleetPalette)
+    if (pixelsOfColour(image, toRgb(c)) > 0) return true;
+  return false;
+}
+
 TEST(Gui, ReplayPutsEveryVehicleAtItsRecordedPoseAndSavesScreenshots) {
   ScratchDir scratch;
   const fs::path run = scratch.path() / "run";
@@ -238,7 +251,7 @@ TEST(Gui, ReplayPutsEveryVehicleAtItsRecordedPoseAndSavesScreenshots) {
   ASSERT_EQ(r.screenshots.size(), 16u);
   const auto plan_lengths = planLengths(run / "plans.jsonl");
   int frames_with_long_plans = 0;
-  for (const auto& [t, png] : r.screenshots) {
+  for (const auto& [t, png, polygons] : r.screenshots) {
     ASSERT_TRUE(fs::exists(png)) << png;
     const Image image = readPng(png);
     EXPECT_GT(image.width * image.height, 0) << png;
@@ -246,6 +259,7 @@ TEST(Gui, ReplayPutsEveryVehicleAtItsRecordedPoseAndSavesScreenshots) {
     EXPECT_EQ(markingLines(image), kHighwayMarkingLines) << png << ": lane markings not drawn across the road";
     const ColourBox ego = boxOfColour(image, kEgoRed);
     EXPECT_GE(ego.pixels, kMinColourPixels) << png << ": ego not highlighted";
+    EXPECT_FALSE(showsFleetColour(image)) << png << ": a single-ego run has no fleet colours";
     const double px_per_m = image.width / ViewOptions{}.width_m;
     EXPECT_NEAR(ego.centre_x, 0.5 * image.width, kCentreTolerance * px_per_m) << png << ": ego not centred";
     EXPECT_NEAR(ego.centre_y, 0.5 * image.height, kCentreTolerance * px_per_m) << png << ": ego not centred";
@@ -253,9 +267,11 @@ TEST(Gui, ReplayPutsEveryVehicleAtItsRecordedPoseAndSavesScreenshots) {
     const auto plan = plan_lengths.find(std::lround(t * 10));
     if (plan == plan_lengths.end()) {
       EXPECT_EQ(pixelsOfColour(image, kPlanBlue), 0) << png << ": a path drawn at a step that planned none";
+      EXPECT_TRUE(polygons.empty()) << png << ": a path drawn at a step that planned none";
     } else if (plan->second >= kLongPlan) {
       ++frames_with_long_plans;
       EXPECT_GE(pixelsOfColour(image, kPlanBlue), kMinColourPixels) << png << ": planned path not drawn";
+      EXPECT_EQ(polygons, std::vector<std::string>{kEgoPlanPolygon}) << png;
     }
   }
   // The overtake's first lane change (about 1 to 7 s) is in the window.
@@ -275,9 +291,9 @@ TEST(Gui, SameTimeGivesTheSamePictureWhateverBeginAndEvery) {
   later.every = 3;  // 1.7, 2.0, 2.3, …, 3.5, 3.8, and the last step
   const ReplayResult a = replayRun(run, from_start), b = replayRun(run, later);
   std::map<long, fs::path> by_time;
-  for (const auto& [t, png] : a.screenshots) by_time[std::lround(t * 10)] = png;
+  for (const auto& [t, png, polygons] : a.screenshots) by_time[std::lround(t * 10)] = png;
   int compared = 0;
-  for (const auto& [t, png] : b.screenshots) {
+  for (const auto& [t, png, polygons] : b.screenshots) {
     const auto same = by_time.find(std::lround(t * 10));
     if (same == by_time.end()) continue;
     ++compared;
@@ -333,6 +349,214 @@ TEST(Gui, LiveRunDrivesTheSameTrajectoryAsTheHeadlessRun) {
     }
   }
   EXPECT_EQ(readFile(scratch.path() / "gui" / "plans.jsonl"), readFile(scratch.path() / "headless" / "plans.jsonl"));
+}
+
+// A hand-made fleet output (the format `ccpilot run` writes for a fleet, see
+// replay.hpp) from a single-ego run: two more vehicles on the ego's track a
+// lane to its left, one 20 m ahead (it leaves at 2.2 s), one 15 m behind, each
+// with straight plans of kFleetPlanLength from its pose at the times given.
+// (Not to the right: that is highway_overtake's closed verge at first, and a
+// vehicle put there makes sumo-gui keep an earlier frame's view in about two
+// screenshots of three, with or without this change; see the README.)
+constexpr const char* kAhead = "fleet_ahead";
+constexpr const char* kBehind = "fleet_behind";
+constexpr double kLaneWidth = 3.5;          // [m], highway_overtake
+constexpr double kFleetPlanLength = 20.0;   // [m]
+// A coloured box this long is a vehicle (5 m) and its plan; a vehicle alone is shorter.
+constexpr double kPlanDrawnLength = 15.0;   // [m]
+constexpr double kVehicleAloneLength = 7.0; // [m]
+
+struct FleetVehicle {
+  std::string id;
+  double dx, dy;                   ///< offset from the ego's pose [m]
+  std::vector<double> plan_times;  ///< [s], on the 0.1 s grid
+  double leaves = 1e9;             ///< last recorded after this [s]
+};
+
+constexpr double kAheadLeaves = 2.2;  // [s]
+const std::vector<FleetVehicle> kFleet{{kAhead, 20.0, kLaneWidth, {0.0, 1.0, 2.0}, kAheadLeaves},
+                                       {kBehind, -15.0, kLaneWidth, {0.0}}};
+
+/// Adds kFleet to the run's fcd.xml and plans.jsonl; summary.json's "fleet"
+/// lists `controlled`. The ego's own lines get "id" on every other one.
+void makeFleetOutput(const fs::path& run, const std::vector<std::string>& controlled) {
+  const std::regex ego_sample(R"re(^(\s*)<vehicle id="ego" x="([^"]+)" y="([^"]+)"(.*)$)re");
+  std::istringstream fcd(readFile(run / "fcd.xml"));
+  std::ostringstream fleet_fcd, plans;
+  std::map<long, std::pair<double, double>> ego_front;  // by 0.1 s step
+  long step = -1;
+  const std::regex timestep(R"re(<timestep time="([^"]+)")re");
+  for (std::string line; std::getline(fcd, line);) {
+    fleet_fcd << line << "\n";
+    std::smatch m;
+    if (std::regex_search(line, m, timestep)) step = std::lround(std::stod(m[1]) * 10);
+    if (!std::regex_match(line, m, ego_sample)) continue;
+    const double x = std::stod(m[2]), y = std::stod(m[3]);
+    ego_front[step] = {x, y};
+    for (const auto& v : kFleet)
+      if (step <= std::lround(v.leaves * 10))
+        fleet_fcd << m[1] << "<vehicle id=\"" << v.id << "\" x=\"" << x + v.dx << "\" y=\"" << y + v.dy << "\""
+                << m[4] << "\n";
+  }
+  std::ofstream(run / "fcd.xml") << fleet_fcd.str();
+  std::istringstream ego_plans(readFile(run / "plans.jsonl"));
+  int n = 0;
+  for (std::string line; std::getline(ego_plans, line); ++n) {
+    auto plan = nlohmann::json::parse(line);
+    if (n % 2) plan["id"] = "ego";
+    plans << plan.dump() << "\n";
+  }
+  for (const auto& v : kFleet)
+    for (const double t : v.plan_times) {
+      const auto [x, y] = ego_front.at(std::lround(t * 10));
+      const nlohmann::json plan{{"t", t},
+                                {"id", v.id},
+                                {"start", {{"x", x + v.dx}, {"y", y + v.dy}, {"theta", 0.0}, {"kappa", 0.0}}},
+                                {"segments", {{kFleetPlanLength, 0.0, 0.0}}},
+                                {"manoeuvre", "keep_lane"}};
+      plans << plan.dump() << "\n";
+    }
+  std::ofstream(run / "plans.jsonl") << plans.str();
+  auto summary = nlohmann::json::parse(readFile(run / "summary.json"));
+  summary["fleet"] = {{"controlled", controlled}};
+  std::ofstream(run / "summary.json") << summary.dump();
+}
+
+/// The length along the road [m] of the box around `colour`'s pixels.
+double boxLength(const Image& image, Rgb colour) {
+  int x0 = image.width, x1 = -1;
+  for (int row = 0; row < image.height; ++row)
+    for (int col = 0; col < image.width; ++col) {
+      const unsigned char* p = &image.rgb[3 * (std::size_t(row) * image.width + col)];
+      if (std::abs(p[0] - colour.r) <= kColourTolerance && std::abs(p[1] - colour.g) <= kColourTolerance &&
+          std::abs(p[2] - colour.b) <= kColourTolerance)
+        x0 = std::min(x0, col), x1 = std::max(x1, col);
+    }
+  return x1 < x0 ? 0.0 : (x1 - x0 + 1) / (image.width / ViewOptions{}.width_m);
+}
+
+TEST(Gui, FleetReplayColoursEveryControlledVehicleAndDrawsItsCurrentPlan) {
+  ScratchDir scratch;
+  const fs::path run = scratch.path() / "run";
+  recordRun(run, 3.0);
+  makeFleetOutput(run, {"ego", kAhead, kBehind});
+  ReplayOptions options;
+  options.screenshot_dir = scratch.path() / "png";
+  options.every = 5;  // 0.0, 0.5, …, 2.5 and 2.9 s
+  const ReplayResult r = replayRun(run, options);
+  EXPECT_LE(r.max_deviation_m, kPoseTolerance) << r.worst_vehicle << " at t = " << r.worst_time;
+  ASSERT_EQ(r.screenshots.size(), 7u);
+  // In fleet order but the followed ego: the palette's first two colours.
+  const Rgb ahead_colour = toRgb(fleetColour(0)), behind_colour = toRgb(fleetColour(1));
+  for (const auto& [t, png, polygons] : r.screenshots) {
+    const Image image = readPng(png);
+    const std::set<std::string> drawn(polygons.begin(), polygons.end());
+    // Ahead plans every second: current while it is there. Behind planned at 0 s only: current up to 1.0 s.
+    const bool ahead_there = t <= kAheadLeaves, behind_current = t <= 1.0 + 1e-9;
+    std::set<std::string> expected;
+    if (ahead_there) expected.insert(fleetPlanPolygon(kAhead));
+    if (behind_current) expected.insert(fleetPlanPolygon(kBehind));
+    if (t > 0.05) expected.insert(kEgoPlanPolygon);  // the ego's first plan is at 0.1 s
+    EXPECT_EQ(drawn, expected) << png;
+    const ColourBox ego = boxOfColour(image, kEgoRed);
+    EXPECT_GE(ego.pixels, kMinColourPixels) << png << ": the followed ego is not red";
+    const double px_per_m = image.width / ViewOptions{}.width_m;
+    EXPECT_NEAR(ego.centre_x, 0.5 * image.width, kCentreTolerance * px_per_m) << png << ": ego not centred";
+    EXPECT_GE(pixelsOfColour(image, behind_colour), kMinColourPixels) << png << ": " << kBehind << " not coloured";
+    if (ahead_there) {
+      EXPECT_GE(pixelsOfColour(image, ahead_colour), kMinColourPixels) << png << ": " << kAhead << " not coloured";
+      EXPECT_GE(boxLength(image, ahead_colour), kPlanDrawnLength) << png << ": " << kAhead << "'s plan not drawn";
+    } else {
+      EXPECT_EQ(pixelsOfColour(image, ahead_colour), 0) << png << ": " << kAhead << " or its plan is left behind";
+    }
+    if (behind_current)
+      EXPECT_GE(boxLength(image, behind_colour), kPlanDrawnLength) << png << ": " << kBehind << "'s plan not drawn";
+    else
+      EXPECT_LE(boxLength(image, behind_colour), kVehicleAloneLength)
+          << png << ": " << kBehind << "'s plan, more than 1 s old, is drawn";
+  }
+}
+
+TEST(Gui, FleetWithoutAnEgoFollowsTheFirstControlledVehicleAndSaysSo) {
+  ScratchDir scratch;
+  const fs::path run = scratch.path() / "run";
+  recordRun(run, 3.0);
+  makeFleetOutput(run, {kAhead, kBehind});
+  auto summary = nlohmann::json::parse(readFile(run / "summary.json"));
+  summary.erase("ego");
+  std::ofstream(run / "summary.json") << summary.dump();
+  // Every ego line now needs its id: there is no summary ego to give it to.
+  std::ostringstream plans;
+  std::istringstream lines(readFile(run / "plans.jsonl"));
+  for (std::string line; std::getline(lines, line);) {
+    auto plan = nlohmann::json::parse(line);
+    if (!plan.contains("id")) plan["id"] = "ego";
+    plans << plan.dump() << "\n";
+  }
+  std::ofstream(run / "plans.jsonl") << plans.str();
+  const fs::path png_dir = scratch.path() / "png";
+  const ToolRun replay = runCcpilot("replay '" + run.string() + "' --screenshots '" + png_dir.string() +
+                                    "' --every 5 --end 0.5 --window 1270x600 --quiet");
+  ASSERT_EQ(replay.exit_code, 0) << replay.err;
+  const std::string note = "summary.json names no ego: the view follows the first controlled vehicle";
+  const auto at = replay.err.find(note);
+  EXPECT_NE(at, std::string::npos) << replay.err;
+  EXPECT_EQ(replay.err.find(note, at + 1), std::string::npos) << "said more than once: " << replay.err;
+  const Image image = readPng(png_dir / "t0000.50.png");
+  // Ahead is followed: red and centred; behind keeps its palette colour; the
+  // uncontrolled "ego" neither.
+  const ColourBox followed = boxOfColour(image, kEgoRed);
+  ASSERT_GE(followed.pixels, kMinColourPixels);
+  const double px_per_m = image.width / ViewOptions{}.width_m;
+  EXPECT_NEAR(followed.centre_x, 0.5 * image.width, kCentreTolerance * px_per_m);
+  EXPECT_NEAR(followed.centre_y, 0.5 * image.height, kCentreTolerance * px_per_m);
+  EXPECT_EQ(pixelsOfColour(image, toRgb(fleetColour(0))), 0);
+  EXPECT_GE(boxLength(image, toRgb(fleetColour(1))), kPlanDrawnLength);
+  EXPECT_GE(pixelsOfColour(image, kPlanBlue), kMinColourPixels) << "the followed vehicle's plan is not drawn";
+}
+
+TEST(Gui, SingleEgoRunInTheFleetFormatLooksAsBefore) {
+  ScratchDir scratch;
+  const fs::path old_format = scratch.path() / "old";
+  recordRun(old_format, 2.0);
+  const fs::path fleet_format = scratch.path() / "fleet";
+  fs::copy(old_format, fleet_format);
+  std::ostringstream plans;
+  std::istringstream lines(readFile(fleet_format / "plans.jsonl"));
+  for (std::string line; std::getline(lines, line);) {
+    auto plan = nlohmann::json::parse(line);
+    plan["id"] = "ego";
+    plans << plan.dump() << "\n";
+  }
+  std::ofstream(fleet_format / "plans.jsonl") << plans.str();
+  auto summary = nlohmann::json::parse(readFile(fleet_format / "summary.json"));
+  summary["fleet"] = {{"controlled", {"ego"}}};
+  std::ofstream(fleet_format / "summary.json") << summary.dump();
+  ReplayOptions a, b;
+  a.screenshot_dir = scratch.path() / "old_png";
+  b.screenshot_dir = scratch.path() / "fleet_png";
+  a.every = b.every = 5;
+  const ReplayResult old_replay = replayRun(old_format, a), fleet_replay = replayRun(fleet_format, b);
+  ASSERT_EQ(old_replay.screenshots.size(), fleet_replay.screenshots.size());
+  for (std::size_t i = 0; i < old_replay.screenshots.size(); ++i) {
+    EXPECT_EQ(old_replay.screenshots[i].polygons, fleet_replay.screenshots[i].polygons);
+    EXPECT_EQ(differingPixels(readPng(old_replay.screenshots[i].file), readPng(fleet_replay.screenshots[i].file)), 0u)
+        << old_replay.screenshots[i].file << " vs " << fleet_replay.screenshots[i].file;
+  }
+}
+
+TEST(ReplayInput, PlanLineWithoutIdAndNoEgoIsRejected) {
+  ScratchDir scratch;
+  const fs::path run = scratch.path() / "run";
+  recordRun(run, 1.0);
+  auto summary = nlohmann::json::parse(readFile(run / "summary.json"));
+  summary.erase("ego");
+  summary["fleet"] = {{"controlled", {"ego"}}};
+  std::ofstream(run / "summary.json") << summary.dump();
+  const ToolRun r = runCcpilot("replay '" + run.string() + "'", "env -u DISPLAY");
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("plans.jsonl:1: a line without \"id\", and summary.json names no \"ego\""), std::string::npos)
+      << r.err;
 }
 
 TEST(ReplayInput, DirectoryThatIsNotARunExitsWithUsageCode) {

@@ -8,10 +8,15 @@
 // when it disappears. Every frame is centred on the ego (red, its lane
 // highlighted; before it departs, on its first recorded pose), so a time looks
 // the same whatever --begin and --every; the path planned at the step
-// (plans.jsonl) is drawn from it, labelled with the manoeuvre.
+// (plans.jsonl) is drawn from it, labelled with the manoeuvre. In a fleet run
+// every other vehicle ccpilot drove has its own colour (kFleetPalette) and its
+// current plan drawn in it.
 //
-// What replay reads from OUTDIR: fcd.xml, summary.json ("sumocfg", "ego") and,
-// when the ego was driven by ccpilot, plans.jsonl (see sumo_run.cpp).
+// What replay reads from OUTDIR: fcd.xml, summary.json ("sumocfg", "ego",
+// "fleet": {"controlled": [ids]}) and, when ccpilot drove, plans.jsonl (see
+// sumo_run.cpp): a line's "id" names its vehicle (none: the ego's); a
+// vehicle's current plan is its latest line at most 1 s old. Without an ego
+// in the fcd the view follows the first controlled vehicle in the frame.
 #include <cstddef>
 #include <filesystem>
 #include <limits>
@@ -60,6 +65,9 @@ struct ReplayOptions {
 struct Screenshot {
   double t = 0.0;  ///< fcd time shown [s]
   std::filesystem::path file;
+  /// sumo-gui's polygons then (read back): kEgoPlanPolygon (gui_view.hpp) for the
+  /// followed ego's plan, fleetPlanPolygon(id) for each other controlled vehicle's.
+  std::vector<std::string> polygons;
 };
 
 struct ReplayResult {
