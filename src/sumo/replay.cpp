@@ -491,6 +491,8 @@ ReplayResult replayRun(const fs::path& out_dir, const ReplayOptions& options) {
         if (const auto index = colour_index.find(id); index != colour_index.end())
           view.colourControlled(id, index->second);
       const auto* ego = following.in(frame);
+      if (ego) ego_centre = middle(*ego->second, ego->first, true);
+      view.followEgo(following.id(), ego_centre.x(), ego_centre.y(), ego ? ego->second->lane : "");
       const auto plan_of = [&](const std::string& id) {
         const auto history = rec.plans.find(id);
         return history != rec.plans.end() ? currentPlan(history->second, key) : nullptr;
@@ -503,8 +505,6 @@ ReplayResult replayRun(const fs::path& out_dir, const ReplayOptions& options) {
           if (const auto* plan = plan_of(entry.first))
             fleet_plans.emplace(entry.first, GuiView::FleetPlan{&plan->second.path, plan->first});
       view.showFleetPlans(fleet_plans);
-      if (ego) ego_centre = middle(*ego->second, ego->first, true);
-      view.followEgo(following.id(), ego_centre.x(), ego_centre.y(), ego ? ego->second->lane : "");
       const bool final_step = key + step_keys > last_key;
       fs::path video_frame;
       if (video && video_frames[result.steps] > 0) {

@@ -136,6 +136,7 @@ int markingLines(const Image& image) {
 /// The box around the pixels of one colour: its centre [px] and the pixel count.
 struct ColourBox {
   double centre_x = 0, centre_y = 0;
+  int width = 0;  ///< [px]
   int pixels = 0;
 };
 
@@ -152,7 +153,7 @@ ColourBox boxOfColour(const Image& image, Rgb colour) {
       }
     }
   // Pixel i covers [i, i + 1): the box's centre is halfway between its outer edges.
-  if (box.pixels > 0) box.centre_x = 0.5 * (x0 + x1 + 1), box.centre_y = 0.5 * (y0 + y1 + 1);
+  if (box.pixels > 0) box.centre_x = 0.5 * (x0 + x1 + 1), box.centre_y = 0.5 * (y0 + y1 + 1), box.width = x1 - x0 + 1;
   return box;
 }
 
@@ -422,17 +423,9 @@ void makeFleetOutput(const fs::path& run, const std::vector<std::string>& contro
   std::ofstream(run / "summary.json") << summary.dump();
 }
 
-/// The length along the road [m] of the box around `colour`'s pixels.
+/// The length along the (east-west) road [m] of the box around `colour`'s pixels.
 double boxLength(const Image& image, Rgb colour) {
-  int x0 = image.width, x1 = -1;
-  for (int row = 0; row < image.height; ++row)
-    for (int col = 0; col < image.width; ++col) {
-      const unsigned char* p = &image.rgb[3 * (std::size_t(row) * image.width + col)];
-      if (std::abs(p[0] - colour.r) <= kColourTolerance && std::abs(p[1] - colour.g) <= kColourTolerance &&
-          std::abs(p[2] - colour.b) <= kColourTolerance)
-        x0 = std::min(x0, col), x1 = std::max(x1, col);
-    }
-  return x1 < x0 ? 0.0 : (x1 - x0 + 1) / (image.width / ViewOptions{}.width_m);
+  return boxOfColour(image, colour).width / (image.width / ViewOptions{}.width_m);
 }
 
 TEST(Gui, FleetReplayColoursEveryControlledVehicleAndDrawsItsCurrentPlan) {
