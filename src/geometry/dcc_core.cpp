@@ -87,8 +87,7 @@ std::optional<LineLengths> lineLengths(const Core& core, const Core::Eval& e, Ze
 }  // namespace
 
 double totalLength(const Core& core, const Core::Eval& e, const LineLengths& l) {
-  return l.a + l.b + l.c + e.a.length() + e.b.length() + fixedLength(core.start) +
-         fixedLength(core.goal);
+  return l.a + l.b + l.c + e.a.length() + e.b.length() + core.fixed_length;
 }
 
 namespace {
@@ -132,7 +131,7 @@ struct ScanRotations {
 Scan scanCore(const Core& core) {
   static const ScanRotations rotations;
   const double theta_a = core.start.core.theta;
-  const double chord_length = core.chord.norm();
+  const double chord_length = core.chord_length;
   const double theta_chord = chord_length > 0 ? std::atan2(core.chord.y(), core.chord.x()) : theta_a;
   // u(θchord − θA)
   const Vec chord_rotation = chord_length > 0 ? Vec(core.u_a.dot(core.chord) / chord_length,
@@ -326,17 +325,25 @@ double lengthBound(const Core& core, const Scan& scan, int lo, int hi) {
     excess_a = std::min(excess_a, a.length() - a.displacement.norm());
     excess_b = std::min(excess_b, b.length() - b.displacement.norm());
   }
-  return std::max(turn_a + turn_b, core.chord.norm() + excess_a + excess_b) + fixedLength(core.start) +
-         fixedLength(core.goal);
+  return std::max(turn_a + turn_b, core.chord_length + excess_a + excess_b) + core.fixed_length;
 }
 
 using Misalignments = std::array<double, kMaxScanSamples>;
+
+// At most one bracket per slot and pair of neighbouring samples.
+struct Brackets {
+  std::array<RootBracket, 3 * kMaxScanSamples> items;
+  int size = 0;
+  void push_back(const RootBracket& b) { items[size++] = b; }
+  RootBracket* begin() { return items.data(); }
+  RootBracket* end() { return items.data() + size; }
+};
 
 // The single-line paths at the samples themselves (the degenerate points of
 // the core, a vanished turn or a half turn, are sampled exactly), and the
 // brackets of the others.
 void findSingleLines(const Core& core, const Scan& scan, LineSlot slot, Misalignments& g, CoreSolution& best,
-                     std::vector<RootBracket>& brackets) {
+                     Brackets& brackets) {
   for (int i = 0; i < scan.size; ++i) g[i] = misalignment(core, scan.eval[i], slot);
   const auto& joined = scan.joined;
   for (int i = 0; i < scan.size; ++i)
@@ -453,9 +460,10 @@ void solveBracket(const Core& core, const Scan& scan, const RootBracket& bracket
 
 }  // namespace
 
-CoreSolution solveCore(const Core& core) {
+CoreSolution solveCore(const Core& core, double shorter_than) {
   const Scan scan = scanCore(core);
   CoreSolution best;
+  best.length = shorter_than;
   // A path without lines: the core closes by its turns alone, as the rest of
   // a plan whose lines are behind the start does (at the samples where a turn
   // vanishes, such as δA = turning for a start on turn B).
@@ -469,7 +477,7 @@ CoreSolution solveCore(const Core& core) {
   // Single-line paths between the samples cost a root search each: from the
   // bracket with the lowest bound up, while it could still beat the best.
   std::array<Misalignments, 3> g;
-  std::vector<RootBracket> brackets;
+  Brackets brackets;
   for (LineSlot slot : {LineSlot::a, LineSlot::c, LineSlot::b})
     if (slotAllowed(core, slot)) findSingleLines(core, scan, slot, g[int(slot)], best, brackets);
   std::sort(brackets.begin(), brackets.end(),

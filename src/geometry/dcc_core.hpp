@@ -18,7 +18,8 @@ struct Core {
   Core(const End& s, const End& g, Sharpness sharpness, double kappa_limit, double length_limit)
       : start(s), goal(g), sigma(sharpness), max_length(length_limit),
         u_a(unit(s.core.theta)), u_b(unit(g.core.theta)),
-        chord(position(g.core) - position(s.core)),
+        chord(position(g.core) - position(s.core)), chord_length(chord.norm()),
+        fixed_length(fixedLength(s) + fixedLength(g)),
         turning(wrapAngle(g.core.theta - s.core.theta)),
         shape_a(sharpness.a1, sharpness.a2, std::min(kappa_limit, s.peak_limit)),
         shape_b(sharpness.b1, sharpness.b2, std::min(kappa_limit, g.peak_limit)) {}
@@ -29,6 +30,8 @@ struct Core {
   double max_length;  // longer solutions are degenerate (near-parallel lines), not paths
   Vec u_a, u_b;       // directions of lA and lB (the θA, θB of eq. 15–16)
   Vec chord;          // qB − qA
+  double chord_length;
+  double fixed_length;  // what the ends add to the core's length (fixedLength)
   double turning;     // θB − θA, wrapped: the deflections of turns A and B add up to it
   TurnShape shape_a, shape_b;
 
@@ -135,8 +138,10 @@ struct Scan {
 
 Scan scanCore(const Core& core);
 
-// The shortest path of the core; length ∞ if it has none.
-CoreSolution solveCore(const Core& core);
+// The shortest path of the core if it is shorter than `shorter_than` (the
+// best of the other end treatments, which bounds the search); otherwise
+// length ≥ shorter_than.
+CoreSolution solveCore(const Core& core, double shorter_than = kInf);
 
 // The segments of a solved core between the actual start and goal.
 std::vector<Segment> assemble(const Configuration& start, const End& s, const End& g,

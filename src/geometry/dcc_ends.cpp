@@ -55,9 +55,9 @@ End makeGoalEnd(EndKind kind, const Configuration& q, double sigma_sit, double s
   return e;
 }
 
-std::vector<EndKind> endKinds(double kappa) {
-  if (kappa == 0.0) return {EndKind::plain};
-  return {EndKind::sitting, EndKind::transition};
+EndKinds endKinds(double kappa) {
+  if (kappa == 0.0) return {{EndKind::plain, EndKind::plain}, 1};
+  return {{EndKind::sitting, EndKind::transition}, 2};
 }
 
 double fixedLength(const End& e) {

@@ -1,7 +1,7 @@
 #pragma once
 // Curvature at the ends of a DCC (paper eq. 22–23): how the path leaves the
 // start (reaches the goal) when its curvature there is not 0.
-#include <vector>
+#include <array>
 
 #include "scc_turn.hpp"
 
@@ -29,8 +29,14 @@ End makeStartEnd(EndKind kind, const Configuration& q, double sigma_sit, double 
 // The goal side: `q` is the goal configuration; B2 has sharpness sigma_sit.
 End makeGoalEnd(EndKind kind, const Configuration& q, double sigma_sit, double sigma_transition, double kappa_max);
 
-// The end treatments a curvature admits.
-std::vector<EndKind> endKinds(double kappa);
+// The end treatments a curvature admits (one or two).
+struct EndKinds {
+  std::array<EndKind, 2> kinds;
+  int size;
+  const EndKind* begin() const { return kinds.data(); }
+  const EndKind* end() const { return kinds.data() + size; }
+};
+EndKinds endKinds(double kappa);
 
 // Length the end adds to the core's (a transition) or takes from it (a
 // sitting end's skipped part).

@@ -1,11 +1,13 @@
 #include "ccpilot/geometry/planner.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <optional>
 #include <sstream>
 
 #include "dcc_core.hpp"
+#include "dubins_bound.hpp"
 #include "line_free_dcc.hpp"
 #include "query_checks.hpp"
 
@@ -110,26 +112,50 @@ Draft dccFromOrigin(const Configuration& start, const Configuration& goal,
                     const CurvatureBounds& bounds, const ClothoidAlphas& alphas) {
   const Sharpness sigma{sharpnessFromAlpha(alphas.a1, bounds), sharpnessFromAlpha(alphas.a2, bounds),
                         sharpnessFromAlpha(alphas.b1, bounds), sharpnessFromAlpha(alphas.b2, bounds)};
+  // The end treatments' cores, from the lowest bound up: a core's path is at
+  // least as long as its chord, and a shorter path found already rules it out
+  // (or, passed on, the parts of its search that cannot beat it).
+  std::array<End, 2> starts, goals;
+  const EndKinds start_kinds = endKinds(start.kappa), goal_kinds = endKinds(goal.kappa);
+  // A transition at the start plays the role of a previous turn's A2; at the goal, B1's.
+  for (int i = 0; i < start_kinds.size; ++i)
+    starts[i] = makeStartEnd(start_kinds.kinds[i], start, sigma.a1, sigma.a2, bounds.kappa_max);
+  for (int i = 0; i < goal_kinds.size; ++i)
+    goals[i] = makeGoalEnd(goal_kinds.kinds[i], goal, sigma.b2, sigma.b1, bounds.kappa_max);
+  struct Pairing {
+    const End *s, *g;
+    double bound;
+  };
+  std::array<Pairing, 4> pairings;
+  int count = 0;
+  for (int i = 0; i < start_kinds.size; ++i)
+    for (int j = 0; j < goal_kinds.size; ++j) {
+      const Pairing p{&starts[i], &goals[j], (position(goals[j].core) - position(starts[i].core)).norm() +
+                                                 fixedLength(starts[i]) + fixedLength(goals[j])};
+      int k = count++;  // insertion, in order of bound
+      for (; k > 0 && pairings[k - 1].bound > p.bound; --k) pairings[k] = pairings[k - 1];
+      pairings[k] = p;
+    }
   CoreSolution best;
-  End best_start, best_goal;
-  for (EndKind sk : endKinds(start.kappa)) {
-    // A transition at the start plays the role of a previous turn's A2; at the goal, B1's.
-    const End s = makeStartEnd(sk, start, sigma.a1, sigma.a2, bounds.kappa_max);
-    for (EndKind gk : endKinds(goal.kappa)) {
-      const End g = makeGoalEnd(gk, goal, sigma.b2, sigma.b1, bounds.kappa_max);
-      // The core's path is at least as long as its chord: a shorter path
-      // found already rules it out.
-      if ((position(g.core) - position(s.core)).norm() + fixedLength(s) + fixedLength(g) >= best.length) continue;
-      const CoreSolution sol = solveCore(Core{s, g, sigma, bounds.kappa_max, maxLength(start, goal, bounds)});
-      if (sol.length < best.length) {
-        best = sol;
-        best_start = s;
-        best_goal = g;
-      }
+  const End *best_start = nullptr, *best_goal = nullptr;
+  const double length_limit = maxLength(start, goal, bounds);
+  for (int i = 0; i < count && pairings[i].bound < best.length; ++i) {
+    // Nor is it shorter than a Dubins path at κmax: worth computing once a
+    // path is found, to skip a scan.
+    const End &s = *pairings[i].s, &g = *pairings[i].g;
+    if (std::isfinite(best.length) &&
+        dubinsLength(s.core, g.core, bounds.kappa_max) + fixedLength(s) + fixedLength(g) >= best.length)
+      continue;
+    const CoreSolution sol =
+        solveCore(Core{*pairings[i].s, *pairings[i].g, sigma, bounds.kappa_max, length_limit}, best.length);
+    if (sol.length < best.length) {
+      best = sol;
+      best_start = pairings[i].s;
+      best_goal = pairings[i].g;
     }
   }
   if (!std::isfinite(best.length)) return noSolution("no DCC path satisfies the bounds for this query");
-  return {PlanStatus::ok, "", assemble(start, best_start, best_goal, best)};
+  return {PlanStatus::ok, "", assemble(start, *best_start, *best_goal, best)};
 }
 
 // Plans are made with the start at the origin: a path does not depend on
