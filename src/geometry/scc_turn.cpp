@@ -26,23 +26,20 @@ Turn makeTurn(double deflection, const Vec& rotation, const TurnShape& shape) {
   double arc_turn = magnitude - turn1 - turn2;
   if (arc_turn < kRoundingSlack * magnitude) arc_turn = 0.0;
   t.arc_length = arc_turn > 0.0 ? arc_turn / t.peak : 0.0;
+  if (t.peak == kappa_max) {
+    // A right turn is a left one mirrored: D = mirror(centre + u(|δ|) w) = mirror(centre) + u(δ) mirror(w).
+    const CappedTurn& capped = shape.capped();
+    t.displacement = Vec(capped.centre.x(), t.sign * capped.centre.y()) +
+                     rotate(Vec(capped.end_from_centre.x(), t.sign * capped.end_from_centre.y()), rotation);
+    return t;
+  }
   // Clothoid end points by Fresnel integrals (eq. 10–11); A2 is A1's mirror walked backwards.
-  const CappedTurn* capped = t.peak == kappa_max ? &shape.capped() : nullptr;
-  const FresnelCS f1 = capped ? capped->fresnel1 : fresnel(t.peak * shape.inverse_scale1);
-  const FresnelCS f2 = capped ? capped->fresnel2
-                       : sigma1 == sigma2 ? f1 : fresnel(t.peak * shape.inverse_scale2);
+  const FresnelCS f1 = fresnel(t.peak * shape.inverse_scale1);
+  const FresnelCS f2 = sigma1 == sigma2 ? f1 : fresnel(t.peak * shape.inverse_scale2);
   const Vec first = shape.scale1 * Vec(f1.c, t.sign * f1.s);
   const Vec second = rotate(shape.scale2 * Vec(f2.c, -t.sign * f2.s), rotation);
   t.displacement = first + second;
-  if (arc_turn > 0.0 && capped) {
-    // The arc from heading φ1 = θA1 to φ2 = |δ| − θA2 covers
-    // (sin φ2 − sin φ1, cos φ1 − cos φ2) / k, mirrored for a right turn.
-    const Vec& begin = capped->arc_start;
-    const Vec end = rotate(Vec(rotation.x(), t.sign * rotation.y()), capped->arc_end_back);
-    t.displacement += Vec(end.y() - begin.y(), t.sign * (begin.x() - end.x())) / t.peak;
-  } else if (arc_turn > 0.0) {
-    t.displacement += t.arc_length * sinc(0.5 * arc_turn) * unit(t.sign * (turn1 + 0.5 * arc_turn));
-  }
+  if (arc_turn > 0.0) t.displacement += t.arc_length * sinc(0.5 * arc_turn) * unit(t.sign * (turn1 + 0.5 * arc_turn));
   return t;
 }
 

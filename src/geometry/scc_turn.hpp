@@ -18,17 +18,25 @@ struct Turn {
   double length() const { return length1 + arc_length + length2; }
 };
 
-// What every turn whose peak is capped at κmax shares: the Fresnel end points
-// of its clothoids and the headings where the arc between them begins and ends.
+// What every turn whose peak is capped at κmax shares: its arc's centre and
+// where its end lies from there. A left turn's first clothoid ends at
+// scale1 (C, S) heading φ1 = κmax²/(2σ1) (eq. 10–12), the arc's centre lies
+// 1/κmax to its left; the second clothoid, A1's mirror walked backwards from
+// the end, starts 1/κmax from the same centre. So the end lies at
+// centre + u(δ)·end_from_centre for every capped deflection δ: a rotation
+// about the centre, no Fresnel integral or sine per turn.
 struct CappedTurn {
-  CappedTurn(double sigma1, double sigma2, double kappa_max)
-      : fresnel1(fresnel(kappa_max / std::sqrt(kPi * sigma1))),
-        fresnel2(fresnel(kappa_max / std::sqrt(kPi * sigma2))),
-        arc_start(unit(kappa_max * kappa_max / (2.0 * sigma1))),
-        arc_end_back(unit(-kappa_max * kappa_max / (2.0 * sigma2))) {}
-  FresnelCS fresnel1, fresnel2;
-  Vec arc_start;     // u(κmax²/(2σ1)), the heading after the first clothoid
-  Vec arc_end_back;  // u(−κmax²/(2σ2)), back from the end heading over the second
+  CappedTurn(double sigma1, double sigma2, double kappa_max) {
+    const FresnelCS f1 = fresnel(kappa_max / std::sqrt(kPi * sigma1));
+    const FresnelCS f2 = fresnel(kappa_max / std::sqrt(kPi * sigma2));
+    const Vec arc_start = unit(kappa_max * kappa_max / (2.0 * sigma1));     // u(φ1)
+    const Vec arc_end_back = unit(-kappa_max * kappa_max / (2.0 * sigma2)); // u(−φ2)
+    centre = std::sqrt(kPi / sigma1) * Vec(f1.c, f1.s) + Vec(-arc_start.y(), arc_start.x()) / kappa_max;
+    end_from_centre = std::sqrt(kPi / sigma2) * Vec(f2.c, -f2.s) +
+                      Vec(arc_end_back.y(), -arc_end_back.x()) / kappa_max;
+  }
+  Vec centre;           // of a left turn's arc, in the frame of its start
+  Vec end_from_centre;  // the end of a left turn of δ = 0 from the centre, turned by u(δ)
 };
 
 // The sharpness of a turn's two clothoids and what follows from it alone.
