@@ -114,6 +114,7 @@ struct ScanRotations {
     for (int i = 0; i < kUniformSamples; ++i) uniform[i] = unit(uniformDeflection(i));
     for (int k = 0; k < kChordSamples / 2; ++k) chord_offset[k] = unit(chordOffset(k));
   }
+  Vec left_half_turn = unit(kPi), right_half_turn = unit(-kPi);  // u(±π) of the breaks
   static double uniformDeflection(int i) { return -kPi + (i + 0.5) * kUniformSpacing; }
   static constexpr double chordOffset(int k) { return kPi / double(2 << k); }  // π/2^(k+1)
   // The first offset finer than the uniform spacing: coarser ones add nothing.
@@ -155,6 +156,9 @@ Scan scanCore(const Core& core) {
   auto add = [&](double deflection, int side = 0) {
     samples[scan.size++] = {deflection, side, true, unit(deflection)};
   };
+  auto add_known = [&](double deflection, const Vec& rotation) {
+    samples[scan.size++] = {deflection, 0, true, rotation};
+  };
   auto add_between = [&](double deflection, const Vec& rotation) {
     samples[scan.size++] = {deflection, 0, false, rotation};
   };
@@ -168,8 +172,8 @@ Scan scanCore(const Core& core) {
     add_between(wrapNear(theta_chord + offset - theta_a), rotate(chord_rotation, u));
     add_between(wrapNear(theta_chord - offset - theta_a), rotate(chord_rotation, Vec(u.x(), -u.y())));
   }
-  add(-kPi);  // a right half turn, the limit from above of turn A's wrap
-  add(kPi);
+  add_known(-kPi, rotations.right_half_turn);  // a right half turn, the limit from above of turn A's wrap
+  add_known(kPi, rotations.left_half_turn);
   // Turn B wraps at θC = θB − π; away from turn A's own wrap, both of its half turns.
   const double b_wrap = wrapNear(core.turning - kPi);
   if (std::abs(b_wrap) < kPi) {
@@ -177,7 +181,7 @@ Scan scanCore(const Core& core) {
     add(b_wrap, -1);
     add(b_wrap, 1);
   }
-  add(0.0);
+  add_known(0.0, Vec(1.0, 0.0));
   add(core.turning);
   if (core.start.kind == EndKind::sitting) add(sittingDeflection(core.start, core.sigma.a1, core.sigma.a2));
   if (core.goal.kind == EndKind::sitting)

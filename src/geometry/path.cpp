@@ -79,7 +79,8 @@ Configuration advance(const Configuration& q, double sigma, double s) {
   for (int i = 0; i < pieces; ++i) {
     const double a = sigma * piece * piece;
     const double b = r.kappa * piece;
-    const Complex d = piece * polar(1.0, r.theta) * unitDisplacement(a, b);
+    // A line's unit displacement is exactly 1.
+    const Complex d = a == 0.0 && b == 0.0 ? polar(piece, r.theta) : piece * polar(1.0, r.theta) * unitDisplacement(a, b);
     r.x += d.real();
     r.y += d.imag();
     r.theta += b + 0.5 * a;
