@@ -310,7 +310,7 @@ bool parabolaDipsBelowZero(double x0, double y0, double x1, double y1, double x2
 struct RootBracket {
   LineSlot slot;
   int lo, hi;           // scan samples
-  int lowest = -1;      // a dip: the sample of least |g|, lo ≤ lowest ≤ hi; −1 for a sign change
+  int lowest;           // a dip: the sample of least |g|, lo ≤ lowest ≤ hi; −1 for a sign change
   double length_bound;  // no path with θC in the bracket is shorter
 };
 
@@ -497,6 +497,7 @@ CoreSolution solveCore(const Core& core, double shorter_than) {
 std::vector<Segment> assemble(const Configuration& start, const End& s, const End& g,
                               const CoreSolution& sol) {
   std::vector<Segment> segments;
+  segments.reserve(11);  // two transitions, three lines, two turns of three pieces
   if (s.kind == EndKind::transition) segments.push_back(s.transition);
   appendSegment(segments, sol.lines.a, 0.0, 0.0);
   appendTurn(segments, sol.a);

@@ -96,7 +96,7 @@ bool endsMet(const Core& core, const Core::Eval& e, LineLengths& l);
 
 struct CoreSolution {
   LineLengths lines;
-  Turn a, b;
+  Turn a{}, b{};
   double length = kInf;  // total, including transitions, minus skipped parts
 };
 

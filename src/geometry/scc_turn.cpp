@@ -10,7 +10,7 @@ namespace ccpilot::geometry::planning {
 using detail::sinc;
 
 Turn makeTurn(double deflection, const Vec& rotation, const TurnShape& shape) {
-  Turn t;
+  Turn t{};
   const double magnitude = std::abs(deflection);
   if (magnitude <= kNegligibleDeflection) return t;
   const double sigma1 = shape.sigma1, sigma2 = shape.sigma2, kappa_max = shape.kappa_max;

@@ -9,12 +9,14 @@
 namespace ccpilot::geometry::planning {
 
 // One turn of an SCC path (paper §2.2): clothoid 0 → ±k, arc ±k, clothoid ±k → 0.
+// Uninitialised by default, as Vec is: the scan holds arrays of them, which
+// need no zeroing; Turn{} is no turn.
 struct Turn {
-  double sign = 0.0;  // +1 left, −1 right, 0 when there is no turn
-  double peak = 0.0;  // k ≥ 0
-  double sigma1 = 0.0, sigma2 = 0.0;
-  double length1 = 0.0, arc_length = 0.0, length2 = 0.0;
-  Vec displacement = Vec::Zero();  // start → end in the frame of the start heading
+  double sign;  // +1 left, −1 right, 0 when there is no turn
+  double peak;  // k ≥ 0
+  double sigma1, sigma2;
+  double length1, arc_length, length2;
+  Vec displacement;  // start → end in the frame of the start heading
   double length() const { return length1 + arc_length + length2; }
 };
 
