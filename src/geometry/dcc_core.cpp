@@ -186,10 +186,14 @@ Scan scanCore(const Core& core) {
   if (core.start.kind == EndKind::sitting) add(sittingDeflection(core.start, core.sigma.a1, core.sigma.a2));
   if (core.goal.kind == EndKind::sitting)
     add(wrapNear(core.turning - sittingDeflection(core.goal, core.sigma.b1, core.sigma.b2)));
-  std::sort(samples.begin(), samples.begin() + scan.size);
-  scan.size = int(std::unique(samples.begin(), samples.begin() + scan.size) - samples.begin());
+  // The uniform samples come first and in order: sort the rest and merge.
+  std::sort(samples.begin() + kUniformSamples, samples.begin() + scan.size);
+  std::array<Sample, kMaxScanSamples> merged;
+  std::merge(samples.begin(), samples.begin() + kUniformSamples, samples.begin() + kUniformSamples,
+             samples.begin() + scan.size, merged.begin());
+  scan.size = int(std::unique(merged.begin(), merged.begin() + scan.size) - merged.begin());
   for (int i = 0; i < scan.size; ++i) {
-    const auto [deflection, side, at_break, rotation_a] = samples[i];
+    const auto [deflection, side, at_break, rotation_a] = merged[i];
     scan.at_break[i] = at_break;
     scan.deflection[i] = deflection;
     scan.side[i] = side;
@@ -390,9 +394,10 @@ void findSingleLines(const Core& core, const Scan& scan, LineSlot slot, Misalign
     // cross zero within another interval, where a dip has no neighbour to
     // fit a parabola to: at the ends of a continuous piece of the core (a
     // wrap of turn B, the scan's ends) and at a cusp.
+    if (!(sign * g[lower] < std::abs(g[i + 1] - g[i]))) continue;
     const bool at_edge = lower == 0 || lower + 1 == scan.size || !joined[lower - 1] || !joined[lower] ||
                          scan.deflection[lower] == 0.0 || scan.deflection[lower] == core.turning;
-    if (at_edge && sign * g[lower] < std::abs(g[i + 1] - g[i]))
+    if (at_edge)
       brackets.push_back({slot, i, i + 1, lower, lengthBound(core, scan, i, i + 1)});
   }
 }
