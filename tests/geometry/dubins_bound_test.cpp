@@ -28,9 +28,9 @@ TEST(DubinsBound, KnownShortestPaths) {
   EXPECT_NEAR(dubinsLength({0, 0, 0, 0}, {-3, 2, kPi, 0}, 1.0), kPi + 3.0, kExact);
   // Turn left 90° at r = 1, 4 m, turn right 90° (LSR): an S of 2 π/2 + 4.
   EXPECT_NEAR(dubinsLength({0, 0, 0, 0}, {2, 6, 0, 0}, 1.0), kPi + 4.0, kExact);
-  // Straight behind, same heading: a loop. Three arcs (LRL) of π/3, 5π/3, π/3 ... or
-  // longer words; only bounded here by the circle the path must leave and re-enter.
-  EXPECT_GT(dubinsLength({0, 0, 0, 0}, {-1, 0, 0, 0}, 1.0), 2.0 * kPi - 1e-9);
+  // 1 m straight behind, same heading: a full circle's worth of turning plus
+  // the metre, 2π r + 1 (steering_functions' Dubins gives the same).
+  EXPECT_NEAR(dubinsLength({0, 0, 0, 0}, {-1, 0, 0, 0}, 1.0), 2.0 * kPi + 1.0, kExact);
   // Away from the origin and rotated: the same lengths.
   EXPECT_NEAR(dubinsLength({5, -3, 1.0, 0}, {5 + 2 * std::cos(1.0) - 6 * std::sin(1.0),
                                              -3 + 2 * std::sin(1.0) + 6 * std::cos(1.0), 1.0, 0},
