@@ -146,12 +146,11 @@ Draft dccFromOrigin(const Configuration& start, const Configuration& goal,
     if (std::isfinite(best.length) &&
         dubinsLength(s.core, g.core, bounds.kappa_max) + fixedLength(s) + fixedLength(g) >= best.length)
       continue;
-    const CoreSolution sol =
-        solveCore(Core{*pairings[i].s, *pairings[i].g, sigma, bounds.kappa_max, length_limit}, best.length);
+    const CoreSolution sol = solveCore(Core{s, g, sigma, bounds.kappa_max, length_limit}, best.length);
     if (sol.length < best.length) {
       best = sol;
-      best_start = pairings[i].s;
-      best_goal = pairings[i].g;
+      best_start = &s;
+      best_goal = &g;
     }
   }
   if (!std::isfinite(best.length)) return noSolution("no DCC path satisfies the bounds for this query");
