@@ -87,8 +87,7 @@ std::optional<LineLengths> lineLengths(const Core& core, const Core::Eval& e, Ze
 }  // namespace
 
 double totalLength(const Core& core, const Core::Eval& e, const LineLengths& l) {
-  return l.a + l.b + l.c + e.a.length() + e.b.length() + fixedLength(core.start) +
-         fixedLength(core.goal);
+  return l.a + l.b + l.c + e.a.length() + e.b.length() + core.fixed_length;
 }
 
 namespace {
@@ -115,6 +114,7 @@ struct ScanRotations {
     for (int i = 0; i < kUniformSamples; ++i) uniform[i] = unit(uniformDeflection(i));
     for (int k = 0; k < kChordSamples / 2; ++k) chord_offset[k] = unit(chordOffset(k));
   }
+  Vec left_half_turn = unit(kPi), right_half_turn = unit(-kPi);  // u(±π) of the breaks
   static double uniformDeflection(int i) { return -kPi + (i + 0.5) * kUniformSpacing; }
   static constexpr double chordOffset(int k) { return kPi / double(2 << k); }  // π/2^(k+1)
   // The first offset finer than the uniform spacing: coarser ones add nothing.
@@ -132,7 +132,7 @@ struct ScanRotations {
 Scan scanCore(const Core& core) {
   static const ScanRotations rotations;
   const double theta_a = core.start.core.theta;
-  const double chord_length = core.chord.norm();
+  const double chord_length = core.chord_length;
   const double theta_chord = chord_length > 0 ? std::atan2(core.chord.y(), core.chord.x()) : theta_a;
   // u(θchord − θA)
   const Vec chord_rotation = chord_length > 0 ? Vec(core.u_a.dot(core.chord) / chord_length,
@@ -156,6 +156,9 @@ Scan scanCore(const Core& core) {
   auto add = [&](double deflection, int side = 0) {
     samples[scan.size++] = {deflection, side, true, unit(deflection)};
   };
+  auto add_known = [&](double deflection, const Vec& rotation) {
+    samples[scan.size++] = {deflection, 0, true, rotation};
+  };
   auto add_between = [&](double deflection, const Vec& rotation) {
     samples[scan.size++] = {deflection, 0, false, rotation};
   };
@@ -169,8 +172,8 @@ Scan scanCore(const Core& core) {
     add_between(wrapNear(theta_chord + offset - theta_a), rotate(chord_rotation, u));
     add_between(wrapNear(theta_chord - offset - theta_a), rotate(chord_rotation, Vec(u.x(), -u.y())));
   }
-  add(-kPi);  // a right half turn, the limit from above of turn A's wrap
-  add(kPi);
+  add_known(-kPi, rotations.right_half_turn);  // a right half turn, the limit from above of turn A's wrap
+  add_known(kPi, rotations.left_half_turn);
   // Turn B wraps at θC = θB − π; away from turn A's own wrap, both of its half turns.
   const double b_wrap = wrapNear(core.turning - kPi);
   if (std::abs(b_wrap) < kPi) {
@@ -178,15 +181,19 @@ Scan scanCore(const Core& core) {
     add(b_wrap, -1);
     add(b_wrap, 1);
   }
-  add(0.0);
+  add_known(0.0, Vec(1.0, 0.0));
   add(core.turning);
   if (core.start.kind == EndKind::sitting) add(sittingDeflection(core.start, core.sigma.a1, core.sigma.a2));
   if (core.goal.kind == EndKind::sitting)
     add(wrapNear(core.turning - sittingDeflection(core.goal, core.sigma.b1, core.sigma.b2)));
-  std::sort(samples.begin(), samples.begin() + scan.size);
-  scan.size = int(std::unique(samples.begin(), samples.begin() + scan.size) - samples.begin());
+  // The uniform samples come first and in order: sort the rest and merge.
+  std::sort(samples.begin() + kUniformSamples, samples.begin() + scan.size);
+  std::array<Sample, kMaxScanSamples> merged;
+  std::merge(samples.begin(), samples.begin() + kUniformSamples, samples.begin() + kUniformSamples,
+             samples.begin() + scan.size, merged.begin());
+  scan.size = int(std::unique(merged.begin(), merged.begin() + scan.size) - merged.begin());
   for (int i = 0; i < scan.size; ++i) {
-    const auto [deflection, side, at_break, rotation_a] = samples[i];
+    const auto [deflection, side, at_break, rotation_a] = merged[i];
     scan.at_break[i] = at_break;
     scan.deflection[i] = deflection;
     scan.side[i] = side;
@@ -307,7 +314,7 @@ bool parabolaDipsBelowZero(double x0, double y0, double x1, double y1, double x2
 struct RootBracket {
   LineSlot slot;
   int lo, hi;           // scan samples
-  int lowest = -1;      // a dip: the sample of least |g|, lo ≤ lowest ≤ hi; −1 for a sign change
+  int lowest;           // a dip: the sample of least |g|, lo ≤ lowest ≤ hi; −1 for a sign change
   double length_bound;  // no path with θC in the bracket is shorter
 };
 
@@ -326,17 +333,25 @@ double lengthBound(const Core& core, const Scan& scan, int lo, int hi) {
     excess_a = std::min(excess_a, a.length() - a.displacement.norm());
     excess_b = std::min(excess_b, b.length() - b.displacement.norm());
   }
-  return std::max(turn_a + turn_b, core.chord.norm() + excess_a + excess_b) + fixedLength(core.start) +
-         fixedLength(core.goal);
+  return std::max(turn_a + turn_b, core.chord_length + excess_a + excess_b) + core.fixed_length;
 }
 
 using Misalignments = std::array<double, kMaxScanSamples>;
+
+// At most one bracket per slot and pair of neighbouring samples.
+struct Brackets {
+  std::array<RootBracket, 3 * kMaxScanSamples> items;
+  int size = 0;
+  void push_back(const RootBracket& b) { items[size++] = b; }
+  RootBracket* begin() { return items.data(); }
+  RootBracket* end() { return items.data() + size; }
+};
 
 // The single-line paths at the samples themselves (the degenerate points of
 // the core, a vanished turn or a half turn, are sampled exactly), and the
 // brackets of the others.
 void findSingleLines(const Core& core, const Scan& scan, LineSlot slot, Misalignments& g, CoreSolution& best,
-                     std::vector<RootBracket>& brackets) {
+                     Brackets& brackets) {
   for (int i = 0; i < scan.size; ++i) g[i] = misalignment(core, scan.eval[i], slot);
   const auto& joined = scan.joined;
   for (int i = 0; i < scan.size; ++i)
@@ -379,9 +394,10 @@ void findSingleLines(const Core& core, const Scan& scan, LineSlot slot, Misalign
     // cross zero within another interval, where a dip has no neighbour to
     // fit a parabola to: at the ends of a continuous piece of the core (a
     // wrap of turn B, the scan's ends) and at a cusp.
+    if (!(sign * g[lower] < std::abs(g[i + 1] - g[i]))) continue;
     const bool at_edge = lower == 0 || lower + 1 == scan.size || !joined[lower - 1] || !joined[lower] ||
                          scan.deflection[lower] == 0.0 || scan.deflection[lower] == core.turning;
-    if (at_edge && sign * g[lower] < std::abs(g[i + 1] - g[i]))
+    if (at_edge)
       brackets.push_back({slot, i, i + 1, lower, lengthBound(core, scan, i, i + 1)});
   }
 }
@@ -453,9 +469,10 @@ void solveBracket(const Core& core, const Scan& scan, const RootBracket& bracket
 
 }  // namespace
 
-CoreSolution solveCore(const Core& core) {
+CoreSolution solveCore(const Core& core, double shorter_than) {
   const Scan scan = scanCore(core);
   CoreSolution best;
+  best.length = shorter_than;
   // A path without lines: the core closes by its turns alone, as the rest of
   // a plan whose lines are behind the start does (at the samples where a turn
   // vanishes, such as δA = turning for a start on turn B).
@@ -469,7 +486,7 @@ CoreSolution solveCore(const Core& core) {
   // Single-line paths between the samples cost a root search each: from the
   // bracket with the lowest bound up, while it could still beat the best.
   std::array<Misalignments, 3> g;
-  std::vector<RootBracket> brackets;
+  Brackets brackets;
   for (LineSlot slot : {LineSlot::a, LineSlot::c, LineSlot::b})
     if (slotAllowed(core, slot)) findSingleLines(core, scan, slot, g[int(slot)], best, brackets);
   std::sort(brackets.begin(), brackets.end(),
@@ -485,6 +502,7 @@ CoreSolution solveCore(const Core& core) {
 std::vector<Segment> assemble(const Configuration& start, const End& s, const End& g,
                               const CoreSolution& sol) {
   std::vector<Segment> segments;
+  segments.reserve(11);  // two transitions, three lines, two turns of three pieces
   if (s.kind == EndKind::transition) segments.push_back(s.transition);
   appendSegment(segments, sol.lines.a, 0.0, 0.0);
   appendTurn(segments, sol.a);
