@@ -187,7 +187,7 @@ Corridor::Parts Corridor::build(const std::vector<RouteEdge>& route, const Corri
   for (const RawChain& raw : chains) {
     const SmoothedPolyline smoothed = smoothPolyline(raw.points, options.smoothing);
     CorridorLane lane{SmoothCurve(smoothed.points), {}, 0.0, 0.0, raw.last_edge + 1 == route.size(),
-                      smoothed.max_deviation, {}, {}, {}, {}};
+                      smoothed.max_deviation, {}, {}, {}, {}, {}};
     // A piece's start: its raw arc carried onto the smoothed curve's
     // parameter through the resampled points (each knows its raw arc).
     std::vector<double> knot{0.0};
@@ -215,6 +215,13 @@ Corridor::Parts Corridor::build(const std::vector<RouteEdge>& route, const Corri
       }
       s_hint = p.s;
       if (u >= lane.centre.length()) break;
+    }
+    for (double u = 0.0; u <= lane.centre.length() + CorridorLane::kPeakCurvatureStepM;
+         u += CorridorLane::kPeakCurvatureStepM) {
+      double peak = 0.0;
+      for (double v = u; v < u + CorridorLane::kPeakCurvatureStepM; v += 1.0)
+        peak = std::max(peak, std::abs(lane.centre.at(v).kappa));
+      lane.peak_curvature.push_back(peak);
     }
     lane.s_begin = lane.offset_samples_s.front();
     lane.s_end = lane.offset_samples_s.back();

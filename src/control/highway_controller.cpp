@@ -20,8 +20,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kOnLaneTolerance = 1e-4;         // [m]
 constexpr double kOnLaneHeadingTolerance = 1e-5;  // [rad]
 constexpr double kOnLaneCurvatureTolerance = 1e-6;  // [1/m]
-// Lane curvature is sampled this often for the speed law's look-ahead.
-constexpr double kCurvatureSampleM = 10.0;
+constexpr double kCurvatureSampleM = CorridorLane::kPeakCurvatureStepM;
 // Points near the ego are projected onto curves within this of its position [m].
 constexpr double kSearchWindowM = 500.0;
 // A standing obstacle (a lane's end, a red signal) is braked for once stopping
@@ -62,21 +61,6 @@ HighwayController::HighwayController(std::shared_ptr<const Corridor> corridor, H
   if (!corridor_ || corridor_->lanes().empty()) throw std::invalid_argument("the corridor has no lane for the ego");
   std::sort(commands_.begin(), commands_.end(),
             [](const CommandedChange& a, const CommandedChange& b) { return a.time < b.time; });
-  sampleCurvatureAhead();
-}
-
-void HighwayController::sampleCurvatureAhead() {
-  // Each sample is the largest |κ| of its stretch (every metre of it), so a
-  // junction's short turn is not stepped over.
-  curvature_ahead_.clear();
-  for (const CorridorLane& lane : corridor_->lanes()) {
-    std::vector<double>& samples = curvature_ahead_.emplace_back();
-    for (double u = 0.0; u <= lane.centre.length() + kCurvatureSampleM; u += kCurvatureSampleM) {
-      double peak = 0.0;
-      for (double v = u; v < u + kCurvatureSampleM; v += 1.0) peak = std::max(peak, std::abs(lane.centre.at(v).kappa));
-      samples.push_back(peak);
-    }
-  }
 }
 
 void HighwayController::setCorridor(std::shared_ptr<const Corridor> corridor) {
@@ -96,7 +80,6 @@ void HighwayController::setCorridor(std::shared_ptr<const Corridor> corridor) {
   here_ = here;
   // The fixed end point stays where it is; its parameter is the new centre's.
   manoeuvre_.target_s = onLane(manoeuvre_.to, xy(manoeuvre_.target)).s;
-  sampleCurvatureAhead();
 }
 
 void HighwayController::reset(const Configuration& q, double speed) {
@@ -264,7 +247,7 @@ double HighwayController::longitudinalAcceleration(double s, double lateral, dou
   const std::size_t lanes_ahead[] = {manoeuvre_.from, manoeuvre_.to};
   for (std::size_t k = 0; k < (manoeuvre_.from == manoeuvre_.to ? 1u : 2u); ++k) {
     limit = std::min(limit, desiredSpeed(lanes_ahead[k], s));
-    const std::vector<double>& samples = curvature_ahead_[lanes_ahead[k]];
+    const std::vector<double>& samples = corridor_->lanes()[lanes_ahead[k]].peak_curvature;
     const double u = std::max(corridor_->lanes()[lanes_ahead[k]].centreAt(s), 0.0);
     const auto first = std::size_t(u / kCurvatureSampleM);
     const auto last = std::min(samples.size(), std::size_t((u + horizon) / kCurvatureSampleM) + 2);

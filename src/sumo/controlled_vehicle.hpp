@@ -19,6 +19,10 @@ namespace ccpilot::sumo {
 /// A vehicle ccpilot drives: its route corridor, its controller and its logs.
 /// Each step: drive() plans and places it, SUMO steps, record() reads back
 /// where SUMO put it and logs the row.
+// SUMO's route of a controlled vehicle is looked at this often for a
+// reroute (a rerouter, a routing device) [steps].
+constexpr long kRouteCheckEverySteps = 10;
+
 template <class Api>
 class ControlledVehicle {
  public:
@@ -137,10 +141,11 @@ class ControlledVehicle {
  private:
   /// The next stretch of its route, or its new route when SUMO rerouted it.
   void followRoute() {
-    if (followReroute(id_, route_id_, window_)) {
+    if (steps_ % kRouteCheckEverySteps == 0 && followReroute(id_, route_id_, window_)) {
       ++reroutes_;
-    } else if (!window_.advance(std::size_t(std::max(Api::Vehicle::getRouteIndex(id_), 0)),
-                                controller_->position().s)) {
+    } else if (window_.wantsNextStretch(controller_->position().s)) {
+      window_.nextStretch(std::size_t(std::max(Api::Vehicle::getRouteIndex(id_), 0)));
+    } else {
       return;
     }
     controller_->setCorridor(window_.corridor());

@@ -121,14 +121,10 @@ class CorridorWindow {
   bool coversWholeRoute() const { return first_ == start_ && reachesRouteEnd(); }
   int builds() const { return builds_; }
 
-  /// At `index` on SUMO's route, `s` along the corridor: true when it was
-  /// rebuilt (the next stretch), false while this one reaches far enough.
-  bool advance(std::size_t index, double s) {
-    position_ = offset_ + index;
-    if (reachesRouteEnd() || corridor_->length() - s > 0.5 * ahead_m_) return false;
-    build(offset_ + index);
-    return true;
-  }
+  /// At `s` along the corridor: whether it is time for the next stretch.
+  bool wantsNextStretch(double s) const { return !reachesRouteEnd() && corridor_->length() - s <= 0.5 * ahead_m_; }
+  /// The next stretch, from `index` on SUMO's route.
+  void nextStretch(std::size_t index) { build(offset_ + index); }
 
   /// SUMO gave the vehicle a route, on which it is at `index`: false when its
   /// edges from there on are the ones followed already, else followed now.

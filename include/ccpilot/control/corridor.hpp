@@ -71,6 +71,11 @@ struct CorridorLane {
   bool continues = false;
   double smoothing_deviation = 0.0;  ///< largest distance of `centre` from the net's polyline [m]
   std::vector<Junction> junctions;   ///< in driving order
+  /// For the speed law's look-ahead: the largest |κ| of `centre` over each
+  /// stretch of kPeakCurvatureStepM from u = 0 (every metre of it), so a
+  /// junction's short turn is not stepped over.
+  static constexpr double kPeakCurvatureStepM = 10.0;
+  std::vector<double> peak_curvature;
 
   /// Lateral position of its centre from the reference at reference s (clamped to its extent).
   double offsetAt(double s) const;

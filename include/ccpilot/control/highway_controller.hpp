@@ -194,10 +194,8 @@ class HighwayController {
   /// The speed up to which the manoeuvre's plan keeps j = v³σ ≤ j_max and the
   /// lateral acceleration it adds, v²|κ − κb|, ≤ a_max [m/s].
   double manoeuvreSpeedCap() const;
-  void sampleCurvatureAhead();
 
   std::shared_ptr<const Corridor> corridor_;
-  std::vector<std::vector<double>> curvature_ahead_;  // per lane: |κ| every kCurvatureSampleM along its centre
   CurveProjection here_;                              // the ego's road coordinates
   std::optional<double> stop_line_s_;
   std::optional<std::size_t> merge_lane_;  // a required change waits for a gap on this lane
