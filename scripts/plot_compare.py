@@ -8,6 +8,10 @@ metrics module, written by each run) and writes
   DIR/compare_lateral.png  lateral offset, a_lat and j_lat against time (road frame;
                            a_lat and j_lat on a symmetric log scale: they span 4 decades),
   DIR/compare_peaks.png    peak |a_lat|, peak |j_lat| and peak 0.5 s average |j_lat| (log scale).
+Fleet runs (summary.json has "fleet"; no series.csv) give instead
+  DIR/compare_fleet.png    the controlled vehicles' peak 0.5 s average |j_lat| (95th percentile
+                           and max) and max peak |a_lat| (log scale), and the mean speed and
+                           lane-change rate of the controlled and the uncontrolled vehicles.
 """
 import argparse
 import json
@@ -21,6 +25,61 @@ import matplotlib.pyplot as plt  # noqa: E402
 from plot_run import read_series  # noqa: E402  (same directory)
 
 
+def bar_text(value):
+    if value != value:  # nan: no vehicle to take it over
+        return "—"
+    return f"{value:.0f}" if value >= 1000 else f"{value:.3g}"
+
+
+def plot_fleet(directory, title, summaries):
+    """Bars per controller of what the fleet's vehicles executed (summary "fleet")."""
+    names = list(summaries)
+    nan = float("nan")
+
+    def number(value):
+        return nan if value is None else float(value)
+
+    def statistic(summary, figure, which):
+        return number(summary["fleet"]["statistics"]["controlled"][figure][which])
+
+    def traffic(summary, group, figure):
+        figures = (summary["fleet"]["traffic"] or {}).get(group, {})
+        if not figures.get("vehicle_steps"):  # rates of no vehicle
+            return nan
+        return number(figures.get(figure))
+
+    colours = [f"C{i}" for i in range(len(names))]
+    fig, axes = plt.subplots(1, 5, figsize=(20, 4.5))
+    per_vehicle = [("peak_avg_abs_j_lat", "p95", "controlled: p95 of peak 0.5 s avg |j_lat| [m/s³]"),
+                   ("peak_avg_abs_j_lat", "max", "controlled: max peak 0.5 s avg |j_lat| [m/s³]"),
+                   ("peak_abs_a_lat", "max", "controlled: max peak |a_lat| [m/s²]")]
+    for ax, (figure, which, label) in zip(axes, per_vehicle):
+        values = [statistic(summaries[c], figure, which) for c in names]
+        bars = ax.bar(names, values, color=colours)
+        ax.bar_label(bars, labels=[bar_text(v) for v in values], fontsize=8)
+        if any(v > 0 for v in values):
+            ax.set_yscale("log")
+        ax.set_title(label, fontsize=9)
+        ax.tick_params(axis="x", rotation=30)
+    width = 0.4
+    positions = range(len(names))
+    for ax, (figure, label) in zip(axes[3:], [("mean_speed_mps", "mean speed [m/s]"),
+                                                ("lane_changes_per_km_h", "lane changes [1/(km·h)]")]):
+        for k, group in enumerate(("controlled", "uncontrolled")):
+            values = [traffic(summaries[c], group, figure) for c in names]
+            bars = ax.bar([p + (k - 0.5) * width for p in positions], values, width, label=group,
+                          color="C0" if group == "controlled" else "C7")
+            ax.bar_label(bars, labels=[bar_text(v) for v in values], fontsize=7)
+        ax.set_xticks(list(positions), names, rotation=30)
+        ax.set_title(label, fontsize=9)
+        ax.legend(fontsize=7)
+    counts = ", ".join(f"{c} {len(summaries[c]['fleet']['controlled'])}" for c in names)
+    fig.suptitle(f"{title}: fleet by controller (vehicles controlled: {counts})")
+    fig.tight_layout()
+    fig.savefig(os.path.join(directory, "compare_fleet.png"), dpi=110)
+    plt.close(fig)
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("dir")
@@ -28,11 +87,24 @@ def main():
     parser.add_argument("--title", default="")
     args = parser.parse_args()
     controllers = [c for c in args.controllers.split(",") if c]
-    runs = {}
+    summaries = {}
     try:
         for c in controllers:
             with open(os.path.join(args.dir, c, "summary.json")) as f:
-                runs[c] = (read_series(os.path.join(args.dir, c, "series.csv")), json.load(f))
+                summaries[c] = json.load(f)
+    except (OSError, ValueError) as e:
+        sys.exit(f"plot_compare.py: {e}")
+    fleet = ["fleet" in s for s in summaries.values()]
+    if any(fleet) and not all(fleet):
+        sys.exit("plot_compare.py: fleet runs and single-ego runs mix: " + ", ".join(summaries))
+    if all(fleet):
+        plot_fleet(args.dir, args.title, summaries)
+        print(os.path.join(args.dir, "compare_fleet.png"))
+        return
+    runs = {}
+    try:
+        for c in controllers:
+            runs[c] = (read_series(os.path.join(args.dir, c, "series.csv")), summaries[c])
     except (OSError, ValueError, KeyError) as e:
         sys.exit(f"plot_compare.py: {e}")
 

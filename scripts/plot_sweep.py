@@ -6,6 +6,10 @@
 writes sweep_<parameter>.png (next to the CSV unless -o): one panel per figure,
 the parameter on the x axis and one line per combination of the other
 parameters. Runs whose status is not "ok" are left out (and counted in the title).
+A sweep of fleet runs (its CSV has the fleet columns: `controlled`, ...) plots the
+fleet's figures instead: vehicles controlled, the controlled vehicles' peak 0.5 s
+average |j_lat| (95th percentile and max) and peak |a_lat|, and the mean speed and
+lane-change rate of the controlled and the uncontrolled vehicles.
 """
 import argparse
 import csv
@@ -17,7 +21,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-FIGURES = [
+SINGLE_EGO_FIGURES = [
     ("peak_abs_a_lat", "peak |a_lat| [m/s²]"),
     ("peak_abs_j_lat", "peak |j_lat| [m/s³]"),
     ("peak_avg_j_lat_0_5s", "peak 0.5 s avg |j_lat| [m/s³]"),
@@ -26,6 +30,16 @@ FIGURES = [
     ("overtake_s", "overtake [s]"),
     ("min_gap_m", "min gap [m]"),
     ("min_ttc_s", "min TTC [s]"),
+]
+FLEET_FIGURES = [
+    ("controlled", "vehicles controlled"),
+    ("controlled_peak_avg_j_lat_p95", "controlled: p95 of peak 0.5 s avg |j_lat| [m/s³]"),
+    ("controlled_peak_avg_j_lat_max", "controlled: max peak 0.5 s avg |j_lat| [m/s³]"),
+    ("controlled_peak_abs_a_lat_max", "controlled: max peak |a_lat| [m/s²]"),
+    ("controlled_mean_speed_mps", "controlled: mean speed [m/s]"),
+    ("uncontrolled_mean_speed_mps", "uncontrolled: mean speed [m/s]"),
+    ("controlled_lane_changes_per_km_h", "controlled: lane changes [1/(km·h)]"),
+    ("uncontrolled_lane_changes_per_km_h", "uncontrolled: lane changes [1/(km·h)]"),
 ]
 
 
@@ -52,6 +66,8 @@ def main():
     missing = [p for p in params if rows and p not in rows[0]]
     if missing:
         sys.exit(f"plot_sweep.py: {args.csv} has no column {', '.join(missing)}")
+    fleet = bool(rows) and "controlled" in rows[0]
+    figures = FLEET_FIGURES if fleet else SINGLE_EGO_FIGURES
     ok = [r for r in rows if r["status"] == "ok"]
     left_out = len(rows) - len(ok)
 
@@ -65,7 +81,7 @@ def main():
             key = ", ".join(f"{p}={r[p]}" for p in others)
             groups.setdefault(key, []).append(r)
         fig, axes = plt.subplots(2, 4, figsize=(16, 7))
-        for ax, (column, label) in zip(axes.flat, FIGURES):
+        for ax, (column, label) in zip(axes.flat, figures):
             for i, (key, group) in enumerate(groups.items()):
                 points = sorted((position[r[param]], float(r[column])) for r in group if r[column] != "")
                 if points:
@@ -80,7 +96,8 @@ def main():
         if others:
             axes.flat[0].legend(fontsize=7)
         note = f" ({left_out} runs not ok, left out)" if left_out else ""
-        fig.suptitle(f"sweep: figures against {param}{note}")
+        kind = "fleet figures" if fleet else "figures"
+        fig.suptitle(f"sweep: {kind} against {param}{note}")
         fig.tight_layout()
         out = os.path.join(out_dir, f"sweep_{param}.png")
         fig.savefig(out, dpi=100)

@@ -1,7 +1,7 @@
 #pragma once
 // The options of the commands that start each run as its own `ccpilot run`
-// process (compare, sweep): how many at a time, the end time and the ego id
-// they all get.
+// process (compare, sweep): how many at a time, the end time, the ego id and
+// the fleet selection they all get.
 #include <algorithm>
 #include <filesystem>
 #include <string>
@@ -17,7 +17,9 @@ namespace ccpilot::app {
 struct ChildRunArgs {
   int jobs = int(std::max(1u, std::thread::hardware_concurrency()));
   double end_s = -1.0;  ///< not given (≤ 0): each scenario's own end time
-  std::string ego;      ///< not given (empty): each scenario's own ego
+  std::string ego;      ///< not given (empty): each scenario's own ego; "A,B": a fleet
+  std::string ego_type;   ///< not given (empty): no vType selects a fleet
+  std::string ego_share;  ///< not given (empty): no share selects a fleet; passed on as given
 };
 
 inline void addJobsOption(CLI::App& cmd, int& jobs) {
@@ -35,8 +37,19 @@ inline void addEgoOption(CLI::App& cmd, std::string& ego,
   cmd.add_option("--ego", ego, "ego vehicle id for every run (default: " + defaults + ")");
 }
 
+/// --ego-type and --ego-share for compare and sweep, passed on to every run: each a
+/// fleet run (as --ego A,B makes one).
+inline void addFleetOptions(CLI::App& cmd, ChildRunArgs& args) {
+  cmd.add_option("--ego-type", args.ego_type, "fleet: every run drives every vehicle of this vType (as --ego A,B drives those named)");
+  cmd.add_option("--ego-share", args.ego_share,
+                 "fleet: every run drives each departing passenger vehicle with this probability (the same "
+                 "vehicles for every controller of one seed)")
+      ->check(CLI::Range(0.0, 1.0));
+}
+
 /// Sets the fields sumo::CompareOptions and sumo::SweepOptions share: the runs
-/// at a time, this binary to start, the plot scripts, and --end and --ego for every run.
+/// at a time, this binary to start, the plot scripts, and --end, --ego, --ego-type
+/// and --ego-share for every run.
 template <class Options>
 void setChildRuns(const ChildRunArgs& args, Options& options) {
   options.jobs = args.jobs;
@@ -45,6 +58,8 @@ void setChildRuns(const ChildRunArgs& args, Options& options) {
   options.run_args.clear();
   if (args.end_s > 0) options.run_args.insert(options.run_args.end(), {"--end", std::to_string(args.end_s)});
   if (!args.ego.empty()) options.run_args.insert(options.run_args.end(), {"--ego", args.ego});
+  if (!args.ego_type.empty()) options.run_args.insert(options.run_args.end(), {"--ego-type", args.ego_type});
+  if (!args.ego_share.empty()) options.run_args.insert(options.run_args.end(), {"--ego-share", args.ego_share});
 }
 
 }  // namespace ccpilot::app

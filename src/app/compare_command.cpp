@@ -30,6 +30,7 @@ void addCompareCommand(CLI::App& parent, CommandAction& run) {
   addJobsOption(*cmd, a->runs.jobs);
   addEndOption(*cmd, a->runs.end_s);
   addEgoOption(*cmd, a->runs.ego);
+  addFleetOptions(*cmd, a->runs);
   cmd->callback([a, &run] {
     run = [a] {
       sumo::CompareOptions o;

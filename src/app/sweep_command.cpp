@@ -69,6 +69,7 @@ void addSweepCommand(CLI::App& parent, CommandAction& run) {
   cmd->add_flag("--list", a->list, "print each combination's index and values and exit");
   addEndOption(*cmd, a->runs.end_s);
   addEgoOption(*cmd, a->runs.ego);
+  addFleetOptions(*cmd, a->runs);
   addSweepSlurmOptions(*cmd, a->slurm);
   cmd->callback([a, cmd, &run] {
     run = [a, cmd] {
@@ -81,6 +82,7 @@ void addSweepCommand(CLI::App& parent, CommandAction& run) {
       try {
         for (const auto& text : a->sets) o.parameters.push_back(sumo::parseSweepSet(text));
         const std::size_t count = sumo::combinationCount(o.parameters);
+        sumo::checkNotAlsoGivenToEveryRun(o.parameters, o.run_args);  // before --slurm submits anything
         if (a->list) {
           for (std::size_t i = 0; i < count; ++i) {
             std::cout << i;

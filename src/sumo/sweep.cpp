@@ -24,6 +24,8 @@ const std::vector<SweepParameterInfo>& sweepParameters() {
       {"end", "--end", "number > 0 [s]"},
       {"seed", "--seed", "integer"},
       {"controller", "--controller/--sumo-lc", "dcc, pp, sumo-instant, sumo-duration or sumo-sl2015"},
+      {"ego_share", "--ego-share", "number in [0, 1] (a fleet: the share of departing passenger vehicles driven)"},
+      {"ego_type", "--ego-type", "a vType id (a fleet: every vehicle of it driven)"},
       {std::string(kSumoPrefix) + "NAME", "--sumo-opt NAME=VALUE", "any value SUMO's option --NAME takes"},
   };
   return parameters;
@@ -72,6 +74,7 @@ void validateValue(const SweepParameterInfo& info, const std::string& value) {
     }
     return;
   }
+  if (info.name == "ego_type") return;  // any id; an unknown vType drives no vehicle
   std::size_t used = 0;
   bool in_range = false;
   try {
@@ -80,7 +83,7 @@ void validateValue(const SweepParameterInfo& info, const std::string& value) {
       in_range = true;
     } else {
       const double v = std::stod(value, &used);
-      in_range = std::isfinite(v) && v > 0;
+      in_range = info.name == "ego_share" ? v >= 0 && v <= 1 : std::isfinite(v) && v > 0;
     }
   } catch (const std::logic_error&) {  // std::stod's invalid_argument / out_of_range
   }
@@ -187,9 +190,20 @@ std::string sweepProgressLine(std::size_t done, std::size_t total, std::size_t f
   return line + "~" + duration(elapsed_s / double(done) * double(total - done)) + " left";
 }
 
+void checkNotAlsoGivenToEveryRun(const std::vector<SweepParameter>& parameters, const std::vector<std::string>& run_args) {
+  for (const auto& p : parameters) {
+    if (sumoOptionName(p.name)) continue;
+    const std::string& option = parameterInfo(p.name).run_option;
+    if (std::find(run_args.begin(), run_args.end(), option) != run_args.end())
+      throw std::invalid_argument("--set " + p.name + " and " + option + " are both given: the swept values set " +
+                                  option + " of each run");
+  }
+}
+
 SweepResult runSweep(const SweepOptions& options) {
   SweepResult result;
   result.combinations = combinationCount(options.parameters);
+  checkNotAlsoGivenToEveryRun(options.parameters, options.run_args);
   if (options.jobs < 1) throw std::invalid_argument("jobs must be at least 1, got " + std::to_string(options.jobs));
   if (options.index && options.collect_only) throw std::invalid_argument("--index and --collect exclude each other");
   if (options.index) combinationValues(options.parameters, *options.index);  // range check
@@ -231,21 +245,26 @@ SweepResult runSweep(const SweepOptions& options) {
     return result;
   }
 
+  std::vector<RunFigures> runs;
+  for (std::size_t i = 0; i < result.combinations; ++i) runs.push_back(readRunFigures(sweepRunDir(options.out_dir, i)));
+  const RunKind kind = tableKind(runs, [&](std::size_t i) {
+    return "run " + std::to_string(i) + " (" + sweepRunDir(options.out_dir, i).string() + ")";
+  });
   result.csv = options.out_dir / "sweep.csv";
   std::ofstream csv(result.csv);
   if (!csv) throw std::runtime_error("cannot write " + result.csv.string());
   csv << "index";
   for (const auto& p : options.parameters) csv << "," << p.name;
-  csv << "," << figuresCsvHeader() << "\n";
+  csv << "," << figuresCsvHeader(kind) << "\n";
   for (std::size_t i = 0; i < result.combinations; ++i) {
-    const RunFigures figures = readRunFigures(sweepRunDir(options.out_dir, i));
+    const RunFigures& figures = runs[i];
     if (!figures.ok) {
       ++result.failed;
       result.not_ok.push_back(i);
     }
     csv << i;
     for (const auto& value : combinationValues(options.parameters, i)) csv << "," << csvCell(value);
-    csv << "," << figuresCsvCells(figures) << "\n";
+    csv << "," << figuresCsvCells(figures, kind) << "\n";
   }
   csv.close();
   std::string names;

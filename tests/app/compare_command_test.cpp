@@ -96,6 +96,23 @@ TEST(CompareCommand, EgoOptionReachesEveryRun) {
     EXPECT_NE(readFile(dir.path() / "cmp" / c / "summary.json").find("\"car7\""), std::string::npos) << c;
 }
 
+TEST(CompareCommand, FleetShareReachesEveryRunAndTheTableHasTheFleetColumns) {
+  const ScratchDir dir;
+  const auto r = runCcpilot("compare sumo_scenarios/motorway_fleet --controllers dcc,sumo-instant --ego-share 0.3 "
+                            "--end 20 --jobs 2 --out '" + dir.path().string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("| controller | controlled |"), std::string::npos) << r.out;
+  const auto table = readTable(dir.path() / "comparison.csv");
+  ASSERT_EQ(table.size(), 2u);
+  // The same vehicles selected (the share is drawn from the seed): ccpilot or SUMO drives them.
+  EXPECT_GT(std::stoi(table.at("dcc").at("controlled")), 0);
+  EXPECT_EQ(table.at("dcc").at("controlled"), table.at("sumo-instant").at("controlled"));
+  for (const char* c : {"dcc", "sumo-instant"})
+    EXPECT_NE(readFile(dir.path() / c / "summary.json").find("\"share\": 0.3"), std::string::npos) << c;
+  EXPECT_LT(std::stod(table.at("dcc").at("controlled_peak_avg_j_lat_max")), 1.0);
+  EXPECT_TRUE(fs::exists(dir.path() / "compare_fleet.png")) << r.err;
+}
+
 TEST(CompareCommand, ProgressComesBeforeTheTable) {
   const ScratchDir dir;
   const std::string args = "compare sumo_scenarios/lane_change --controllers dcc,sumo-instant --end 3 --jobs 2 --out '" +

@@ -5,6 +5,9 @@
 
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <sstream>
+#include <vector>
 
 #include "../support/fake_slurm.hpp"
 #include "../support/tool_run.hpp"
@@ -109,11 +112,71 @@ TEST(SweepCommand, SlurmOptionsNeedSlurmAndExcludeIndexAndCollect) {
   }
 }
 
+/// sweep.csv's rows as column → cell (split at commas: no cell of these holds one).
+std::vector<std::map<std::string, std::string>> csvRows(const fs::path& file) {
+  const auto split = [](const std::string& line) {
+    std::vector<std::string> cells;
+    std::stringstream s(line);
+    for (std::string cell; std::getline(s, cell, ',');) cells.push_back(cell);
+    if (!line.empty() && line.back() == ',') cells.push_back("");
+    return cells;
+  };
+  std::istringstream in(readFile(file));
+  std::string line;
+  std::getline(in, line);
+  const auto header = split(line);
+  std::vector<std::map<std::string, std::string>> rows;
+  while (std::getline(in, line)) {
+    const auto cells = split(line);
+    EXPECT_EQ(cells.size(), header.size()) << line;
+    auto& row = rows.emplace_back();
+    for (std::size_t i = 0; i < std::min(cells.size(), header.size()); ++i) row[header[i]] = cells[i];
+  }
+  return rows;
+}
+
+TEST(SweepCommand, PenetrationStudyOverTheFleetShare) {
+  const ScratchDir dir;
+  const auto r = runCcpilot("sweep sumo_scenarios/motorway_fleet --set ego_share=0,0.3 --end 40 --jobs 2 --out '" +
+                            dir.path().string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  const auto rows = csvRows(dir.path() / "sweep.csv");
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[0].at("ego_share"), "0");
+  EXPECT_EQ(rows[1].at("ego_share"), "0.3");
+  for (const auto& row : rows) {
+    EXPECT_EQ(row.at("status"), "ok");
+    EXPECT_EQ(row.at("collisions"), "0");
+    EXPECT_NE(row.at("uncontrolled_mean_speed_mps"), "");  // SUMO's own drivers are on the road either way
+  }
+  EXPECT_EQ(rows[0].at("controlled"), "0");
+  EXPECT_EQ(rows[0].at("controlled_peak_avg_j_lat_p95"), "");  // no vehicle to take it over
+  EXPECT_GT(std::stoi(rows[1].at("controlled")), 0);
+  EXPECT_GT(std::stod(rows[1].at("controlled_mean_speed_mps")), 10.0);
+  EXPECT_LT(std::stod(rows[1].at("controlled_peak_avg_j_lat_max")), 1.0);  // DCC's bound, what SUMO executed
+  EXPECT_TRUE(fs::exists(dir.path() / "sweep_ego_share.png"));
+}
+
+TEST(SweepCommand, SweptFleetShareAndTheSameOptionForEveryRunIsAUsageError) {
+  const ScratchDir dir;
+  const auto r = runCcpilot("sweep sumo_scenarios/motorway_fleet --set ego_share=0,0.3 --ego-share 0.1 --out '" +
+                            dir.path().string() + "'");
+  EXPECT_EQ(r.exit_code, 2) << r.out << r.err;
+  EXPECT_NE(r.err.find("--set ego_share and --ego-share are both given"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir.path() / "runs")) << "nothing runs before the arguments are checked";
+  const auto bad = runCcpilot("sweep sumo_scenarios/motorway_fleet --set ego_share=0,1.5 --out '" +
+                              dir.path().string() + "'");
+  EXPECT_EQ(bad.exit_code, 2) << bad.out << bad.err;
+  EXPECT_NE(bad.err.find("--set ego_share: bad value '1.5' (expected number in [0, 1]"), std::string::npos) << bad.err;
+}
+
 TEST(SweepCommand, HelpSaysOutMustBeSharedWithTheNodes) {
   const auto r = runCcpilot("sweep --help");
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("OUT must be on a filesystem the nodes share"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("--slurm-max-running"), std::string::npos) << r.out;
+  for (const char* fleet : {"ego_share", "ego_type", "--ego-share", "--ego-type"})
+    EXPECT_NE(r.out.find(fleet), std::string::npos) << fleet << "\n" << r.out;
 }
 
 }  // namespace

@@ -86,6 +86,50 @@ TEST(SumoOptions, NameEqualsValueBecomesSumosArguments) {
   }
 }
 
+/// A fleet run's summary as fleet_run.cpp writes it (/work/wt/fleet_summary_example.json's
+/// structure, trimmed): `controlled` vehicles driven, `p95` their peak 0.5 s avg |j_lat|'s
+/// 95th percentile; with none controlled the controlled statistics are null.
+json fleetSummary(int controlled, double p95) {
+  const auto stat = [](int count, double mean, double p95_value, double max) {
+    if (count == 0) return json{{"count", 0}, {"mean", nullptr}, {"min", nullptr}, {"p95", nullptr}, {"max", nullptr}};
+    return json{{"count", count}, {"mean", mean}, {"min", 0.0}, {"p95", p95_value}, {"max", max}};
+  };
+  json ids = json::array();
+  for (int i = 0; i < controlled; ++i) ids.push_back("cars." + std::to_string(i));
+  const json group_stats = {{"vehicles", controlled},
+                            {"collisions", 0},
+                            {"peak_avg_abs_j_lat", stat(controlled, 0.109, p95, 0.443)},
+                            {"peak_abs_a_lat", stat(controlled, 0.129, 0.622, 0.624)},
+                            {"lane_changes", stat(controlled, 0.33, 2.0, 5.0)}};
+  const json uncontrolled_stats = {{"vehicles", 147},
+                                   {"collisions", 0},
+                                   {"peak_avg_abs_j_lat", stat(147, 244.1, 2023.6, 2052.0)},
+                                   {"peak_abs_a_lat", stat(147, 36.3, 297.4, 317.6)},
+                                   {"lane_changes", stat(147, 0.16, 1.0, 2.0)}};
+  const json controlled_traffic =
+      controlled == 0
+          ? json{{"vehicle_steps", 0}, {"mean_speed_mps", nullptr}, {"arrivals", 0}, {"throughput_veh_per_h", 0.0},
+                 {"lane_changes", 0}, {"lane_changes_per_km_h", 0.0}}
+          : json{{"vehicle_steps", 38257}, {"mean_speed_mps", 28.09}, {"arrivals", 2}, {"throughput_veh_per_h", 60.0},
+                 {"lane_changes", 20}, {"lane_changes_per_km_h", 120.1}};
+  return {{"status", "ok"},
+          {"message", "completed: " + std::to_string(controlled) + " vehicles driven by ccpilot"},
+          {"collisions", 1},
+          {"footprint_overlaps", 3},
+          {"fleet",
+           {{"controlled", ids},
+            {"dropped", {{{"id", "cars.7"}, {"t", 31.2}, {"why", "teleported"}}}},
+            {"statistics", {{"all", group_stats}, {"controlled", group_stats}, {"uncontrolled", uncontrolled_stats}}},
+            {"traffic",
+             {{"road_length_m", 5000.0},
+              {"observed_s", 119.9},
+              {"controlled", controlled_traffic},
+              {"uncontrolled",
+               {{"vehicle_steps", 86411}, {"mean_speed_mps", 27.26}, {"arrivals", 0}, {"throughput_veh_per_h", 0.0},
+                {"lane_changes", 24}, {"lane_changes_per_km_h", 144.1}}}}},
+            {"footprint_overlaps", 3}}}};
+}
+
 TEST(RunFigures, ReadsEveryTableFigureFromTheSummary) {
   const RunFigures f = runFigures(okSummary(0.59));
   EXPECT_TRUE(f.ok);
@@ -108,7 +152,7 @@ TEST(RunFigures, FailedRunHasItsStatusAndNoFigures) {
   EXPECT_FALSE(f.ok);
   EXPECT_EQ(f.status, "error");
   EXPECT_EQ(f.message, "unknown ego id 'x'");
-  EXPECT_EQ(figuresCsvCells(f), "error,,,,,,,,,,,,");
+  EXPECT_EQ(figuresCsvCells(f, RunKind::single_ego), "error,,,,,,,,,,,,");
 }
 
 TEST(RunFigures, MissingEntryIsNamed) {
@@ -130,9 +174,79 @@ TEST(RunFigures, MissingSummaryFileIsStatusMissing) {
 
 TEST(RunFigures, CsvCellsMatchTheHeader) {
   const auto count = [](const std::string& line) { return std::count(line.begin(), line.end(), ','); };
-  const std::string cells = figuresCsvCells(runFigures(okSummary(0.59)));
-  EXPECT_EQ(count(cells), count(figuresCsvHeader()));
+  const std::string cells = figuresCsvCells(runFigures(okSummary(0.59)), RunKind::single_ego);
+  EXPECT_EQ(count(cells), count(figuresCsvHeader(RunKind::single_ego)));
   EXPECT_EQ(cells, "ok,0.66,0.61,0.59,0.19,2,5.3,1,21.3,60.6,,0,2");
+}
+
+TEST(RunFigures, FleetSummaryGivesTheFleetFigures) {
+  const RunFigures f = runFigures(fleetSummary(60, 0.389));
+  ASSERT_TRUE(f.ok);
+  EXPECT_EQ(f.kind, RunKind::fleet);
+  EXPECT_EQ(f.fleet.controlled, 60);
+  EXPECT_EQ(f.fleet.dropped, 1);
+  EXPECT_EQ(f.collisions, 1);
+  EXPECT_EQ(f.footprint_overlaps, 3);
+  EXPECT_EQ(f.fleet.peak_avg_j_lat_mean, 0.109);
+  EXPECT_EQ(f.fleet.peak_avg_j_lat_p95, 0.389);
+  EXPECT_EQ(f.fleet.peak_avg_j_lat_max, 0.443);
+  EXPECT_EQ(f.fleet.peak_abs_a_lat_max, 0.624);  // the controlled vehicles', not the uncontrolled 317.6
+  EXPECT_EQ(f.fleet.controlled_traffic.mean_speed_mps, 28.09);
+  EXPECT_EQ(f.fleet.uncontrolled_traffic.mean_speed_mps, 27.26);
+  EXPECT_EQ(f.fleet.controlled_traffic.lane_changes_per_km_h, 120.1);
+  EXPECT_EQ(f.fleet.uncontrolled_traffic.lane_changes_per_km_h, 144.1);
+  EXPECT_EQ(f.fleet.controlled_traffic.throughput_veh_per_h, 60.0);
+  EXPECT_EQ(f.fleet.uncontrolled_traffic.throughput_veh_per_h, 0.0);
+  const std::string cells = figuresCsvCells(f, RunKind::fleet);
+  EXPECT_EQ(cells, "ok,60,1,1,3,0.109,0.389,0.443,0.624,28.09,27.26,120.1,144.1,60,0");
+  const auto count = [](const std::string& line) { return std::count(line.begin(), line.end(), ','); };
+  EXPECT_EQ(count(cells), count(figuresCsvHeader(RunKind::fleet)));
+  EXPECT_EQ(figuresCsvHeader(RunKind::fleet).rfind("status,controlled,dropped,collisions,footprint_overlaps,", 0), 0u);
+}
+
+TEST(RunFigures, FleetWithNoneControlledHasEmptyControlledFigures) {
+  const RunFigures f = runFigures(fleetSummary(0, 0.0));
+  ASSERT_TRUE(f.ok);
+  EXPECT_EQ(f.fleet.controlled, 0);
+  EXPECT_FALSE(f.fleet.peak_avg_j_lat_p95);
+  EXPECT_FALSE(f.fleet.peak_abs_a_lat_max);
+  EXPECT_FALSE(f.fleet.controlled_traffic.mean_speed_mps);
+  EXPECT_EQ(f.fleet.uncontrolled_traffic.mean_speed_mps, 27.26);
+  EXPECT_FALSE(f.fleet.controlled_traffic.lane_changes_per_km_h);  // the summary's 0 is a rate over no vehicle
+  EXPECT_FALSE(f.fleet.controlled_traffic.throughput_veh_per_h);
+  EXPECT_EQ(figuresCsvCells(f, RunKind::fleet), "ok,0,1,1,3,,,,,,27.26,,144.1,,0");
+}
+
+TEST(RunFigures, FleetEntryMissingIsNamed) {
+  json summary = fleetSummary(60, 0.389);
+  summary["fleet"]["traffic"].erase("uncontrolled");
+  try {
+    runFigures(summary);
+    FAIL() << "no exception";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("'fleet.traffic.uncontrolled'"), std::string::npos) << e.what();
+  }
+}
+
+TEST(RunFigures, TableKindIsTheRunsOrAnErrorWhenTheyMix) {
+  const auto label = [](std::size_t i) { return "run " + std::to_string(i); };
+  RunFigures failed_fleet = runFigures({{"status", "error"}, {"message", "SUMO failed"}, {"fleet", json::object()}});
+  EXPECT_EQ(failed_fleet.kind, RunKind::fleet);
+  EXPECT_EQ(figuresCsvCells(failed_fleet, RunKind::fleet), "error,,,,,,,,,,,,,,");
+  const RunFigures missing = readRunFigures(scratchDir("kind_missing"));
+  EXPECT_FALSE(missing.kind);
+  const RunFigures fleet = runFigures(fleetSummary(3, 0.2)), single = runFigures(okSummary(0.5));
+  EXPECT_EQ(tableKind({missing, fleet, failed_fleet}, label), RunKind::fleet);
+  EXPECT_EQ(tableKind({single, missing}, label), RunKind::single_ego);
+  EXPECT_EQ(tableKind({missing}, label), RunKind::single_ego);
+  try {
+    tableKind({missing, single, fleet}, label);
+    FAIL() << "no exception";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("run 2 is a fleet run"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("run 1 a single-ego run"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(comparisonMarkdown("mixed", {{"dcc", fleet}, {"pp", single}}), std::runtime_error);
 }
 
 TEST(FormatFigure, ThreeSignificantDigitsWithoutExponent) {
@@ -166,9 +280,40 @@ TEST(ComparisonTable, OneRowPerControllerAndTheRatiosToDcc) {
   std::vector<std::string> lines;
   for (std::string line; std::getline(csv, line);) lines.push_back(line);
   ASSERT_EQ(lines.size(), 4u);
-  EXPECT_EQ(lines[0], "controller," + figuresCsvHeader());
+  EXPECT_EQ(lines[0], "controller," + figuresCsvHeader(RunKind::single_ego));
   EXPECT_EQ(lines[2].rfind("sumo-instant,ok,0.66,0.61,1400,", 0), 0u) << lines[2];
   EXPECT_EQ(lines[3], "pp,error,,,,,,,,,,,,");
+}
+
+TEST(ComparisonTable, FleetRowsAndTheRatiosOfTheControlledP95ToDcc) {
+  RunFigures failed = runFigures({{"status", "error"}, {"message", "SUMO failed"}, {"fleet", json::object()}});
+  const std::vector<ComparisonRow> rows{{"dcc", runFigures(fleetSummary(60, 0.4))},
+                                        {"sumo-instant", runFigures(fleetSummary(60, 1800.0))},
+                                        {"pp", failed}};
+  const std::string md = comparisonMarkdown("motorway_fleet", rows);
+  EXPECT_NE(md.find("| controller | controlled | peak 0.5 s avg"), std::string::npos) << md;
+  EXPECT_NE(md.find("| dcc | 60 (1 dropped) | 0.109 / 0.400 / 0.443 | 0.624 | 28.1 / 27.3 | 120 / 144 | 60.0 / 0 | 1 / 3 |"),
+            std::string::npos) << md;
+  EXPECT_NE(md.find("| pp | error: SUMO failed | | | | | | |\n"), std::string::npos) << md;
+  EXPECT_NE(md.find("relative to DCC's (0.400 m/s³): sumo-instant 4500×."), std::string::npos) << md;
+  const auto columns = [](const std::string& line) { return std::count(line.begin(), line.end(), '|'); };
+  std::istringstream lines(md);
+  std::string line;
+  std::vector<long> counts;
+  while (std::getline(lines, line))
+    if (!line.empty() && line.front() == '|') counts.push_back(columns(line));
+  ASSERT_EQ(counts.size(), 5u);  // header, rule, three rows
+  for (long c : counts) EXPECT_EQ(c, counts.front()) << md;
+
+  const fs::path dir = scratchDir("fleet_csv");
+  writeComparisonCsv(dir / "comparison.csv", rows);
+  std::istringstream csv(readFile(dir / "comparison.csv"));
+  std::vector<std::string> csv_lines;
+  for (std::string l; std::getline(csv, l);) csv_lines.push_back(l);
+  ASSERT_EQ(csv_lines.size(), 4u);
+  EXPECT_EQ(csv_lines[0], "controller," + figuresCsvHeader(RunKind::fleet));
+  EXPECT_EQ(csv_lines[1].rfind("dcc,ok,60,1,1,3,0.109,0.4,", 0), 0u) << csv_lines[1];
+  EXPECT_EQ(csv_lines[3], "pp,error,,,,,,,,,,,,,,");
 }
 
 TEST(CompareControllers, RejectsUnknownOrRepeatedControllersBeforeRunningAnything) {

@@ -54,6 +54,31 @@ TEST(SweepParameters, BadNamesAndValuesAreNamed) {
   EXPECT_NE(setError("j_lat_max").find("expected NAME=V1,V2"), std::string::npos);
 }
 
+TEST(SweepParameters, FleetShareFromZeroToOneAndVehicleType) {
+  EXPECT_EQ(parseSweepSet("ego_share=0,0.1,0.3,1").values, (Strings{"0", "0.1", "0.3", "1"}));
+  EXPECT_NE(setError("ego_share=0.3,1.5").find("--set ego_share: bad value '1.5' (expected number in [0, 1]"),
+            std::string::npos) << setError("ego_share=0.3,1.5");
+  EXPECT_NE(setError("ego_share=-0.1").find("bad value '-0.1'"), std::string::npos);
+  EXPECT_NE(setError("ego_share=nan").find("bad value 'nan'"), std::string::npos);
+  EXPECT_NE(setError("ego_share=0.3x").find("bad value '0.3x'"), std::string::npos);
+  EXPECT_NE(setError("ego_type=").find("empty value"), std::string::npos);
+  const std::vector<SweepParameter> params{parseSweepSet("ego_share=0,0.3"), parseSweepSet("ego_type=truck,bus")};
+  EXPECT_EQ(combinationRunArgs(params, 2), (Strings{"--ego-share", "0.3", "--ego-type", "truck"}));
+}
+
+TEST(SweepParameters, SweptOptionAlsoGivenToEveryRunIsRejected) {
+  const std::vector<SweepParameter> params{parseSweepSet("ego_share=0,0.3"), parseSweepSet("sumo:step-length=0.1")};
+  EXPECT_NO_THROW(checkNotAlsoGivenToEveryRun(params, {"--end", "40", "--ego-type", "truck"}));
+  try {
+    checkNotAlsoGivenToEveryRun(params, {"--end", "40", "--ego-share", "0.1"});
+    FAIL() << "no exception";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "--set ego_share and --ego-share are both given: the swept values set --ego-share of each run");
+  }
+  EXPECT_THROW(checkNotAlsoGivenToEveryRun({parseSweepSet("end=10,20")}, {"--end", "5"}), std::invalid_argument);
+}
+
 TEST(SweepParameters, SumoOptionsPassThroughAsRunOptions) {
   const SweepParameter p = parseSweepSet("sumo:step-length=0.1,0.2");
   EXPECT_EQ(p.name, "sumo:step-length");
@@ -138,6 +163,70 @@ TEST(SweepRun, IndexRunsOneCombinationAndCollectTabulatesWhatIsThere) {
   EXPECT_EQ(lines[1].rfind("0,0.5,dcc,missing,", 0), 0u) << lines[1];
   EXPECT_EQ(lines[3].rfind("2,1,dcc,ok,", 0), 0u) << lines[3];
   for (const char* png : {"sweep_j_lat_max.png", "sweep_controller.png"}) EXPECT_TRUE(fs::exists(o.out_dir / png)) << png;
+  fs::remove_all(o.out_dir);
+}
+
+/// Writes DIR/runs/<index>/summary.json as a fleet run (`controlled` vehicles) or a single-ego one wrote it.
+void writeSummary(const fs::path& out_dir, std::size_t index, const std::string& json_text) {
+  fs::create_directories(sweepRunDir(out_dir, index));
+  std::ofstream(sweepRunDir(out_dir, index) / "summary.json") << json_text;
+}
+
+std::string fleetSummaryText(int controlled, const std::string& p95) {
+  const std::string stat = controlled == 0
+                               ? R"({"count": 0, "mean": null, "min": null, "p95": null, "max": null})"
+                               : R"({"count": 2, "mean": 0.1, "min": 0.05, "p95": )" + p95 + R"(, "max": 0.44})";
+  std::string ids;
+  for (int i = 0; i < controlled; ++i) ids += (i ? ", " : "") + std::string("\"cars.") + std::to_string(i) + "\"";
+  const std::string steps = controlled == 0 ? "0" : "100";
+  const std::string traffic =
+      R"({"vehicle_steps": )" + steps + R"(, "mean_speed_mps": 27.5, "arrivals": 0, "throughput_veh_per_h": 0.0,
+          "lane_changes": 2, "lane_changes_per_km_h": 12.0})";
+  const std::string uncontrolled =
+      R"({"vehicle_steps": 300, "mean_speed_mps": 27.5, "arrivals": 0, "throughput_veh_per_h": 0.0,
+          "lane_changes": 2, "lane_changes_per_km_h": 12.0})";
+  return R"({"status": "ok", "message": "completed", "collisions": 0, "footprint_overlaps": 0,
+    "fleet": {"controlled": [)" + ids + R"(], "dropped": [],
+      "statistics": {"controlled": {"vehicles": )" + std::to_string(controlled) + R"(, "collisions": 0,
+        "peak_avg_abs_j_lat": )" + stat + R"(, "peak_abs_a_lat": )" + stat + R"(}},
+      "traffic": {"road_length_m": 5000.0, "observed_s": 40.0, "controlled": )" + traffic +
+         R"(, "uncontrolled": )" + uncontrolled + R"(}}})";
+}
+
+TEST(SweepRun, FleetRunsGiveFleetColumnsAndTheirPlots) {
+  SweepOptions o;
+  o.scenario = kScenarios / "motorway_fleet";
+  o.out_dir = fs::temp_directory_path() / ("ccpilot_sweep_fleet_test_" + std::to_string(::getpid()));
+  fs::remove_all(o.out_dir);
+  o.parameters = {parseSweepSet("ego_share=0,0.3,1")};
+  o.scripts_dir = fs::path(CCPILOT_SOURCE_DIR) / "scripts";
+  o.collect_only = true;
+  o.progress = false;
+  writeSummary(o.out_dir, 0, fleetSummaryText(0, ""));
+  writeSummary(o.out_dir, 1, fleetSummaryText(2, "0.39"));  // run 2 has no result
+  const SweepResult r = runSweep(o);
+  EXPECT_EQ(r.failed, 1u);
+  const Strings lines = csvLines(r.csv);
+  ASSERT_EQ(lines.size(), 4u);
+  EXPECT_EQ(lines[0].rfind("index,ego_share,status,controlled,dropped,collisions,footprint_overlaps,", 0), 0u) << lines[0];
+  EXPECT_EQ(lines[1], "0,0,ok,0,0,0,0,,,,,,27.5,,12,,0");
+  EXPECT_EQ(lines[2], "1,0.3,ok,2,0,0,0,0.1,0.39,0.44,0.44,27.5,27.5,12,12,0,0");
+  EXPECT_EQ(lines[3], "2,1,missing,,,,,,,,,,,,,,");
+  EXPECT_TRUE(r.plot_warning.empty()) << r.plot_warning;
+  EXPECT_TRUE(fs::exists(o.out_dir / "sweep_ego_share.png"));
+
+  // A single-ego run among them: no table, and the message says which runs differ.
+  writeSummary(o.out_dir, 2, R"({"status": "error", "message": "unknown ego id 'ego'"})");
+  try {
+    runSweep(o);
+    FAIL() << "no exception";
+  } catch (const std::runtime_error& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("run 0 ("), std::string::npos) << what;
+    EXPECT_NE(what.find("is a fleet run"), std::string::npos) << what;
+    EXPECT_NE(what.find("run 2 ("), std::string::npos) << what;
+    EXPECT_NE(what.find("a single-ego run"), std::string::npos) << what;
+  }
   fs::remove_all(o.out_dir);
 }
 

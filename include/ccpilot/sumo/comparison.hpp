@@ -8,6 +8,7 @@
 // control/manoeuvre_metrics.hpp for lane changes, overtakes, gaps); lateral
 // comfort is in the road frame (derivatives of the offset from the lane centre).
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <ostream>
 #include <string>
@@ -30,11 +31,31 @@ std::vector<std::string> controllerRunArgs(const std::string& controller);
 /// takes VALUE, SUMO says when it starts.
 std::vector<std::string> sumoOptionArgs(const std::string& name_equals_value);
 
+/// A single-ego run's summary (road_frame, lane_changes, fcd) or a fleet run's
+/// (`run --ego A,B`, `--ego-type`, `--ego-share`: summary "fleet").
+enum class RunKind { single_ego, fleet };
+
+/// A fleet run's figures, from summary "fleet" ("statistics" per vehicle, "traffic"
+/// per vehicle-step). A figure over no vehicle (e.g. share 0: none controlled) is empty.
+struct FleetFigures {
+  int controlled = 0;  ///< vehicles selected (driven by ccpilot, or by SUMO with --controller sumo)
+  int dropped = 0;     ///< controlled vehicles taken off (teleported, removed)
+  /// Over the controlled vehicles' peaks of the 0.5 s average |j_lat| [m/s³].
+  std::optional<double> peak_avg_j_lat_mean, peak_avg_j_lat_p95, peak_avg_j_lat_max;
+  std::optional<double> peak_abs_a_lat_max;  ///< largest controlled peak |a_lat| [m/s²]
+  struct Traffic {
+    std::optional<double> mean_speed_mps, lane_changes_per_km_h, throughput_veh_per_h;
+  };
+  Traffic controlled_traffic, uncontrolled_traffic;
+};
+
 /// What one run achieved, read from its summary.json.
 struct RunFigures {
   bool ok = false;
   std::string status;   ///< summary "status", or "missing" without a summary
   std::string message;
+  std::optional<RunKind> kind;  ///< from the summary, failed runs too; none without a summary
+  // Single-ego figures:
   double peak_abs_a_lat = 0.0;       ///< [m/s²]
   double peak_abs_j_lat = 0.0;       ///< [m/s³]
   double peak_avg_j_lat = 0.0;       ///< peak of the 0.5 s moving average of |j_lat| [m/s³]
@@ -43,6 +64,8 @@ struct RunFigures {
   int overtakes = 0;                 ///< completed overtakes
   std::optional<double> overtake_s;  ///< duration of the first completed overtake [s]
   std::optional<double> min_gap_m, min_ttc_s;
+  FleetFigures fleet;  ///< a fleet run's figures (kind fleet and ok)
+  // Both kinds:
   int collisions = 0, footprint_overlaps = 0;
 };
 
@@ -51,9 +74,15 @@ RunFigures runFigures(const nlohmann::json& summary);
 /// Reads run_dir/summary.json; a missing or unreadable one gives status "missing".
 RunFigures readRunFigures(const std::filesystem::path& run_dir);
 
+/// The kind of a table's runs (those without a summary have none; single_ego when
+/// none has one). Throws std::runtime_error naming a run of each kind when they mix:
+/// a table's columns are one kind's. `label(i)` names runs[i].
+RunKind tableKind(const std::vector<RunFigures>& runs, const std::function<std::string(std::size_t)>& label);
+
 /// CSV columns shared by comparison.csv and sweep.csv (after their own leading columns).
-std::string figuresCsvHeader();
-std::string figuresCsvCells(const RunFigures& figures);
+std::string figuresCsvHeader(RunKind kind);
+/// A run's cells under figuresCsvHeader(kind): a failed run's status and empty cells.
+std::string figuresCsvCells(const RunFigures& figures, RunKind kind);
 /// A figure for tables: 3 significant digits, no exponent.
 std::string formatFigure(double value);
 
@@ -62,8 +91,10 @@ struct ComparisonRow {
   RunFigures figures;
 };
 
-/// Markdown table, one row per controller, then the ratios of DCC's peak 0.5 s
-/// average |j_lat| to every other controller's (when dcc is among them).
+/// Markdown table, one row per controller, then the ratios of every other
+/// controller's peak 0.5 s average |j_lat| to DCC's (when dcc is among them; of
+/// fleet runs, the 95th percentile over the controlled vehicles). Single-ego or
+/// fleet columns by tableKind (which throws on a mix).
 std::string comparisonMarkdown(const std::string& scenario, const std::vector<ComparisonRow>& rows);
 void writeComparisonCsv(const std::filesystem::path& file, const std::vector<ComparisonRow>& rows);
 

@@ -44,6 +44,9 @@ std::size_t combinationCount(const std::vector<SweepParameter>& parameters);
 std::vector<std::string> combinationValues(const std::vector<SweepParameter>& parameters, std::size_t index);
 /// The `ccpilot run` options of combination `index`.
 std::vector<std::string> combinationRunArgs(const std::vector<SweepParameter>& parameters, std::size_t index);
+/// A swept ccpilot option also given to every run (e.g. `sweep --end 20 --set end=10,30`)
+/// would reach each run twice: std::invalid_argument naming both.
+void checkNotAlsoGivenToEveryRun(const std::vector<SweepParameter>& parameters, const std::vector<std::string>& run_args);
 /// DIR/runs/<index, zero-padded to 4 digits>.
 std::filesystem::path sweepRunDir(const std::filesystem::path& out_dir, std::size_t index);
 
@@ -78,8 +81,10 @@ std::vector<std::size_t> combinationsWithoutResult(const std::filesystem::path& 
 std::string sweepProgressLine(std::size_t done, std::size_t total, std::size_t failed, double elapsed_s);
 
 /// Runs (or, collect_only, only collects) the sweep and writes DIR/sweep.csv:
-/// index, one column per parameter, then the comparison figures (comparison.hpp),
-/// plus DIR/sweep_<parameter>.png. Throws std::invalid_argument on bad options.
+/// index, one column per parameter, then the comparison figures (comparison.hpp;
+/// fleet columns when the runs are fleet runs), plus DIR/sweep_<parameter>.png.
+/// Throws std::invalid_argument on bad options, std::runtime_error when single-ego
+/// and fleet runs mix (tableKind).
 SweepResult runSweep(const SweepOptions& options);
 
 }  // namespace ccpilot::sumo
