@@ -72,7 +72,7 @@ def plot_fleet(directory, title, summaries):
             ax.bar_label(bars, labels=[bar_text(v) for v in values], fontsize=7)
         ax.set_xticks(list(positions), names, rotation=30)
         ax.set_title(label, fontsize=9)
-        ax.legend(fontsize=7)
+        ax.legend(fontsize=7, loc="lower right")
     counts = ", ".join(f"{c} {len(summaries[c]['fleet']['controlled'])}" for c in names)
     fig.suptitle(f"{title}: fleet by controller (vehicles controlled: {counts})")
     fig.tight_layout()

@@ -53,7 +53,8 @@ void addCompareCommand(CLI::App& parent, CommandAction& run) {
       if (!c.plot_warning.empty()) std::cerr << "ccpilot compare: warning: overlay plots failed: " << c.plot_warning << "\n";
       std::cout << "outputs: " << o.out_dir.string() << "/ (comparison.csv, comparison.md";
       for (const auto& p : c.plots) std::cout << ", " << p.filename().string();
-      std::cout << ", <controller>/ with each run's fcd.xml, summary.json, series.csv, PNGs)\n";
+      std::cout << (c.kind == sumo::RunKind::fleet ? ", <controller>/ with each run's fcd.xml, summary.json, vehicles.csv)\n"
+                                                   : ", <controller>/ with each run's fcd.xml, summary.json, series.csv, PNGs)\n");
       for (const auto& row : c.rows)
         if (!row.figures.ok)
           std::cerr << "ccpilot compare: " << row.controller << " " << row.figures.status << ": " << row.figures.message

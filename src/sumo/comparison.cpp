@@ -391,7 +391,7 @@ Comparison compareControllers(const CompareOptions& options) {
     if (f.status == "missing") f.message = "no summary.json;" + logTail(options.out_dir / c / "run.log", 2);
     result.rows.push_back({c, f});
   }
-  const RunKind kind = rowsKind(result.rows);  // before any table is written
+  result.kind = rowsKind(result.rows);  // before any table is written
   result.csv = options.out_dir / "comparison.csv";
   result.markdown = options.out_dir / "comparison.md";
   writeComparisonCsv(result.csv, result.rows);
@@ -406,7 +406,7 @@ Comparison compareControllers(const CompareOptions& options) {
                     {options.out_dir.string(), "--controllers", joined(plotted, ","), "--title", scenario},
                     options.out_dir / "plot_compare.log");
       const std::vector<std::string> names =
-          kind == RunKind::fleet ? std::vector<std::string>{"compare_fleet.png"}
+          result.kind == RunKind::fleet ? std::vector<std::string>{"compare_fleet.png"}
                                  : std::vector<std::string>{"compare_lateral.png", "compare_peaks.png"};
       for (const auto& name : names) result.plots.push_back(options.out_dir / name);
     } catch (const std::exception& e) {

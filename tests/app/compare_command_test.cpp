@@ -111,6 +111,7 @@ TEST(CompareCommand, FleetShareReachesEveryRunAndTheTableHasTheFleetColumns) {
     EXPECT_NE(readFile(dir.path() / c / "summary.json").find("\"share\": 0.3"), std::string::npos) << c;
   EXPECT_LT(std::stod(table.at("dcc").at("controlled_peak_avg_j_lat_max")), 1.0);
   EXPECT_TRUE(fs::exists(dir.path() / "compare_fleet.png")) << r.err;
+  EXPECT_NE(r.out.find("<controller>/ with each run's fcd.xml, summary.json, vehicles.csv)"), std::string::npos) << r.out;
 }
 
 TEST(CompareCommand, ProgressComesBeforeTheTable) {

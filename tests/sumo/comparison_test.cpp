@@ -296,7 +296,11 @@ TEST(ComparisonTable, FleetRowsAndTheRatiosOfTheControlledP95ToDcc) {
             std::string::npos) << md;
   EXPECT_NE(md.find("| pp | error: SUMO failed | | | | | | |\n"), std::string::npos) << md;
   EXPECT_NE(md.find("relative to DCC's (0.400 m/s³): sumo-instant 4500×."), std::string::npos) << md;
-  const auto columns = [](const std::string& line) { return std::count(line.begin(), line.end(), '|'); };
+  const auto columns = [](const std::string& line) {  // cell borders: the '|' not escaped as \|
+    long borders = 0;
+    for (std::size_t i = 0; i < line.size(); ++i) borders += line[i] == '|' && (i == 0 || line[i - 1] != '\\');
+    return borders;
+  };
   std::istringstream lines(md);
   std::string line;
   std::vector<long> counts;

@@ -113,6 +113,7 @@ struct CompareOptions {
 
 struct Comparison {
   std::vector<ComparisonRow> rows;
+  RunKind kind = RunKind::single_ego;  ///< the runs' (tableKind)
   std::filesystem::path csv, markdown;
   std::vector<std::filesystem::path> plots;  ///< overlay PNGs
   std::string plot_warning;                  ///< non-empty when plotting failed
