@@ -13,6 +13,7 @@
 namespace {
 
 namespace fs = std::filesystem;
+using ccpilot::testing::csvRows;
 using ccpilot::testing::readFile;
 using ccpilot::testing::renamedEgoScenario;
 using ccpilot::testing::runCcpilot;
@@ -27,23 +28,8 @@ constexpr double kInstantOverDccAtLeast = 100.0;
 
 /// comparison.csv as controller → column → cell.
 std::map<std::string, std::map<std::string, std::string>> readTable(const fs::path& file) {
-  std::istringstream in(readFile(file));
-  const auto split = [](const std::string& line) {
-    std::vector<std::string> cells;
-    std::stringstream s(line);
-    for (std::string cell; std::getline(s, cell, ',');) cells.push_back(cell);
-    if (!line.empty() && line.back() == ',') cells.push_back("");
-    return cells;
-  };
-  std::string line;
-  std::getline(in, line);
-  const auto header = split(line);
   std::map<std::string, std::map<std::string, std::string>> table;
-  while (std::getline(in, line)) {
-    const auto cells = split(line);
-    EXPECT_EQ(cells.size(), header.size()) << line;
-    for (std::size_t i = 1; i < std::min(cells.size(), header.size()); ++i) table[cells[0]][header[i]] = cells[i];
-  }
+  for (auto& row : csvRows(file)) table[row.at("controller")] = std::move(row);
   return table;
 }
 

@@ -5,9 +5,6 @@
 
 #include <filesystem>
 #include <fstream>
-#include <map>
-#include <sstream>
-#include <vector>
 
 #include "../support/fake_slurm.hpp"
 #include "../support/tool_run.hpp"
@@ -15,6 +12,7 @@
 namespace {
 
 namespace fs = std::filesystem;
+using ccpilot::testing::csvRows;
 using ccpilot::testing::fakeSlurmCalls;
 using ccpilot::testing::readFile;
 using ccpilot::testing::runCcpilot;
@@ -110,29 +108,6 @@ TEST(SweepCommand, SlurmOptionsNeedSlurmAndExcludeIndexAndCollect) {
     EXPECT_EQ(r.exit_code, 2) << args << r.out << r.err;
     EXPECT_NE(r.err.find("excludes"), std::string::npos) << args << r.err;
   }
-}
-
-/// sweep.csv's rows as column → cell (split at commas: no cell of these holds one).
-std::vector<std::map<std::string, std::string>> csvRows(const fs::path& file) {
-  const auto split = [](const std::string& line) {
-    std::vector<std::string> cells;
-    std::stringstream s(line);
-    for (std::string cell; std::getline(s, cell, ',');) cells.push_back(cell);
-    if (!line.empty() && line.back() == ',') cells.push_back("");
-    return cells;
-  };
-  std::istringstream in(readFile(file));
-  std::string line;
-  std::getline(in, line);
-  const auto header = split(line);
-  std::vector<std::map<std::string, std::string>> rows;
-  while (std::getline(in, line)) {
-    const auto cells = split(line);
-    EXPECT_EQ(cells.size(), header.size()) << line;
-    auto& row = rows.emplace_back();
-    for (std::size_t i = 0; i < std::min(cells.size(), header.size()); ++i) row[header[i]] = cells[i];
-  }
-  return rows;
 }
 
 TEST(SweepCommand, PenetrationStudyOverTheFleetShare) {
