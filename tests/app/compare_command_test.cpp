@@ -13,6 +13,7 @@
 namespace {
 
 namespace fs = std::filesystem;
+using ccpilot::testing::csvRows;
 using ccpilot::testing::readFile;
 using ccpilot::testing::renamedEgoScenario;
 using ccpilot::testing::runCcpilot;
@@ -27,23 +28,8 @@ constexpr double kInstantOverDccAtLeast = 100.0;
 
 /// comparison.csv as controller → column → cell.
 std::map<std::string, std::map<std::string, std::string>> readTable(const fs::path& file) {
-  std::istringstream in(readFile(file));
-  const auto split = [](const std::string& line) {
-    std::vector<std::string> cells;
-    std::stringstream s(line);
-    for (std::string cell; std::getline(s, cell, ',');) cells.push_back(cell);
-    if (!line.empty() && line.back() == ',') cells.push_back("");
-    return cells;
-  };
-  std::string line;
-  std::getline(in, line);
-  const auto header = split(line);
   std::map<std::string, std::map<std::string, std::string>> table;
-  while (std::getline(in, line)) {
-    const auto cells = split(line);
-    EXPECT_EQ(cells.size(), header.size()) << line;
-    for (std::size_t i = 1; i < std::min(cells.size(), header.size()); ++i) table[cells[0]][header[i]] = cells[i];
-  }
+  for (auto& row : csvRows(file)) table[row.at("controller")] = std::move(row);
   return table;
 }
 
@@ -94,6 +80,24 @@ TEST(CompareCommand, EgoOptionReachesEveryRun) {
   ASSERT_EQ(named.exit_code, 0) << named.out << named.err;
   for (const char* c : {"dcc", "sumo-instant"})
     EXPECT_NE(readFile(dir.path() / "cmp" / c / "summary.json").find("\"car7\""), std::string::npos) << c;
+}
+
+TEST(CompareCommand, FleetShareReachesEveryRunAndTheTableHasTheFleetColumns) {
+  const ScratchDir dir;
+  const auto r = runCcpilot("compare sumo_scenarios/motorway_fleet --controllers dcc,sumo-instant --ego-share 0.3 "
+                            "--end 20 --jobs 2 --out '" + dir.path().string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("| controller | controlled |"), std::string::npos) << r.out;
+  const auto table = readTable(dir.path() / "comparison.csv");
+  ASSERT_EQ(table.size(), 2u);
+  // The same vehicles selected (the share is drawn from the seed): ccpilot or SUMO drives them.
+  EXPECT_GT(std::stoi(table.at("dcc").at("controlled")), 0);
+  EXPECT_EQ(table.at("dcc").at("controlled"), table.at("sumo-instant").at("controlled"));
+  for (const char* c : {"dcc", "sumo-instant"})
+    EXPECT_NE(readFile(dir.path() / c / "summary.json").find("\"share\": 0.3"), std::string::npos) << c;
+  EXPECT_LT(std::stod(table.at("dcc").at("controlled_peak_avg_j_lat_max")), 1.0);
+  EXPECT_TRUE(fs::exists(dir.path() / "compare_fleet.png")) << r.err;
+  EXPECT_NE(r.out.find("<controller>/ with each run's fcd.xml, summary.json, vehicles.csv)"), std::string::npos) << r.out;
 }
 
 TEST(CompareCommand, ProgressComesBeforeTheTable) {
