@@ -546,6 +546,15 @@ TEST(ReplayInput, PlanLineWithoutIdAndNoEgoIsRejected) {
   summary.erase("ego");
   summary["fleet"] = {{"controlled", {"ego"}}};
   std::ofstream(run / "summary.json") << summary.dump();
+  // Lines as older runs wrote them, without "id".
+  std::stringstream lines(readFile(run / "plans.jsonl"));
+  std::ofstream plans(run / "plans.jsonl");
+  for (std::string line; std::getline(lines, line);) {
+    auto j = nlohmann::json::parse(line);
+    j.erase("id");
+    plans << j.dump() << "\n";
+  }
+  plans.close();
   const ToolRun r = runCcpilot("replay '" + run.string() + "'", "env -u DISPLAY");
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_NE(r.err.find("plans.jsonl:1: a line without \"id\", and summary.json names no \"ego\""), std::string::npos)
