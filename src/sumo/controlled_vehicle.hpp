@@ -48,6 +48,9 @@ class ControlledVehicle {
     params_.ego_width = Api::Vehicle::getWidth(id);
     params_.max_speed = Api::Vehicle::getMaxSpeed(id);
     params_.speed_factor = Api::Vehicle::getSpeedFactor(id);
+    // Standing no closer than its vType's minGap: what SUMO's collision
+    // check (and its drivers behind) take as the least gap.
+    params_.standstill_gap = std::max(params_.standstill_gap, Api::Vehicle::getMinGap(id));
     params_.lateral = options.driver == EgoDriver::dcc ? control::LateralController::dcc
                                                        : control::LateralController::pure_pursuit;
     controller_.emplace(window_.corridor(), params_, options.commands);

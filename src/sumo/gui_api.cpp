@@ -237,6 +237,9 @@ int Gui::Vehicle::getRouteIndex(const std::string& id) {
 std::vector<libsumo::TraCINextTLSData> Gui::Vehicle::getNextTLS(const std::string& id) {
   return guarded([&] { return libtraci::Vehicle::getNextTLS(id); });
 }
+double Gui::Vehicle::getMinGap(const std::string& id) {
+  return guarded([&] { return libtraci::Vehicle::getMinGap(id); });
+}
 double Gui::Vehicle::getLanePosition(const std::string& id) {
   return guarded([&] { return libtraci::Vehicle::getLanePosition(id); });
 }

@@ -64,6 +64,7 @@ struct Gui {
     static void add(const std::string& id, const std::string& route, const std::string& type);
     static void remove(const std::string& id);
     static double getSpeedFactor(const std::string& id);
+    static double getMinGap(const std::string& id);
     static std::string getLaneID(const std::string& id);
     static std::vector<std::string> getRoute(const std::string& id);
     static int getRouteIndex(const std::string& id);

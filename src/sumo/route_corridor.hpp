@@ -94,7 +94,7 @@ class CorridorCache {
 };
 
 /// The corridor a vehicle drives on: over a window of its route's edges, from
-/// kBehindM behind it to at least `ahead_m` ahead, built anew when less than
+/// kBehindM behind it to at least `ahead_m` beyond its edge, built anew when less than
 /// half of that is left ahead, so a route of 100 km costs no more at any time
 /// than a few km of it; and over its new route when SUMO reroutes it.
 template <class Api>
@@ -161,7 +161,10 @@ class CorridorWindow {
     position_ = std::min(index, route_.size() - 1);
     std::size_t first = position_, last = position_ + 1;
     for (double behind = 0.0; first > start_ && behind < kBehindM;) behind += length_[--first];
-    for (double ahead = length_[position_]; last < route_.size() && ahead < ahead_m_;) ahead += length_[last++];
+    // At least ahead_m_ beyond the end of the vehicle's edge (it may be
+    // anywhere on it): else a long edge would be a window of its own, ending
+    // just ahead of a vehicle near its end.
+    for (double ahead = 0.0; last < route_.size() && ahead < ahead_m_;) ahead += length_[last++];
     const auto build = [&] {
       return std::make_shared<const control::Corridor>(routeEdges<Api>(route_, first, vclass_, last));
     };

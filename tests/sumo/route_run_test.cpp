@@ -196,6 +196,39 @@ TEST(RouteRun, RerouteBySumoIsFollowedOnANewCorridor) {
   }
 }
 
+TEST(RouteRun, EdgeLongerThanTheCorridorIsDrivenOnPastItsEnd) {
+  // Two straight 3 km edges, the corridor reaching 1 km ahead, the ego
+  // departing 100 m before the first edge's end: its corridor must reach
+  // past that end (a window of the first edge alone held it there).
+  const fs::path dir = fs::temp_directory_path() / ("ccpilot_long_edges_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::ofstream(dir / "long.nod.xml") << R"(<nodes><node id="w" x="0" y="0"/><node id="m" x="3000" y="0"/>
+    <node id="e" x="6000" y="0"/></nodes>)";
+  std::ofstream(dir / "long.edg.xml") << R"(<edges><edge id="a" from="w" to="m" numLanes="2" speed="30"/>
+    <edge id="b" from="m" to="e" numLanes="2" speed="30"/></edges>)";
+  const std::string netconvert = "cd '" + dir.string() +
+                                 "' && netconvert -n long.nod.xml -e long.edg.xml -o long.net.xml > /dev/null";
+  ASSERT_EQ(std::system(netconvert.c_str()), 0);
+  std::ofstream(dir / "long.rou.xml") << R"(<routes>
+    <vType id="car" vClass="passenger" length="5" width="1.8" maxSpeed="36" speedDev="0" sigma="0"/>
+    <route id="through" edges="a b"/>
+    <vehicle id="ego" type="car" route="through" depart="0" departPos="2900" departSpeed="25"/>
+</routes>)";
+  std::ofstream(dir / "long.sumocfg") << R"(<configuration>
+    <input><net-file value="long.net.xml"/><route-files value="long.rou.xml"/></input>
+    <time><begin value="0"/><end value="200"/><step-length value="0.1"/></time>
+    <report><xml-validation value="never"/><xml-validation.net value="never"/><xml-validation.routes value="never"/></report>
+</configuration>)";
+  RunOptions o;
+  o.corridor_ahead_m = 1000.0;
+  o.out_dir = dir / "out";
+  o.progress = false;
+  const RunResult r = runScenario(loadScenario(dir), o);
+  ASSERT_TRUE(r.ok) << r.message;
+  expectCompletedOnRoute(r.summary);
+}
+
 TEST(RouteRun, UnreachableRouteIsAClearError) {
   // long_route's ego given a route whose edges do not connect.
   const fs::path dir = fs::temp_directory_path() / ("ccpilot_route_broken_" + std::to_string(::getpid()));
