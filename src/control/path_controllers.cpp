@@ -95,7 +95,11 @@ namespace {
 std::optional<Path> planTo(const Configuration& q, const ReferencePath& reference, double s, double distance,
                            const ControllerSettings& settings, std::string& why) {
   const Configuration target = lookaheadTarget(reference, s, distance, settings.bounds.kappa_max);
-  geometry::PlanResult plan = geometry::planDcc(q, target, settings.bounds, settings.alphas);
+  // Turns the short way only: where none reaches the target the controller's
+  // fallbacks (previous plan, farther target, unwind) drive, as the paper's
+  // DCC controller does; a loop the long way round is a planner answer.
+  geometry::PlanResult plan =
+      geometry::planDcc(q, target, settings.bounds, settings.alphas, geometry::Loops::never);
   if (plan.status == PlanStatus::error) throw std::runtime_error("DCC controller: " + plan.message);
   if (plan.ok()) return std::move(plan.path);
   std::ostringstream note;

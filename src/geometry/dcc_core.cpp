@@ -183,9 +183,18 @@ Scan scanCore(const Core& core) {
   }
   add_known(0.0, Vec(1.0, 0.0));
   add(core.turning);
-  if (core.start.kind == EndKind::sitting) add(sittingDeflection(core.start, core.sigma.a1, core.sigma.a2));
+  // Where a turn first reaches a sitting end's curvature, |δ| = κ²/σ. A turn
+  // the long way reaches it beyond 2π − |δ| in the scan's coordinate where
+  // κ²/σ is in [π, 2π) (below π every loop reaches it).
+  auto loop_break = [](double deflection, bool long_way) {
+    return long_way && std::abs(deflection) >= kPi && std::abs(deflection) < 2.0 * kPi ? longWay(deflection)
+                                                                                        : deflection;
+  };
+  if (core.start.kind == EndKind::sitting)
+    add(loop_break(sittingDeflection(core.start, core.sigma.a1, core.sigma.a2), core.ways.long_a));
   if (core.goal.kind == EndKind::sitting)
-    add(wrapNear(core.turning - sittingDeflection(core.goal, core.sigma.b1, core.sigma.b2)));
+    add(wrapNear(core.turning -
+                 loop_break(sittingDeflection(core.goal, core.sigma.b1, core.sigma.b2), core.ways.long_b)));
   // The uniform samples come first and in order: sort the rest and merge.
   std::sort(samples.begin() + kUniformSamples, samples.begin() + scan.size);
   std::array<Sample, kMaxScanSamples> merged;
@@ -333,6 +342,9 @@ double lengthBound(const Core& core, const Scan& scan, int lo, int hi) {
     excess_a = std::min(excess_a, a.length() - a.displacement.norm());
     excess_b = std::min(excess_b, b.length() - b.displacement.norm());
   }
+  // A turn the long way: its excess is not monotone there, its half turn's bounds it.
+  if (core.ways.long_a) excess_a = core.loop_a.excess;
+  if (core.ways.long_b) excess_b = core.loop_b.excess;
   return std::max(turn_a + turn_b, core.chord_length + excess_a + excess_b) + core.fixed_length;
 }
 

@@ -13,20 +13,40 @@ struct Sharpness {
   double a1, a2, b1, b2;
 };
 
+// Which way round each turn goes to θC (to θB). The short way, |δ| ≤ π, is
+// the deflection wrapped to (−π, π], as the paper has it. The long way is a
+// loop to the other side, δ − 2π sign δ (|δ| ≥ π): it reaches the goals the
+// short ways cannot (nearly parallel or antiparallel ones behind or beside
+// the start, the antiparallel one on its own line), the paper's "any target
+// configuration". Loops are searched only where the short ways find nothing.
+struct Ways {
+  bool long_a = false, long_b = false;
+  bool any() const { return long_a || long_b; }
+};
+
+// The long way round for a short-way deflection; for δ = 0 a full circle,
+// which no shortest path holds (Core::evaluate marks it invalid).
+inline double longWay(double deflection) { return deflection - std::copysign(2.0 * kPi, deflection); }
+
 // A DCC between two κ = 0 configurations qA, qB (paper eq. 13–17).
 struct Core {
-  Core(const End& s, const End& g, Sharpness sharpness, double kappa_limit, double length_limit)
-      : start(s), goal(g), sigma(sharpness), max_length(length_limit),
+  Core(const End& s, const End& g, Sharpness sharpness, double kappa_limit, double length_limit,
+       Ways turn_ways = {})
+      : start(s), goal(g), sigma(sharpness), ways(turn_ways), max_length(length_limit),
         u_a(unit(s.core.theta)), u_b(unit(g.core.theta)),
         chord(position(g.core) - position(s.core)), chord_length(chord.norm()),
         fixed_length(fixedLength(s) + fixedLength(g)),
         turning(wrapAngle(g.core.theta - s.core.theta)),
         shape_a(sharpness.a1, sharpness.a2, std::min(kappa_limit, s.peak_limit)),
-        shape_b(sharpness.b1, sharpness.b2, std::min(kappa_limit, g.peak_limit)) {}
+        shape_b(sharpness.b1, sharpness.b2, std::min(kappa_limit, g.peak_limit)) {
+    if (ways.long_a) loop_a = loopFloor(shape_a);
+    if (ways.long_b) loop_b = loopFloor(shape_b);
+  }
 
   const End& start;
   const End& goal;
   Sharpness sigma;
+  Ways ways;
   double max_length;  // longer solutions are degenerate (near-parallel lines), not paths
   Vec u_a, u_b;       // directions of lA and lB (the θA, θB of eq. 15–16)
   Vec chord;          // qB − qA
@@ -34,6 +54,18 @@ struct Core {
   double fixed_length;  // what the ends add to the core's length (fixedLength)
   double turning;     // θB − θA, wrapped: the deflections of turns A and B add up to it
   TurnShape shape_a, shape_b;
+  // Below what a turn the long way (|δ| ≥ π) cannot go: its length grows with
+  // |δ|, and its excess of length over displacement, not monotone there, is
+  // least at the half turn (the excess 2π/κ − 2/κ of an arc of radius 1/κ
+  // rises from π on; clothoids only add length). Zero the short way.
+  struct LoopFloor {
+    double length = 0.0, excess = 0.0;
+  };
+  LoopFloor loop_a, loop_b;
+  static LoopFloor loopFloor(const TurnShape& shape) {
+    const Turn half = makeTurn(kPi, Vec(-1.0, 0.0), shape);
+    return {half.length(), half.length() - half.displacement.norm()};
+  }
 
   struct Eval {
     Turn a, b;
@@ -58,9 +90,14 @@ struct Core {
     e.u_c = u_c;
     // u(θB − θC) from the unit vectors of the headings.
     const Vec rotation_b(u_c.dot(u_b), cross(u_c, u_b));
-    e.a = makeTurn(deflection_a, rotation_a, shape_a);
-    e.b = makeTurn(deflection_b, rotation_b, shape_b);
+    // A turn the long way has the same u(δ): only its deflection changes.
+    e.a = makeTurn(ways.long_a ? longWay(deflection_a) : deflection_a, rotation_a, shape_a);
+    e.b = makeTurn(ways.long_b ? longWay(deflection_b) : deflection_b, rotation_b, shape_b);
     e.valid = e.a.sign == 0.0 || e.b.sign == 0.0 || (turnMeets(e.a, start) && turnMeets(e.b, goal));
+    // A loop of a vanished turn is a full circle: never part of a shortest path.
+    if (ways.any() && ((ways.long_a && std::abs(deflection_a) <= kNegligibleDeflection) ||
+                       (ways.long_b && std::abs(deflection_b) <= kNegligibleDeflection)))
+      e.valid = false;
     e.residual = chord - rotate(e.a.displacement, u_a) - rotate(e.b.displacement, u_c);
     return e;
   }

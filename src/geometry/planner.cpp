@@ -109,7 +109,7 @@ Draft sccFromOrigin(const Configuration& start, const Configuration& goal,
 }
 
 Draft dccFromOrigin(const Configuration& start, const Configuration& goal,
-                    const CurvatureBounds& bounds, const ClothoidAlphas& alphas) {
+                    const CurvatureBounds& bounds, const ClothoidAlphas& alphas, Loops loops) {
   const Sharpness sigma{sharpnessFromAlpha(alphas.a1, bounds), sharpnessFromAlpha(alphas.a2, bounds),
                         sharpnessFromAlpha(alphas.b1, bounds), sharpnessFromAlpha(alphas.b2, bounds)};
   // The end treatments' cores, from the lowest bound up: a core's path is at
@@ -139,20 +139,28 @@ Draft dccFromOrigin(const Configuration& start, const Configuration& goal,
   CoreSolution best;
   const End *best_start = nullptr, *best_goal = nullptr;
   const double length_limit = maxLength(start, goal, bounds);
-  for (int i = 0; i < count && pairings[i].bound < best.length; ++i) {
-    // Nor is it shorter than a Dubins path at κmax: worth computing once a
-    // path is found, to skip a scan.
-    const End &s = *pairings[i].s, &g = *pairings[i].g;
-    if (std::isfinite(best.length) &&
-        dubinsLength(s.core, g.core, bounds.kappa_max) + fixedLength(s) + fixedLength(g) >= best.length)
-      continue;
-    const CoreSolution sol = solveCore(Core{s, g, sigma, bounds.kappa_max, length_limit}, best.length);
-    if (sol.length < best.length) {
-      best = sol;
-      best_start = &s;
-      best_goal = &g;
+  auto search = [&](Ways ways) {
+    for (int i = 0; i < count && pairings[i].bound < best.length; ++i) {
+      // Nor is it shorter than a Dubins path at κmax: worth computing once a
+      // path is found, to skip a scan.
+      const End &s = *pairings[i].s, &g = *pairings[i].g;
+      if (std::isfinite(best.length) &&
+          dubinsLength(s.core, g.core, bounds.kappa_max) + fixedLength(s) + fixedLength(g) >= best.length)
+        continue;
+      const CoreSolution sol = solveCore(Core{s, g, sigma, bounds.kappa_max, length_limit, ways}, best.length);
+      if (sol.length < best.length) {
+        best = sol;
+        best_start = &s;
+        best_goal = &g;
+      }
     }
-  }
+  };
+  search(Ways{});
+  // Only where no turn the short way joins the ends, a loop (paper §2.2: any
+  // target configuration): goals nearly parallel or antiparallel behind or
+  // beside the start. Where the short ways have a path, it stands.
+  if (!std::isfinite(best.length) && loops == Loops::when_needed)
+    for (const Ways ways : {Ways{true, false}, Ways{false, true}, Ways{true, true}}) search(ways);
   if (!std::isfinite(best.length)) return noSolution("no DCC path satisfies the bounds for this query");
   return {PlanStatus::ok, "", assemble(start, *best_start, *best_goal, best)};
 }
@@ -182,12 +190,12 @@ PlanResult planScc(const Configuration& start, const Configuration& goal,
 }
 
 PlanResult planDcc(const Configuration& start, const Configuration& goal,
-                   const CurvatureBounds& bounds, const ClothoidAlphas& alphas) {
+                   const CurvatureBounds& bounds, const ClothoidAlphas& alphas, Loops loops) {
   if (auto e = checkQuery(start, goal, bounds,
                           {{"a1", alphas.a1}, {"a2", alphas.a2}, {"b1", alphas.b1}, {"b2", alphas.b2}}))
     return errorResult(*e);
   return planFromOrigin(start, goal, [&](const Configuration& s, const Configuration& g) {
-    return dccFromOrigin(s, g, bounds, alphas);
+    return dccFromOrigin(s, g, bounds, alphas, loops);
   });
 }
 

@@ -175,9 +175,26 @@ TEST(PlanCommand, BoundsAndAlphasReachThePlanner) {
   EXPECT_TRUE(saw_sigma_max);
 }
 
-TEST(PlanCommand, NoSolutionIsAnAnswerNotAnError) {
-  // Straight behind with the opposite heading needs a loop, which DCC has not.
+TEST(PlanCommand, AGoalOnlyALoopReachesIsPlannedWithTheLoop) {
+  // Straight behind with the opposite heading: no DCC turns the short way there;
+  // the planner answers with a loop (a turn the long way round).
   const ToolRun run = runCcpilot("plan --start 0,0,0,0 --goal -5,0,3.141592653589793,0");
+  EXPECT_EQ(run.exit_code, 0) << run.err;
+  const json plan = json::parse(run.out);
+  EXPECT_EQ(plan.at("status"), "ok") << plan;
+  expectConfiguration(plan.at("goal"), -5, 0, 3.141592653589793, 0);
+  expectConsistentSegments(plan, 0.0);
+  double turning = 0.0;
+  for (const json& seg : plan.at("segments")) {
+    const double length = seg.at("length"), kappa = seg.at("kappa"), sigma = seg.at("sigma");
+    turning += std::abs(length * (kappa + 0.5 * sigma * length));
+  }
+  EXPECT_GT(turning, 3.141592653589793);
+}
+
+TEST(PlanCommand, NoSolutionIsAnAnswerNotAnError) {
+  // The line-free lane change has no path to a goal behind the start.
+  const ToolRun run = runCcpilot("plan --start 0,0,0,0 --goal -5,0,3.141592653589793,0 --lane-change");
   EXPECT_EQ(run.exit_code, 0) << run.err;
   const json plan = json::parse(run.out);
   EXPECT_EQ(plan.at("status"), "no_solution");
@@ -191,7 +208,7 @@ TEST(PlanCommand, BatchAnswersEveryQueryInOrder) {
       "# x0 y0 theta0 kappa0 x1 y1 theta1 kappa1\n"  // 1: comment
       "0 0 0 0 10 2 0 0\n"                          // 2: lane change
       "\n"                                          // 3: blank
-      "0 0 0 0 -5 0 3.141592653589793 0\n"          // 4: no solution
+      "0 0 0 0 -5 0 3.141592653589793 0\n"          // 4: a loop
       "0 0 0 0 10 2 0\n"                            // 5: seven numbers
       "  \t # only a comment\n"                     // 6: skipped
       "0 0 0 0.3 8 -3 -0.6 0.2   # curved ends\n"   // 7: ok, trailing comment
@@ -206,7 +223,8 @@ TEST(PlanCommand, BatchAnswersEveryQueryInOrder) {
   EXPECT_EQ(plans[0].at("status"), "ok");
   expectConfiguration(plans[0].at("goal"), 10, 2, 0, 0);
   expectConsistentSegments(plans[0], 0.0);
-  EXPECT_EQ(plans[1].at("status"), "no_solution");
+  EXPECT_EQ(plans[1].at("status"), "ok");
+  expectConsistentSegments(plans[1], 0.0);
   EXPECT_EQ(plans[2].at("status"), "error");
   EXPECT_NE(plans[2].at("message").get<std::string>().find("line 5"), std::string::npos) << plans[2];
   EXPECT_EQ(plans[3].at("status"), "ok");
@@ -222,7 +240,7 @@ TEST(PlanCommand, BatchAnswersEveryQueryInOrder) {
 
 TEST(PlanCommand, BatchWithoutMalformedLinesExitsZero) {
   // no_solution is an answer: it does not make the run fail.
-  const ToolRun run = runCcpilot("plan --batch -", "0 0 0 0 10 2 0 0\n0 0 0 0 -5 0 3.14159 0\n");
+  const ToolRun run = runCcpilot("plan --batch - --speed 25 --lane-change", "0 0 0 0 180 3.5 0 0\n0 0 0 0 -5 0 3.14159 0\n");
   EXPECT_EQ(run.exit_code, 0) << run.err;
   const std::vector<std::string> lines = run.lines();
   ASSERT_EQ(lines.size(), 2u);

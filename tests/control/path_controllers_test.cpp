@@ -127,15 +127,19 @@ TEST(DccController, PlansToTheLookaheadTargetFromTheVehicle) {
 
 TEST(DccController, FallsBackWithoutACurvatureJumpWhenThereIsNoPath) {
   // A reference running the other way: the targets at LA and 2·LA lie on the
-  // vehicle's own line, facing it. The planner finds no DCC to such a target
-  // (checked first, so that this test says so if it ever does).
+  // vehicle's own line, facing it. No DCC turning the short way reaches such a
+  // target (checked first, so that this test says so if it ever does); a loop
+  // would, which the controller leaves to its fallbacks (path_controllers.cpp).
   const ReferencePath line = ReferencePath::polyline({{20, 0}, {-20, 0}});
   const ControllerSettings s = paperSettings(ControllerKind::dcc, 1.0, 5.0);
   const Configuration q{10.0, 0.0, 0.0, 0.0};
-  for (double distance : {5.0, 10.0})
-    ASSERT_EQ(geometry::planDcc(q, lookaheadTarget(line, 10.0, distance, s.bounds.kappa_max), s.bounds, s.alphas).status,
+  for (double distance : {5.0, 10.0}) {
+    const Configuration target = lookaheadTarget(line, 10.0, distance, s.bounds.kappa_max);
+    ASSERT_EQ(geometry::planDcc(q, target, s.bounds, s.alphas, geometry::Loops::never).status,
               geometry::PlanStatus::no_solution)
         << distance;
+    ASSERT_TRUE(geometry::planDcc(q, target, s.bounds, s.alphas).ok()) << distance;
+  }
   const Command unwound = dccCommand(q, line, 10.0, s);
   EXPECT_EQ(unwound.source, CommandSource::unwind);
   EXPECT_NE(unwound.note.find("no DCC path to the target at 5 m"), std::string::npos) << unwound.note;

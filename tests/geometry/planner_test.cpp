@@ -74,12 +74,41 @@ TEST(Dcc, FindsTheShortPathWhoseFeasibleThetaCEndsAtAHalfTurn) {
   EXPECT_LE(r.path.length(), 16.5);
 }
 
-TEST(Dcc, UnreachableGoalIsNoSolutionNotError) {
+TEST(Dcc, WithoutLoopsAGoalTheShortWaysCannotReachIsNoSolutionNotError) {
   // A goal right behind with the opposite heading needs a loop.
-  const PlanResult r = planDcc({0, 0, 0, 0}, {-5, 0, kPi, 0}, kPaperBounds);
+  const PlanResult r = planDcc({0, 0, 0, 0}, {-5, 0, kPi, 0}, kPaperBounds, {}, Loops::never);
   EXPECT_EQ(r.status, PlanStatus::no_solution);
   EXPECT_FALSE(r.message.empty());
   EXPECT_TRUE(r.path.empty());
+}
+
+TEST(Dcc, GoalsTheShortWaysCannotReachGetALoop) {
+  // The antiparallel goal on the start's own line, behind and ahead (README's
+  // old limit), and goals of steering_functions' workload that no short-way
+  // DCC reaches: nearly parallel behind, nearly antiparallel beside the start.
+  const CurvatureBounds peer{1.0, 1.0, 1.0};  // steering_functions' workload: kappa_max 1, sigma 1
+  struct Goal { Configuration start, goal; CurvatureBounds bounds; };
+  const Goal goals[] = {
+      {{0, 0, 0, 0}, {-5, 0, kPi, 0}, kPaperBounds},
+      {{0, 0, 0, 0}, {-5, 0, kPi, 0}, peer},
+      {{0, 0, 0, 0}, {5, 0, kPi, 0}, peer},
+      // three of the 13 + 13 peer queries (printed by dcc_same_queries.cpp with FAILS=1)
+      {{-2.1493724025629923, -1.0818402006354546, 2.2451665921137609, 0},
+       {-1.5119447508072099, -5.927145153872015, 2.2304896576942399, 0}, peer},
+      {{7.9527483548387536, 3.9255586198593626, -2.9715651407540173, 0},
+       {11.959570472443644, 8.2186692134840911, -2.9812051275415081, 0}, peer},
+      {{0.7285149773687003, -2.0373567746472752, -0.61714533895178914, 0.98827807312525207},
+       {-3.1827109828357933, -0.70149924630529981, -0.30972513598899187, -0.59615540514545584}, peer}};
+  for (const Goal& g : goals) {
+      SCOPED_TRACE(::testing::Message() << g.goal.x << ", " << g.goal.y << ", " << g.goal.theta << " sigma "
+                                        << g.bounds.sigma_min);
+      const CurvatureBounds& b = g.bounds;
+      ASSERT_EQ(planDcc(g.start, g.goal, b, {}, Loops::never).status, PlanStatus::no_solution);
+      const PlanResult r = planDcc(g.start, g.goal, b);
+      ASSERT_TRUE(r.ok()) << r.message;
+      EXPECT_EQ(pathDefects(r.path, g.start, g.goal, b), "");
+      EXPECT_GT(r.path.totalTurning(), kPi);  // a turn the long way round
+  }
 }
 
 // ---- randomized property test (≥ 1e5 queries) --------------------------

@@ -47,7 +47,9 @@ struct Query {
 };
 
 PlanResult plan(Planner planner, const Query& q, const Configuration& from, double sigma_hint) {
-  return planner == Planner::dcc ? planDcc(from, q.goal, q.bounds, q.alphas)
+  // The receding-horizon premise is the short ways' (planner.hpp): a loop,
+  // planned only where they have no path, is not replanned to its rest.
+  return planner == Planner::dcc ? planDcc(from, q.goal, q.bounds, q.alphas, Loops::never)
                                  : planSmoothDcc(from, q.goal, q.bounds, sigma_hint);
 }
 

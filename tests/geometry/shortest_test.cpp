@@ -341,9 +341,14 @@ TEST(DccShortest, NoPathOfTheFamilyIsShorterThanThePlan) {
                    ": " + describe(q));
       const BruteForceDcc oracle(q.start, q.goal, q.bounds);
       const std::optional<Candidate> brute = oracle.shortest();
-      const PlanResult plan = planDcc(q.start, q.goal, q.bounds);
+      // The oracle searches turns the short way; where they have no path a
+      // loop is planned, checked here by the verifier alone.
+      const PlanResult plan = planDcc(q.start, q.goal, q.bounds, {}, Loops::never);
       if (!brute && !plan.ok()) {
         ++neither;
+        const PlanResult loop = planDcc(q.start, q.goal, q.bounds);
+        if (loop.ok()) EXPECT_EQ(testing::pathDefects(loop.path, q.start, q.goal, q.bounds), "");
+        else EXPECT_NE(loop.message.find("longer"), std::string::npos) << loop.message;
         continue;
       }
       if (!plan.ok()) {
@@ -423,10 +428,16 @@ TEST(DccShortest, OracleFindsThePlansOfKnownQueries) {
     ASSERT_TRUE(brute);
     EXPECT_NEAR(brute->length, plan.path.length(), tolerance(plan.path.length()));
   }
-  // A lane change too short for its lateral offset at this sharpness: neither finds a path.
+  // A lane change too short for its lateral offset at this sharpness: no
+  // path turns the short way, a loop does.
   const Query short_lane_change{{0, 0, 0, 0}, {3.19, 0.97, 0, 0}, kPaperBounds};
-  EXPECT_EQ(planDcc(short_lane_change.start, short_lane_change.goal, kPaperBounds).status, PlanStatus::no_solution);
+  EXPECT_EQ(planDcc(short_lane_change.start, short_lane_change.goal, kPaperBounds, {}, Loops::never).status,
+            PlanStatus::no_solution);
   EXPECT_FALSE(BruteForceDcc(short_lane_change.start, short_lane_change.goal, kPaperBounds).shortest());
+  const PlanResult loop = planDcc(short_lane_change.start, short_lane_change.goal, kPaperBounds);
+  ASSERT_TRUE(loop.ok()) << loop.message;
+  EXPECT_EQ(testing::pathDefects(loop.path, short_lane_change.start, short_lane_change.goal, kPaperBounds), "");
+  EXPECT_GT(loop.path.totalTurning(), 2.0 * kPi - 0.1);
 }
 
 }  // namespace

@@ -52,8 +52,15 @@ PlanResult planScc(const Configuration& start, const Configuration& goal,
 /// Replanned from a point of its own plan (Path::at) to the same goal with the
 /// same bounds and one α for all four clothoids, it returns ok and a path no
 /// longer than the plan's rest (up to rounding): the receding-horizon premise.
+/// Each turn goes the short way (|δ| ≤ π, the paper's eq. 13–18); only where
+/// no such path exists, and with Loops::when_needed, a turn goes the long way
+/// round (a loop, |δ| > π), so that every goal is reached (the paper: any
+/// target configuration), nearly parallel and antiparallel ones behind or
+/// beside the start among them. Loops::never answers no_solution there instead.
+enum class Loops { when_needed, never };
 PlanResult planDcc(const Configuration& start, const Configuration& goal,
-                   const CurvatureBounds& bounds, const ClothoidAlphas& alphas = {});
+                   const CurvatureBounds& bounds, const ClothoidAlphas& alphas = {},
+                   Loops loops = Loops::when_needed);
 
 /// Line-free DCC for lane changes: four clothoids (plus arcs where |κ| reaches
 /// kappa_max) of one common sharpness, solved for that sharpness and θC so the
