@@ -129,7 +129,9 @@ struct ScanRotations {
 
 }  // namespace
 
-Scan scanCore(const Core& core) {
+// scanCore for a core of short-way turns (kLoops false) or with loops.
+template <bool kLoops>
+Scan scanWays(const Core& core) {
   static const ScanRotations rotations;
   const double theta_a = core.start.core.theta;
   const double chord_length = core.chord_length;
@@ -210,7 +212,7 @@ Scan scanCore(const Core& core) {
     // turning 0 it is −π at δA = π, where wrapNear would give +π.
     double deflection_b = side * kPi;
     if (side == 0) deflection_b = deflection == kPi && core.turning == 0.0 ? -kPi : wrapNear(core.turning - deflection);
-    scan.eval[i] = core.evaluate(deflection, deflection_b, rotation_a, rotate(core.u_a, rotation_a));
+    scan.eval[i] = core.evaluate<kLoops>(deflection, deflection_b, rotation_a, rotate(core.u_a, rotation_a));
   }
   for (int i = 0; i + 1 < scan.size; ++i)
     scan.joined[i] = scan.eval[i].valid && scan.eval[i + 1].valid && scan.belowWrap(i) == scan.belowWrap(i + 1);
@@ -278,6 +280,7 @@ double keptEndScale(double g, double g_replaced) {
 // path it gives. The ends themselves are not evaluated again: one may be the
 // limit of a wrap from this side (see Scan), which evaluate() would put on
 // the other side.
+template <bool kLoops>
 void solveRoot(const Core& core, LineSlot slot, double lo, double g_lo, double hi, double g_hi,
                CoreSolution& best) {
   Core::Eval e;
@@ -290,7 +293,7 @@ void solveRoot(const Core& core, LineSlot slot, double lo, double g_lo, double h
     deflection_a = g_hi == g_lo ? 0.5 * (lo + hi) : (lo * g_hi - hi * g_lo) / (g_hi - g_lo);
     if (!(deflection_a > lo && deflection_a < hi)) deflection_a = 0.5 * (lo + hi);
     if (!(deflection_a > lo && deflection_a < hi)) break;
-    e = core.evaluate(deflection_a);
+    e = core.evaluate<kLoops>(deflection_a);
     if (!e.valid) return;
     g = misalignment(core, e, slot);
     if (std::abs(g) < 1e-13 * (1.0 + e.residual.norm()) || hi - lo < 1e-15) break;
@@ -416,11 +419,12 @@ void findSingleLines(const Core& core, const Scan& scan, LineSlot slot, Misalign
 
 // The single-line paths of a bracket. A dip is searched for a sign change
 // first (Brent's minimisation), and both of its roots are solved.
+template <bool kLoops>
 void solveBracket(const Core& core, const Scan& scan, const RootBracket& bracket, const Misalignments& g,
                   CoreSolution& best) {
   const int lo = bracket.lo, hi = bracket.hi, lowest = bracket.lowest;
   if (lowest < 0) {
-    solveRoot(core, bracket.slot, scan.deflection[lo], g[lo], scan.deflection[hi], g[hi], best);
+    solveRoot<kLoops>(core, bracket.slot, scan.deflection[lo], g[lo], scan.deflection[hi], g[hi], best);
     return;
   }
   // sign·g minimised from the lowest sample (parabolic steps, golden-section
@@ -454,12 +458,12 @@ void solveBracket(const Core& core, const Scan& scan, const RootBracket& bracket
       step = golden * previous_step;
     }
     const double u = std::abs(step) >= tolerance ? x + step : x + std::copysign(tolerance, step);
-    const Core::Eval e = core.evaluate(u);
+    const Core::Eval e = core.evaluate<kLoops>(u);
     if (!e.valid) return;
     const double fu = sign * misalignment(core, e, bracket.slot);
     if (fu <= 0.0) {
-      solveRoot(core, bracket.slot, a, sign * fa, u, sign * fu, best);
-      solveRoot(core, bracket.slot, u, sign * fu, b, sign * fb, best);
+      solveRoot<kLoops>(core, bracket.slot, a, sign * fa, u, sign * fu, best);
+      solveRoot<kLoops>(core, bracket.slot, u, sign * fu, b, sign * fb, best);
       return;
     }
     if (fu <= fx) {
@@ -479,10 +483,10 @@ void solveBracket(const Core& core, const Scan& scan, const RootBracket& bracket
   }
 }
 
-}  // namespace
 
-CoreSolution solveCore(const Core& core, double shorter_than) {
-  const Scan scan = scanCore(core);
+template <bool kLoops>
+CoreSolution solveWays(const Core& core, double shorter_than) {
+  const Scan scan = scanWays<kLoops>(core);
   CoreSolution best;
   best.length = shorter_than;
   // A path without lines: the core closes by its turns alone, as the rest of
@@ -505,9 +509,17 @@ CoreSolution solveCore(const Core& core, double shorter_than) {
             [](const RootBracket& x, const RootBracket& y) { return x.length_bound < y.length_bound; });
   for (const RootBracket& bracket : brackets) {
     if (bracket.length_bound >= best.length) break;
-    solveBracket(core, scan, bracket, g[int(bracket.slot)], best);
+    solveBracket<kLoops>(core, scan, bracket, g[int(bracket.slot)], best);
   }
   return best;
+}
+
+}  // namespace
+
+Scan scanCore(const Core& core) { return core.ways.any() ? scanWays<true>(core) : scanWays<false>(core); }
+
+CoreSolution solveCore(const Core& core, double shorter_than) {
+  return core.ways.any() ? solveWays<true>(core, shorter_than) : solveWays<false>(core, shorter_than);
 }
 
 // The segments of a solved core between the actual start and goal.

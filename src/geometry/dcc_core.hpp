@@ -79,24 +79,33 @@ struct Core {
   // The core at θC = θA + δA. Turn B's deflection is taken from the wrapped
   // turning, so at δA = turning it vanishes exactly, as turn A does at δA = 0:
   // the rest of an earlier plan is often just that (see endsMet).
+  // With kLoops the turns go the way `ways` says; without, the short way
+  // (the search's hot path, which pays nothing for loops).
+  template <bool kLoops = false>
   Eval evaluate(double deflection_a) const {
     const Vec rotation_a = unit(deflection_a);
     const Vec u_c = rotate(u_a, rotation_a);
-    return evaluate(deflection_a, wrapNear(turning - deflection_a), rotation_a, u_c);
+    return evaluate<kLoops>(deflection_a, wrapNear(turning - deflection_a), rotation_a, u_c);
   }
 
+  template <bool kLoops = false>
   Eval evaluate(double deflection_a, double deflection_b, const Vec& rotation_a, const Vec& u_c) const {
     Eval e;
     e.u_c = u_c;
     // u(θB − θC) from the unit vectors of the headings.
     const Vec rotation_b(u_c.dot(u_b), cross(u_c, u_b));
-    // A turn the long way has the same u(δ): only its deflection changes.
-    e.a = makeTurn(ways.long_a ? longWay(deflection_a) : deflection_a, rotation_a, shape_a);
-    e.b = makeTurn(ways.long_b ? longWay(deflection_b) : deflection_b, rotation_b, shape_b);
+    if constexpr (kLoops) {
+      // A turn the long way has the same u(δ): only its deflection changes.
+      e.a = makeTurn(ways.long_a ? longWay(deflection_a) : deflection_a, rotation_a, shape_a);
+      e.b = makeTurn(ways.long_b ? longWay(deflection_b) : deflection_b, rotation_b, shape_b);
+    } else {
+      e.a = makeTurn(deflection_a, rotation_a, shape_a);
+      e.b = makeTurn(deflection_b, rotation_b, shape_b);
+    }
     e.valid = e.a.sign == 0.0 || e.b.sign == 0.0 || (turnMeets(e.a, start) && turnMeets(e.b, goal));
     // A loop of a vanished turn is a full circle: never part of a shortest path.
-    if (ways.any() && ((ways.long_a && std::abs(deflection_a) <= kNegligibleDeflection) ||
-                       (ways.long_b && std::abs(deflection_b) <= kNegligibleDeflection)))
+    if (kLoops && ((ways.long_a && std::abs(deflection_a) <= kNegligibleDeflection) ||
+                   (ways.long_b && std::abs(deflection_b) <= kNegligibleDeflection)))
       e.valid = false;
     e.residual = chord - rotate(e.a.displacement, u_a) - rotate(e.b.displacement, u_c);
     return e;

@@ -159,8 +159,12 @@ Draft dccFromOrigin(const Configuration& start, const Configuration& goal,
   // Only where no turn the short way joins the ends, a loop (paper §2.2: any
   // target configuration): goals nearly parallel or antiparallel behind or
   // beside the start. Where the short ways have a path, it stands.
-  if (!std::isfinite(best.length) && loops == Loops::when_needed)
-    for (const Ways ways : {Ways{true, false}, Ways{false, true}, Ways{true, true}}) search(ways);
+  // One loop first, both turns the long way only where one is not enough.
+  if (!std::isfinite(best.length) && loops == Loops::when_needed) {
+    search(Ways{true, false});
+    search(Ways{false, true});
+    if (!std::isfinite(best.length)) search(Ways{true, true});
+  }
   if (!std::isfinite(best.length)) return noSolution("no DCC path satisfies the bounds for this query");
   return {PlanStatus::ok, "", assemble(start, *best_start, *best_goal, best)};
 }
