@@ -330,6 +330,15 @@ struct RootBracket {
   double length_bound;  // no path with θC in the bracket is shorter
 };
 
+// Below what the excess of a turn the long way (|δ| ≥ π) of length over
+// displacement cannot go: not monotone there, it is least at the half turn
+// (an arc's excess |δ|/κ − 2 sin(|δ|/2)/κ rises from π on; the clothoids
+// only add length).
+double loopExcess(const TurnShape& shape) {
+  const Turn half = makeTurn(kPi, Vec(-1.0, 0.0), shape);
+  return half.length() - half.displacement.norm();
+}
+
 // No path with θC between scan samples lo and hi is shorter than this. Turn
 // lengths T grow with |δ| and so does the excess T − |D| of a turn's length
 // over its displacement (checked on a grid of 20000 deflections for 100
@@ -345,9 +354,8 @@ double lengthBound(const Core& core, const Scan& scan, int lo, int hi) {
     excess_a = std::min(excess_a, a.length() - a.displacement.norm());
     excess_b = std::min(excess_b, b.length() - b.displacement.norm());
   }
-  // A turn the long way: its excess is not monotone there, its half turn's bounds it.
-  if (core.ways.long_a) excess_a = core.loop_a.excess;
-  if (core.ways.long_b) excess_b = core.loop_b.excess;
+  if (core.ways.long_a) excess_a = loopExcess(core.shape_a);
+  if (core.ways.long_b) excess_b = loopExcess(core.shape_b);
   return std::max(turn_a + turn_b, core.chord_length + excess_a + excess_b) + core.fixed_length;
 }
 

@@ -38,10 +38,7 @@ struct Core {
         fixed_length(fixedLength(s) + fixedLength(g)),
         turning(wrapAngle(g.core.theta - s.core.theta)),
         shape_a(sharpness.a1, sharpness.a2, std::min(kappa_limit, s.peak_limit)),
-        shape_b(sharpness.b1, sharpness.b2, std::min(kappa_limit, g.peak_limit)) {
-    if (ways.long_a) loop_a = loopFloor(shape_a);
-    if (ways.long_b) loop_b = loopFloor(shape_b);
-  }
+        shape_b(sharpness.b1, sharpness.b2, std::min(kappa_limit, g.peak_limit)) {}
 
   const End& start;
   const End& goal;
@@ -54,18 +51,6 @@ struct Core {
   double fixed_length;  // what the ends add to the core's length (fixedLength)
   double turning;     // θB − θA, wrapped: the deflections of turns A and B add up to it
   TurnShape shape_a, shape_b;
-  // Below what a turn the long way (|δ| ≥ π) cannot go: its length grows with
-  // |δ|, and its excess of length over displacement, not monotone there, is
-  // least at the half turn (the excess 2π/κ − 2/κ of an arc of radius 1/κ
-  // rises from π on; clothoids only add length). Zero the short way.
-  struct LoopFloor {
-    double length = 0.0, excess = 0.0;
-  };
-  LoopFloor loop_a, loop_b;
-  static LoopFloor loopFloor(const TurnShape& shape) {
-    const Turn half = makeTurn(kPi, Vec(-1.0, 0.0), shape);
-    return {half.length(), half.length() - half.displacement.norm()};
-  }
 
   struct Eval {
     Turn a, b;
