@@ -13,10 +13,26 @@ struct Sharpness {
   double a1, a2, b1, b2;
 };
 
+// Which way round each turn goes to θC (to θB). The short way, |δ| ≤ π, is
+// the deflection wrapped to (−π, π], as the paper has it. The long way is a
+// loop to the other side, δ − 2π sign δ (|δ| ≥ π): it reaches the goals the
+// short ways cannot (nearly parallel or antiparallel ones behind or beside
+// the start, the antiparallel one on its own line), the paper's "any target
+// configuration". Loops are searched only where the short ways find nothing.
+struct Ways {
+  bool long_a = false, long_b = false;
+  bool any() const { return long_a || long_b; }
+};
+
+// The long way round for a short-way deflection; for δ = 0 a full circle,
+// which no shortest path holds (Core::evaluate marks it invalid).
+inline double longWay(double deflection) { return deflection - std::copysign(2.0 * kPi, deflection); }
+
 // A DCC between two κ = 0 configurations qA, qB (paper eq. 13–17).
 struct Core {
-  Core(const End& s, const End& g, Sharpness sharpness, double kappa_limit, double length_limit)
-      : start(s), goal(g), sigma(sharpness), max_length(length_limit),
+  Core(const End& s, const End& g, Sharpness sharpness, double kappa_limit, double length_limit,
+       Ways turn_ways = {})
+      : start(s), goal(g), sigma(sharpness), ways(turn_ways), max_length(length_limit),
         u_a(unit(s.core.theta)), u_b(unit(g.core.theta)),
         chord(position(g.core) - position(s.core)), chord_length(chord.norm()),
         fixed_length(fixedLength(s) + fixedLength(g)),
@@ -27,6 +43,7 @@ struct Core {
   const End& start;
   const End& goal;
   Sharpness sigma;
+  Ways ways;
   double max_length;  // longer solutions are degenerate (near-parallel lines), not paths
   Vec u_a, u_b;       // directions of lA and lB (the θA, θB of eq. 15–16)
   Vec chord;          // qB − qA
@@ -47,20 +64,34 @@ struct Core {
   // The core at θC = θA + δA. Turn B's deflection is taken from the wrapped
   // turning, so at δA = turning it vanishes exactly, as turn A does at δA = 0:
   // the rest of an earlier plan is often just that (see endsMet).
+  // With kLoops the turns go the way `ways` says; without, the short way
+  // (the search's hot path, which pays nothing for loops).
+  template <bool kLoops = false>
   Eval evaluate(double deflection_a) const {
     const Vec rotation_a = unit(deflection_a);
     const Vec u_c = rotate(u_a, rotation_a);
-    return evaluate(deflection_a, wrapNear(turning - deflection_a), rotation_a, u_c);
+    return evaluate<kLoops>(deflection_a, wrapNear(turning - deflection_a), rotation_a, u_c);
   }
 
+  template <bool kLoops = false>
   Eval evaluate(double deflection_a, double deflection_b, const Vec& rotation_a, const Vec& u_c) const {
     Eval e;
     e.u_c = u_c;
     // u(θB − θC) from the unit vectors of the headings.
     const Vec rotation_b(u_c.dot(u_b), cross(u_c, u_b));
-    e.a = makeTurn(deflection_a, rotation_a, shape_a);
-    e.b = makeTurn(deflection_b, rotation_b, shape_b);
+    if constexpr (kLoops) {
+      // A turn the long way has the same u(δ): only its deflection changes.
+      e.a = makeTurn(ways.long_a ? longWay(deflection_a) : deflection_a, rotation_a, shape_a);
+      e.b = makeTurn(ways.long_b ? longWay(deflection_b) : deflection_b, rotation_b, shape_b);
+    } else {
+      e.a = makeTurn(deflection_a, rotation_a, shape_a);
+      e.b = makeTurn(deflection_b, rotation_b, shape_b);
+    }
     e.valid = e.a.sign == 0.0 || e.b.sign == 0.0 || (turnMeets(e.a, start) && turnMeets(e.b, goal));
+    // A loop of a vanished turn is a full circle: never part of a shortest path.
+    if (kLoops && ((ways.long_a && std::abs(deflection_a) <= kNegligibleDeflection) ||
+                   (ways.long_b && std::abs(deflection_b) <= kNegligibleDeflection)))
+      e.valid = false;
     e.residual = chord - rotate(e.a.displacement, u_a) - rotate(e.b.displacement, u_c);
     return e;
   }
