@@ -150,7 +150,8 @@ std::optional<Path> HighwayController::planTo(const Configuration& target, doubl
   // the shortest at σmax, which cuts corners at κmax.
   geometry::PlanResult r = geometry::planLaneChange(q_, target, bounds, base_kappa, previous);
   if (!r.ok()) r = geometry::planSmoothDcc(q_, target, bounds, sigma_hint);
-  if (!r.ok()) r = geometry::planDcc(q_, target, bounds, {1.0, 1.0, 1.0, 1.0});
+  // No loops: a road target a DCC reaches only by going round is not one to drive to.
+  if (!r.ok()) r = geometry::planDcc(q_, target, bounds, {1.0, 1.0, 1.0, 1.0}, geometry::Loops::never);
   status = std::string(geometry::toString(r.status));
   if (!r.ok()) return std::nullopt;
   // A path that turns more than 1 rad beyond the heading change it achieves
