@@ -150,12 +150,7 @@ class FleetRun {
     } catch (const std::exception& e) {
       result.ok = false;
       result.message = e.what();
-      if (sumo_running) {
-        try {
-          Api::Simulation::close();
-        } catch (...) {
-        }
-      }
+      if (sumo_running) closeAfterFailure<Api>();
     }
     const auto collisions = collisionsByVehicle(result.out_dir / "collisions.xml");
     for (auto& v : figures_) v.collisions = collisions.count(v.id) ? collisions.at(v.id) : 0;
@@ -187,18 +182,7 @@ class FleetRun {
                         {"controller_us_per_step_median", latency_.median()},
                         {"max_vehicles_at_once", max_present_},
                         {"max_controlled_at_once", max_controlled_}};
-    summary["steps"] = steps;
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-    summary["wall_time_s"] = wall;
-    summary["real_time_factor"] = wall > 0 ? sim_time / wall : 0.0;
-    summary["status"] = result.ok ? "ok" : "error";
-    summary["message"] = result.message;
-    result.summary = summary;
-    try {
-      std::ofstream(result.out_dir / "summary.json") << summary.dump(2) << "\n";
-    } catch (...) {
-    }
-    return result;
+    return finishRun(std::move(result), std::move(summary), steps, sim_time, wall_start);
   }
 
  private:

@@ -7,6 +7,8 @@
 
 #include <algorithm>
 #include <charconv>
+#include <chrono>
+#include <fstream>
 #include <cmath>
 #include <filesystem>
 #include <iomanip>
@@ -243,6 +245,34 @@ class LatencyHistogram {
 /// sets one (else the .sumocfg's own begin, end and step length hold).
 std::vector<std::string> sumoCommand(const Scenario& scenario, const RunOptions& options, const fs::path& out_dir,
                                      std::optional<double> end_time);
+
+/// Closes SUMO after a failed run; a second failure there changes nothing.
+template <class Api>
+void closeAfterFailure() {
+  try {
+    Api::Simulation::close();
+  } catch (...) {
+  }
+}
+
+/// A run's last figures (steps, wall time, real-time factor, status and
+/// message) into `summary`, written to OUT/summary.json (a failure to write
+/// it loses nothing else); the result carries the summary.
+inline RunResult finishRun(RunResult result, json summary, std::size_t steps, double sim_time,
+                           std::chrono::steady_clock::time_point wall_start) {
+  summary["steps"] = steps;
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  summary["wall_time_s"] = wall;
+  summary["real_time_factor"] = wall > 0 ? sim_time / wall : 0.0;
+  summary["status"] = result.ok ? "ok" : "error";
+  summary["message"] = result.message;
+  try {
+    std::ofstream(result.out_dir / "summary.json") << summary.dump(2) << "\n";
+  } catch (...) {
+  }
+  result.summary = std::move(summary);
+  return result;
+}
 
 /// A run that drives several vehicles (RunOptions::fleet()), in fleet_run.cpp.
 RunResult runFleet(const Scenario& scenario, const RunOptions& options);

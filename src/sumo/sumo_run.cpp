@@ -394,12 +394,7 @@ RunResult runWith(const Scenario& scenario, const RunOptions& options) {
   } catch (const std::exception& e) {
     result.ok = false;
     result.message = e.what();
-    if (sumo_running) {
-      try {
-        Api::Simulation::close();
-      } catch (...) {
-      }
-    }
+    if (sumo_running) closeAfterFailure<Api>();
   }
   summary["route_completed"] = arrived;
   std::vector<control::CommandOutcome> outcomes = sumo_outcomes;
@@ -435,18 +430,7 @@ RunResult runWith(const Scenario& scenario, const RunOptions& options) {
                 << " commanded at t = " << fixed(o.command.time, 1) << " s "
                 << (o.status == "refused" ? "refused" : "timed out") << " at t = " << fixed(o.decided_at, 1)
                 << " s: " << o.why << "\n";
-  summary["steps"] = steps;
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-  summary["wall_time_s"] = wall;
-  summary["real_time_factor"] = wall > 0 ? sim_time / wall : 0.0;
-  summary["status"] = result.ok ? "ok" : "error";
-  summary["message"] = result.message;
-  result.summary = summary;
-  try {
-    std::ofstream(result.out_dir / "summary.json") << summary.dump(2) << "\n";
-  } catch (...) {
-  }
-  return result;
+  return finishRun(std::move(result), std::move(summary), steps, sim_time, wall_start);
 }
 
 }  // namespace

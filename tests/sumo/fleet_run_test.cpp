@@ -13,6 +13,7 @@
 
 #include "ccpilot/sumo/fcd_reader.hpp"
 #include "ccpilot/sumo/sumo_run.hpp"
+#include "sumo_test_support.hpp"
 
 namespace ccpilot::sumo {
 namespace {
@@ -20,17 +21,10 @@ namespace {
 namespace fs = std::filesystem;
 const fs::path kScenarios = fs::path(CCPILOT_SOURCE_DIR) / "sumo_scenarios";
 
-fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("ccpilot_fleet_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path scratch(const std::string& name) { return testing::scratchDirectory("fleet_" + name); }
 
-RunResult run(const fs::path& scenario, RunOptions o, const fs::path& out) {
-  o.out_dir = out;
-  o.progress = false;
-  return runScenario(loadScenario(scenario), o);
+RunResult run(const fs::path& scenario, const RunOptions& options, const fs::path& out) {
+  return testing::runQuietly(scenario, options, out);
 }
 
 std::vector<std::string> controlled(const RunResult& r) {

@@ -5,12 +5,34 @@
 
 #include <libsumo/libsumo.h>
 
+#include <unistd.h>
+
 #include <cstdlib>
+#include <filesystem>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "ccpilot/sumo/sumo_run.hpp"
+
 namespace ccpilot::sumo::testing {
+
+/// An empty directory of the system's temporary one, named for the test and process.
+inline std::filesystem::path scratchDirectory(const std::string& name) {
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("ccpilot_" + name + "_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+/// `ccpilot run` of `scenario` into `out`, without the progress line.
+inline RunResult runQuietly(const std::filesystem::path& scenario, RunOptions options,
+                            const std::filesystem::path& out) {
+  options.out_dir = out;
+  options.progress = false;
+  return runScenario(loadScenario(scenario), options);
+}
 
 /// The .sumocfg of a scenario under sumo_scenarios/<name>/.
 inline std::string scenarioConfig(const std::string& scenario) {

@@ -14,6 +14,7 @@
 #include "ccpilot/sumo/fcd_reader.hpp"
 #include "ccpilot/sumo/scenario_expectations.hpp"
 #include "ccpilot/sumo/sumo_run.hpp"
+#include "sumo_test_support.hpp"
 #include "ccpilot/sumo/sweep.hpp"
 
 namespace ccpilot::sumo {
@@ -28,17 +29,10 @@ constexpr double kBoundTolerance = 0.01;
 // fcd speed against the distance travelled per step [m/s].
 constexpr double kSpeedAgreement = 0.01;
 
-fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("ccpilot_user_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path scratch(const std::string& name) { return testing::scratchDirectory("user_" + name); }
 
-RunResult run(const fs::path& scenario, RunOptions options, const fs::path& out) {
-  options.out_dir = out;
-  options.progress = false;
-  return runScenario(loadScenario(scenario), options);
+RunResult run(const fs::path& scenario, const RunOptions& options, const fs::path& out) {
+  return testing::runQuietly(scenario, options, out);
 }
 
 std::vector<std::vector<std::string>> csvRows(const fs::path& file) {
