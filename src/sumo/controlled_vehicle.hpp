@@ -22,6 +22,8 @@ namespace ccpilot::sumo {
 // SUMO's route of a controlled vehicle is looked at this often for a
 // reroute (a rerouter, a routing device) [steps].
 constexpr long kRouteCheckEverySteps = 10;
+// A controlled vehicle stands this much farther from its leader than its minGap [m].
+constexpr double kMinGapMarginM = 0.5;
 
 template <class Api>
 class ControlledVehicle {
@@ -48,9 +50,9 @@ class ControlledVehicle {
     params_.ego_width = Api::Vehicle::getWidth(id);
     params_.max_speed = Api::Vehicle::getMaxSpeed(id);
     params_.speed_factor = Api::Vehicle::getSpeedFactor(id);
-    // Standing no closer than its vType's minGap: what SUMO's collision
-    // check (and its drivers behind) take as the least gap.
-    params_.standstill_gap = std::max(params_.standstill_gap, Api::Vehicle::getMinGap(id));
+    // Standing clear of its vType's minGap: SUMO's collision check counts a
+    // gap below it as a collision (a queue crept up to exactly 2.5 m did).
+    params_.standstill_gap = std::max(params_.standstill_gap, Api::Vehicle::getMinGap(id) + kMinGapMarginM);
     params_.lateral = options.driver == EgoDriver::dcc ? control::LateralController::dcc
                                                        : control::LateralController::pure_pursuit;
     controller_.emplace(window_.corridor(), params_, options.commands);
