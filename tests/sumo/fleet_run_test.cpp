@@ -154,6 +154,32 @@ TEST(FleetRun, VehiclesDepartAndArriveDuringTheRun) {
   EXPECT_EQ(rows, 8);
 }
 
+TEST(FleetRun, QueuedVehiclesStandClearOfTheirMinGap) {
+  // Two controlled cars come to a stop behind a car stopped on lane 0 of
+  // lane_change's road (its stop from t = 0 to 60 s): each stands more than its
+  // vType's minGap (2.5 m) behind its leader, so SUMO sees no collision.
+  const fs::path dir = scenarioOnNet("queue", "lane_change", R"(
+    <vType id="car" vClass="passenger" length="5" width="1.8" maxSpeed="36" minGap="2.5" speedDev="0" sigma="0"/>
+    <route id="through" edges="road"/>
+    <vehicle id="stopped" type="car" route="through" depart="0" departLane="0" departPos="600" departSpeed="0">
+        <stop lane="road_0" endPos="610" duration="60"/>
+    </vehicle>
+    <vehicle id="a" type="car" route="through" depart="0" departLane="0" departPos="300" departSpeed="15"/>
+    <vehicle id="b" type="car" route="through" depart="0" departLane="0" departPos="250" departSpeed="15"/>
+)", 50.0);
+  RunOptions o;
+  o.fleet_ids = {"a", "b"};
+  o.params.overtaking = false;
+  const RunResult r = run(dir, o, dir / "out");
+  ASSERT_TRUE(r.ok) << r.message;
+  EXPECT_EQ(r.summary["collisions"], 0);
+  const FcdData fcd = readFcd(r.out_dir / "fcd.xml");
+  const auto last = [&](const std::string& id) { return *fcd.vehicle(id).back().pos_m; };
+  ASSERT_LT(fcd.vehicle("a").back().speed_mps, 0.05);
+  EXPECT_GT(last("stopped") - 5.0 - last("a"), 2.5);
+  EXPECT_GT(last("a") - 5.0 - last("b"), 2.5);
+}
+
 TEST(FleetRun, TeleportedVehicleIsDroppedWithANoteAndTheRunGoesOn) {
   // ramp_meter's ego stands at the red signal for over 10 s: with
   // time-to-teleport 5 s SUMO teleports it.
