@@ -129,7 +129,7 @@ void addRunCommand(CLI::App& parent, CommandAction& run) {
   cmd->add_option("--pp-lookahead", a->pp_lookahead, "pure pursuit look-ahead [s of travel]")
       ->check(CLI::PositiveNumber)->capture_default_str();
   cmd->add_option("--corridor-ahead", a->corridor_ahead,
-                  "how far along the route the controller's corridor reaches [m]; built anew for the next "
+                  "how far beyond the end of its current edge the controller's corridor reaches along the route [m]; built anew for the next "
                   "stretch when half of it is left")
       ->check(CLI::Range(500.0, 1e7))->capture_default_str();
   cmd->add_flag("--no-plots", a->no_plots, "do not draw the PNG plots (scripts/plot_run.py)");
