@@ -287,6 +287,22 @@ class FleetRun {
       traffic_->addRemoval(id);
       finish(id);
     }
+    // Controlled vehicles gone without being reported (removed through
+    // another client): dropped, before their rows are read.
+    const auto ids = Api::Vehicle::getIDList();
+    const std::size_t present =
+        std::size_t(std::count_if(ids.begin(), ids.end(), [&](const std::string& id) { return fleet_.count(id); }));
+    if (present < fleet_.size()) {
+      const control::StringSet on_road(ids.begin(), ids.end());
+      std::vector<std::string> gone;
+      for (const auto& [id, vehicle] : fleet_)
+        if (!on_road.count(id)) gone.push_back(id);
+      for (const auto& id : gone) {
+        dropped_.push_back({id, t, "removed by SUMO"});
+        traffic_->addRemoval(id);
+        finish(id);
+      }
+    }
     std::vector<std::string> at_end;
     for (auto& [id, vehicle] : fleet_) {
       vehicle->record(t);
@@ -296,19 +312,6 @@ class FleetRun {
       Api::Vehicle::remove(id, libsumo::REMOVE_ARRIVED);
       traffic_->addArrival(id, true);
       finish(id);
-    }
-    // Vehicles gone without a word (removed through another client): dropped.
-    if (fleet_.size() > 0 && Api::Vehicle::getIDCount() < int(fleet_.size())) {
-      const auto ids = Api::Vehicle::getIDList();
-      const std::set<std::string> present(ids.begin(), ids.end());
-      std::vector<std::string> gone;
-      for (const auto& [id, vehicle] : fleet_)
-        if (!present.count(id)) gone.push_back(id);
-      for (const auto& id : gone) {
-        dropped_.push_back({id, t, "removed by SUMO"});
-        traffic_->addRemoval(id);
-        finish(id);
-      }
     }
   }
 
