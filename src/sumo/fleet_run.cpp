@@ -240,16 +240,15 @@ class FleetRun {
     max_present_ = std::max(max_present_, world.size());
     max_controlled_ = std::max(max_controlled_, fleet_.size());
     const auto controlled = [&](std::size_t i) { return observed_of_[i] && observed_of_[i]->controlled; };
+    footprints_.clear();
+    for (const SeenVehicle& v : world) footprints_.push_back(vehicleFootprint({v.x, v.y}, v.heading, v.length, v.width));
     for (std::size_t i = 0; i < world.size(); ++i) {
       if (!controlled(i)) continue;
-      const SeenVehicle& a = world[i];
-      grid_.query(a.x, a.y, kOverlapRangeM, near_);
-      const auto fa = vehicleFootprint({a.x, a.y}, a.heading, a.length, a.width);
+      grid_.query(world[i].x, world[i].y, kOverlapRangeM, near_);
       for (std::size_t j : near_) {
         // A pair of controlled vehicles is counted once.
         if (j == i || (controlled(j) && j < i)) continue;
-        const SeenVehicle& b = world[j];
-        if (footprintsOverlap(fa, vehicleFootprint({b.x, b.y}, b.heading, b.length, b.width))) ++overlaps_;
+        if (footprintsOverlap(footprints_[i], footprints_[j])) ++overlaps_;
       }
     }
   }
@@ -353,6 +352,7 @@ class FleetRun {
   std::vector<Observed*> observed_of_;
   std::vector<ControlledVehicle<Api>*> driver_of_;
   std::vector<std::size_t> near_;
+  std::vector<Footprint> footprints_;  // this step's, one a vehicle
   TrafficProjections projections_;
   std::vector<std::string> controlled_order_;
   std::vector<control::VehicleFigures> figures_;
