@@ -147,20 +147,33 @@ std::vector<Eigen::Vector2d> referencePolyline(const std::vector<RawChain>& chai
 }  // namespace
 
 namespace {
-// Linear interpolation of samples `values` at `s` in the increasing `at`, clamped to its ends.
-double interpolate(const std::vector<double>& at, const std::vector<double>& values, double s) {
+// Linear interpolation of samples `values` at `s` in interval i of the increasing `at`, clamped to its ends.
+double interpolate(const std::vector<double>& at, const std::vector<double>& values, std::size_t i, double s) {
   if (at.size() == 1) return values.front();
-  const auto it = std::upper_bound(at.begin(), at.end(), s);
-  const std::size_t i = std::min<std::size_t>(std::max<std::ptrdiff_t>(it - at.begin() - 1, 0), at.size() - 2);
   const double span = at[i + 1] - at[i];
   const double w = span > 0 ? std::clamp((s - at[i]) / span, 0.0, 1.0) : 0.0;
   return values[i] + w * (values[i + 1] - values[i]);
 }
+
+double interpolate(const std::vector<double>& at, const std::vector<double>& values, double s) {
+  if (at.size() == 1) return values.front();
+  const auto it = std::upper_bound(at.begin(), at.end(), s);
+  return interpolate(at, values, std::min<std::size_t>(std::max<std::ptrdiff_t>(it - at.begin() - 1, 0), at.size() - 2), s);
+}
+
+// The interval of the lane's offset samples that holds reference s.
+std::size_t sampleInterval(const CorridorLane& lane, double s) {
+  return lane.offset_samples_s.size() < 2 ? 0 : lane.offset_index.find(lane.offset_samples_s, s);
+}
 }  // namespace
 
-double CorridorLane::offsetAt(double s) const { return interpolate(offset_samples_s, offset_samples_d, s); }
+double CorridorLane::offsetAt(double s) const {
+  return interpolate(offset_samples_s, offset_samples_d, sampleInterval(*this, s), s);
+}
 
-double CorridorLane::centreAt(double s) const { return interpolate(offset_samples_s, offset_samples_u, s); }
+double CorridorLane::centreAt(double s) const {
+  return interpolate(offset_samples_s, offset_samples_u, sampleInterval(*this, s), s);
+}
 
 const CorridorLane::Piece& CorridorLane::pieceAt(double u) const {
   const auto it = std::upper_bound(pieces.begin(), pieces.end(), u,
@@ -223,6 +236,7 @@ Corridor::Parts Corridor::build(const std::vector<RouteEdge>& route, const Corri
         peak = std::max(peak, std::abs(lane.centre.at(v).kappa));
       lane.peak_curvature.push_back(peak);
     }
+    if (lane.offset_samples_s.size() >= 2) lane.offset_index = IntervalIndex(lane.offset_samples_s);
     lane.s_begin = lane.offset_samples_s.front();
     lane.s_end = lane.offset_samples_s.back();
     // Junctions: each run of internal lanes (no edge), from its first piece's

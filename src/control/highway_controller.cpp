@@ -21,8 +21,13 @@ constexpr double kOnLaneTolerance = 1e-4;         // [m]
 constexpr double kOnLaneHeadingTolerance = 1e-5;  // [rad]
 constexpr double kOnLaneCurvatureTolerance = 1e-6;  // [1/m]
 constexpr double kCurvatureSampleM = CorridorLane::kPeakCurvatureStepM;
-// Points near the ego are projected onto curves within this of its position [m].
+// Points near the ego (a plan's points, its fixed end point) are projected
+// onto curves within this of its position [m].
 constexpr double kSearchWindowM = 500.0;
+// The ego's own pose is projected within this of where it was last (plus a
+// step's travel where it moved since): the window's segments are searched,
+// and the fleet's steps spent 40 % of their time here with the wide one [m].
+constexpr double kEgoSearchWindowM = 20.0;
 // A standing obstacle (a lane's end, a red signal) is braked for once stopping
 // short of it takes this fraction of the comfortable deceleration.
 constexpr double kStopBrakingFraction = 0.75;
@@ -79,7 +84,7 @@ void HighwayController::setCorridor(std::shared_ptr<const Corridor> corridor) {
   corridor_ = std::move(corridor);
   here_ = here;
   // The fixed end point stays where it is; its parameter is the new centre's.
-  manoeuvre_.target_s = onLane(manoeuvre_.to, xy(manoeuvre_.target)).s;
+  manoeuvre_.target_s = onLane(manoeuvre_.to, xy(manoeuvre_.target), kSearchWindowM).s;
 }
 
 void HighwayController::reset(const Configuration& q, double speed) {
@@ -91,14 +96,14 @@ void HighwayController::reset(const Configuration& q, double speed) {
   manoeuvre_.from = manoeuvre_.to = corridor_->nearestLane(here_.s, here_.lateral);
 }
 
-CurveProjection HighwayController::project(const Eigen::Vector2d& p) const {
-  return corridor_->reference().project(p, here_.s - kSearchWindowM, here_.s + kSearchWindowM);
+CurveProjection HighwayController::project(const Eigen::Vector2d& p, double reach) const {
+  return corridor_->reference().project(p, here_.s - reach, here_.s + reach);
 }
 
-CurveProjection HighwayController::onLane(std::size_t lane, const Eigen::Vector2d& p) const {
+CurveProjection HighwayController::onLane(std::size_t lane, const Eigen::Vector2d& p, double reach) const {
   const CorridorLane& l = corridor_->lanes()[lane];
   const double u = l.centreAt(here_.s);
-  return l.centre.project(p, u - kSearchWindowM, u + kSearchWindowM);
+  return l.centre.project(p, u - reach, u + reach);
 }
 
 geometry::CurvatureBounds HighwayController::boundsFor(double kappa_a, double kappa_b, double speed) const {
@@ -298,7 +303,7 @@ double HighwayController::longitudinalAcceleration(double s, double lateral, dou
   };
   lane_end(manoeuvre_.to);
   if (manoeuvring && manoeuvre_.from != manoeuvre_.to &&
-      project(xy(manoeuvre_.target)).s > corridor_->lanes()[manoeuvre_.from].s_end)
+      project(xy(manoeuvre_.target), kSearchWindowM).s > corridor_->lanes()[manoeuvre_.from].s_end)
     lane_end(manoeuvre_.from);
   if (stop_line_s_) stop_gap = std::min(stop_gap, *stop_line_s_ - s - 1.0);
   // A junction is entered only with room to leave it (SUMO's drivers keep
@@ -381,7 +386,7 @@ bool HighwayController::movesClearBeforeReaching(const TrafficVehicle& v) const 
   const double half_widths = 0.5 * (params_.ego_width + v.width);
   for (int i = 1; i <= kSamples; ++i) {
     const double along = plan.length() * i / kSamples;
-    const CurveProjection p = project(xy(plan.at(along)));
+    const CurveProjection p = project(xy(plan.at(along)), kSearchWindowM);
     if (std::abs(p.lateral - v.lateral) < half_widths) continue;
     const double time = along / std::max(speed_, 1.0);
     return p.s + params_.min_gap < v.s - v.length + v.speed * time;
@@ -404,7 +409,7 @@ bool HighwayController::startChange(std::size_t to, double design_speed, bool ov
     const double length = stretch * laneChangeLength(lateral_distance, design_speed);
     if (stretch > 1.0 && 0.6 * length > room) continue;
     if (stretch < 1.0 && 0.6 * length / stretch <= room) break;  // the full length fitted: no need
-    const double target_s = lanePosition(to, xy(q_)) + length;
+    const double target_s = lanePosition(to, xy(q_), kEgoSearchWindowM) + length;
     if (target_s > lane.centre.length() - 1.0) return false;
     const Configuration target = lane.centre.at(target_s);
     const double base_kappa = lane.centre.at(target_s - 0.5 * length).kappa;
@@ -447,12 +452,12 @@ void HighwayController::decide(double t, double s, double lateral,
         manoeuvre_.kind = Manoeuvre::Kind::abort;
         --counts_.lane_changes_started;  // an abort is not a new lane change
         ++counts_.lane_changes_aborted;
-      } else if (std::abs(onLane(back, xy(q_)).lateral) < kBarelyBegunM) {
+      } else if (std::abs(onLane(back, xy(q_), kEgoSearchWindowM).lateral) < kBarelyBegunM) {
         // Barely begun (no path back so short): lane keeping on the lane it
         // is still on takes it back to the centre.
         manoeuvre_ = Manoeuvre{};
         manoeuvre_.from = manoeuvre_.to = back;
-        manoeuvre_.target_s = lanePosition(back, xy(q_));
+        manoeuvre_.target_s = lanePosition(back, xy(q_), kEgoSearchWindowM);
         ++counts_.lane_changes_aborted;
       }
     }
@@ -556,7 +561,9 @@ void HighwayController::completeManoeuvre() {
   manoeuvre_.mandatory = false;
 }
 
-double HighwayController::lanePosition(std::size_t lane, const Eigen::Vector2d& p) const { return onLane(lane, p).s; }
+double HighwayController::lanePosition(std::size_t lane, const Eigen::Vector2d& p, double reach) const {
+  return onLane(lane, p, reach).s;
+}
 
 void HighwayController::decideCommand(std::string status, std::string why, double t) {
   outcomes_.push_back({commands_.front(), std::move(status), std::move(why), t});
@@ -590,17 +597,17 @@ ControlStep HighwayController::step(double t, double dt, const std::vector<Traff
     // Baseline: curvature toward the target lane's point at the look-ahead
     // distance, applied as an arc for the whole step (it jumps; eq. of §2.3).
     const double lookahead = std::max(15.0, params_.pure_pursuit_lookahead_time * speed_);
-    const Configuration aim = target_lane.centre.at(lanePosition(manoeuvre_.to, xy(q_)) + lookahead);
+    const Configuration aim = target_lane.centre.at(lanePosition(manoeuvre_.to, xy(q_), kEgoSearchWindowM) + lookahead);
     const geometry::CurvatureBounds b = boundsFor(0.0, aim.kappa, speed_);
     Configuration q = q_;
     q.kappa = purePursuitCurvature(q_, aim.x, aim.y, b.kappa_max);
     next = geometry::advance(q, 0.0, ds);
     out.plan = Path(q, {{ds, q.kappa, 0.0}});
     status = "pure_pursuit";
-    if (manoeuvre_.kind != Manoeuvre::Kind::keep && std::abs(onLane(manoeuvre_.to, xy(next)).lateral) < 0.1)
+    if (manoeuvre_.kind != Manoeuvre::Kind::keep && std::abs(onLane(manoeuvre_.to, xy(next), kEgoSearchWindowM + ds).lateral) < 0.1)
       completeManoeuvre();
   } else {
-    const double lane_s = lanePosition(manoeuvre_.to, xy(q_));
+    const double lane_s = lanePosition(manoeuvre_.to, xy(q_), kEgoSearchWindowM);
     // Lane keeping on the centreline itself while the ego is on it: a DCC
     // cannot hold an arc (its turns start and end at κ = 0, eq. 13–14). The
     // centreline is C², so κ stays continuous; where the lane's own sharpness
@@ -691,7 +698,7 @@ ControlStep HighwayController::step(double t, double dt, const std::vector<Traff
   out.speed = speed_;
   out.acceleration = acceleration_;
   out.planner_status = status;
-  here_ = project(xy(q_));
+  here_ = project(xy(q_), kEgoSearchWindowM + ds);
   const CurveProjection after = here_;
   const CorridorLane& to = corridor_->lanes()[manoeuvre_.to];
   switch (manoeuvre_.kind) {
@@ -709,7 +716,7 @@ ControlStep HighwayController::step(double t, double dt, const std::vector<Traff
     out.lane_id = piece.id;
   }
   out.target_lane = to.pieceAtReference(after.s).sumo_index;
-  out.lateral_offset = onLane(manoeuvre_.to, xy(q_)).lateral;
+  out.lateral_offset = onLane(manoeuvre_.to, xy(q_), kEgoSearchWindowM).lateral;
   out.min_gap = kInf;
   out.min_ttc = kInf;
   for (const TrafficVehicle& v : traffic) {

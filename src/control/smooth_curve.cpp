@@ -17,6 +17,7 @@ SmoothCurve::SmoothCurve(std::vector<Eigen::Vector2d> points) {
   const std::size_t n = points_.size();
   t_.assign(n, 0.0);
   for (std::size_t i = 1; i < n; ++i) t_[i] = t_[i - 1] + (points_[i] - points_[i - 1]).norm();
+  knot_index_ = IntervalIndex(t_);
   for (std::size_t first = 0; first + 1 < n; first += kSegmentsPerChunk) {
     Chunk chunk{{}, first, std::min(first + kSegmentsPerChunk, n - 1)};
     for (std::size_t i = chunk.first; i <= chunk.last; ++i) chunk.box.extend(points_[i]);
@@ -43,10 +44,11 @@ SmoothCurve::SmoothCurve(std::vector<Eigen::Vector2d> points) {
   }
 }
 
+std::size_t SmoothCurve::segmentAt(double s) const { return knot_index_.find(t_, s); }
+
 SmoothCurve::Derivatives SmoothCurve::evaluate(double s) const {
   s = std::clamp(s, 0.0, length());
-  const auto it = std::upper_bound(t_.begin(), t_.end(), s);
-  const std::size_t i = std::min<std::size_t>(std::max<std::ptrdiff_t>(it - t_.begin() - 1, 0), t_.size() - 2);
+  const std::size_t i = segmentAt(s);
   const double h = t_[i + 1] - t_[i];
   const double a = (t_[i + 1] - s) / h, b = (s - t_[i]) / h;
   const Eigen::Vector2d &p0 = points_[i], &p1 = points_[i + 1];
@@ -92,11 +94,17 @@ CurveProjection SmoothCurve::project(const Eigen::Vector2d& p, double s_from, do
     order[n++] = {end.box.squaredExteriorDistance(p), &end};
   }
   std::sort(order, order + n, [](const auto& a, const auto& b) { return a.first < b.first; });
+  // Within the chunks, only the segments the window touches: a window
+  // narrower than a chunk (the ego's own pose each step) costs its few segments.
+  const std::size_t segment_from = segmentAt(s_from), segment_to = segmentAt(s_to);
+  const bool window_beyond_ends = first == last;
   double best_distance = std::numeric_limits<double>::infinity(), s = 0.0;
   for (std::size_t k = 0; k < n; ++k) {
     const auto& [box_distance, chunk] = order[k];
     if (box_distance > best_distance) break;
-    for (std::size_t i = chunk->first; i < chunk->last; ++i) {
+    const std::size_t begin = window_beyond_ends ? chunk->first : std::max(chunk->first, segment_from);
+    const std::size_t end = window_beyond_ends ? chunk->last : std::min(chunk->last, segment_to + 1);
+    for (std::size_t i = begin; i < end; ++i) {
       const Eigen::Vector2d seg = points_[i + 1] - points_[i];
       const double u = std::clamp((p - points_[i]).dot(seg) / seg.squaredNorm(), 0.0, 1.0);
       const double distance = (points_[i] + u * seg - p).squaredNorm();

@@ -16,6 +16,7 @@
 #include <Eigen/Core>
 
 #include "ccpilot/control/centreline_smoother.hpp"
+#include "ccpilot/control/interval_index.hpp"
 #include "ccpilot/control/smooth_curve.hpp"
 
 namespace ccpilot::control {
@@ -93,6 +94,8 @@ struct CorridorLane {
   /// Samples along it: reference s (increasing), its lateral position d
   /// there, and the centre parameter u of the sample.
   std::vector<double> offset_samples_s, offset_samples_d, offset_samples_u;
+  /// offset_samples_s's intervals, for the lookups above (built with them).
+  IntervalIndex offset_index;
 };
 
 struct CorridorOptions {

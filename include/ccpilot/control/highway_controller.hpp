@@ -183,12 +183,13 @@ class HighwayController {
   double laneChangeLength(double lateral_distance, double speed) const;
   /// A lane's limit at reference s times the vehicle's speed factor, capped by its own limit [m/s].
   double desiredSpeed(std::size_t lane, double s) const;
-  /// Road coordinates of a point near the ego (searched around its position).
-  CurveProjection project(const Eigen::Vector2d& p) const;
-  /// The projection of a point near the ego onto `lane`'s centre.
-  CurveProjection onLane(std::size_t lane, const Eigen::Vector2d& p) const;
-  /// Where along `lane`'s centre a point near the ego lies [m].
-  double lanePosition(std::size_t lane, const Eigen::Vector2d& p) const;
+  /// Road coordinates of a point near the ego: searched within `reach` of its
+  /// last projected position [m].
+  CurveProjection project(const Eigen::Vector2d& p, double reach) const;
+  /// The projection of a point near the ego onto `lane`'s centre (within `reach`).
+  CurveProjection onLane(std::size_t lane, const Eigen::Vector2d& p, double reach) const;
+  /// Where along `lane`'s centre a point near the ego lies [m] (within `reach`).
+  double lanePosition(std::size_t lane, const Eigen::Vector2d& p, double reach) const;
   /// The change in progress has reached its lane: count it, keep that lane.
   void completeManoeuvre();
   /// The speed up to which the manoeuvre's plan keeps j = v³σ ≤ j_max and the

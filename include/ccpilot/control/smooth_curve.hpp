@@ -4,6 +4,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "ccpilot/control/interval_index.hpp"
 #include "ccpilot/geometry/configuration.hpp"
 
 namespace ccpilot::control {
@@ -37,6 +38,8 @@ class SmoothCurve {
     Eigen::Vector2d r, d1, d2;
   };
   Derivatives evaluate(double s) const;
+  /// The polyline segment holding parameter s (the first or last beyond the ends).
+  std::size_t segmentAt(double s) const;
 
   // Bounding boxes of runs of polyline segments, so project() skips the far ones.
   static constexpr std::size_t kSegmentsPerChunk = 16;
@@ -47,6 +50,7 @@ class SmoothCurve {
 
   std::vector<Eigen::Vector2d> points_;
   std::vector<double> t_;                 // knots: cumulative chord length
+  IntervalIndex knot_index_;              // t_'s intervals
   std::vector<Eigen::Vector2d> moments_;  // second derivatives at the knots
   std::vector<Chunk> chunks_;
 };
