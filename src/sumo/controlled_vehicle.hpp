@@ -24,6 +24,9 @@ namespace ccpilot::sumo {
 constexpr long kRouteCheckEverySteps = 10;
 // A controlled vehicle stands this much farther from its leader than its minGap [m].
 constexpr double kMinGapMarginM = 0.5;
+// A signal beyond the horizon is asked about again this much before it can
+// have come within it (the odometer sums the speed after each step) [m].
+constexpr double kSignalRecheckMarginM = 10.0;
 
 template <class Api>
 class ControlledVehicle {
@@ -98,6 +101,7 @@ class ControlledVehicle {
     if (logs_.plans && (steps_ % logs_.plan_every == 0 || step_.manoeuvre != before))
       writePlanLine(*logs_.plans, id_, t, step_.plan, step_.manoeuvre);
     ++steps_;
+    travelled_ += step_.speed * dt;
     min_gap_ = std::min(min_gap_, step_.min_gap);
     min_ttc_ = std::min(min_ttc_, step_.min_ttc);
   }
@@ -112,8 +116,11 @@ class ControlledVehicle {
   /// After SUMO's step to time t: the lane SUMO put it on, and its row.
   void record(double t) {
     const std::string lane = Api::Vehicle::getLaneID(id_);
-    const bool on_route = lane.empty() || route_lanes_.classify(lane) != RouteLanes::Kind::off_route;
-    if (!on_route) {
+    if (lane != last_lane_) {  // most steps it is on the lane it was on
+      last_lane_on_route_ = lane.empty() || route_lanes_.classify(lane) != RouteLanes::Kind::off_route;
+      last_lane_ = lane;
+    }
+    if (!last_lane_on_route_) {
       ++off_route_steps_;
       lanes_off_route_.insert(lane);
     }
@@ -148,6 +155,7 @@ class ControlledVehicle {
   void followRoute() {
     if (steps_ % kRouteCheckEverySteps == 0 && followReroute(id_, route_id_, window_)) {
       ++reroutes_;
+      next_signal_check_m_ = 0.0;  // signals of the new route
     } else if (window_.wantsNextStretch(controller_->position().s)) {
       window_.nextStretch(std::size_t(std::max(Api::Vehicle::getRouteIndex(id_), 0)));
     } else {
@@ -155,13 +163,14 @@ class ControlledVehicle {
     }
     controller_->setCorridor(window_.corridor());
     route_lanes_ = RouteLanes(*window_.corridor());
+    last_lane_.clear();
   }
 
   /// Where it must stop, in road coordinates: the stop line of a signal
   /// ahead showing red (or yellow, where it can be stopped for at the
   /// comfortable deceleration), or the entry of a junction ahead where its
   /// connection has no priority and a foe is there or coming.
-  std::optional<double> stopLine(const control::CurveProjection& here) const {
+  std::optional<double> stopLine(const control::CurveProjection& here) {
     std::optional<double> stop = signalStopLine(here.s);
     const control::Corridor& corridor = *window_.corridor();
     const control::CorridorLane& lane = corridor.lanes()[corridor.nearestLane(here.s, here.lateral)];
@@ -186,8 +195,18 @@ class ControlledVehicle {
     return true;
   }
 
-  std::optional<double> signalStopLine(double s) const {
-    for (const auto& tls : Api::Vehicle::getNextTLS(id_)) {
+  std::optional<double> signalStopLine(double s) {
+    // SUMO's getNextTLS walks the whole route (a fleet's steps on a motorway
+    // without signals spent 4 % of their time there): asked again only once
+    // the nearest signal it named can have come within the horizon.
+    if (travelled_ < next_signal_check_m_) return std::nullopt;
+    const auto signals = Api::Vehicle::getNextTLS(id_);
+    if (signals.empty() || signals.front().dist > kSignalHorizonM) {
+      next_signal_check_m_ =
+          travelled_ + (signals.empty() ? kInf : signals.front().dist - kSignalHorizonM - kSignalRecheckMarginM);
+      return std::nullopt;
+    }
+    for (const auto& tls : signals) {
       if (tls.dist > kSignalHorizonM) break;
       const bool red = tls.state == 'r' || tls.state == 'R' || tls.state == 'u';
       const bool yellow = tls.state == 'y' || tls.state == 'Y';
@@ -213,6 +232,10 @@ class ControlledVehicle {
   long steps_ = 0;
   double min_gap_ = kInf, min_ttc_ = kInf;
   std::size_t off_route_steps_ = 0;
+  std::string last_lane_;  // the lane SUMO reported last, and whether it is on the route
+  bool last_lane_on_route_ = true;
+  double travelled_ = 0.0;            // [m]
+  double next_signal_check_m_ = 0.0;  // getNextTLS once travelled_ reaches this [m]
 };
 
 }  // namespace ccpilot::sumo
