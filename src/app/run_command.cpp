@@ -47,6 +47,19 @@ std::vector<std::string> idList(const std::string& text) {
 }
 
 // What a fleet run printed: who drove, the fleet's figures from what SUMO executed.
+// summary.json's wall_time_breakdown_s as one line: what SUMO's calls took, then ccpilot's own work.
+std::string wallTimeBreakdown(const nlohmann::json& s) {
+  const auto& b = s["wall_time_breakdown_s"];
+  std::ostringstream text;
+  text << std::setprecision(3) << "  wall time " << s["wall_time_s"].get<double>() << " s: SUMO start "
+       << b["sumo_start"].get<double>() << ", steps " << b["sumo_step"].get<double>() << ", moveToXY "
+       << b["placement"].get<double>() << ", reading poses " << b["world"].get<double>() << ", signals "
+       << b["signals"].get<double>() << "; ccpilot corridors " << b["corridors"].get<double>() << ", controllers "
+       << b["controllers"].get<double>() << ", bookkeeping " << b["bookkeeping"].get<double>() << ", analysis "
+       << b["analysis"].get<double>() << " s\n";
+  return text.str();
+}
+
 void printFleet(const std::string& scenario, const sumo::RunResult& r) {
   const auto& s = r.summary;
   const auto& fleet = s["fleet"];
@@ -68,9 +81,8 @@ void printFleet(const std::string& scenario, const sumo::RunResult& r) {
             << " / p95 " << stat("peak_avg_abs_j_lat", "p95") << " / max " << stat("peak_avg_abs_j_lat", "max")
             << " m/s^3, peak |a_lat| max " << stat("peak_abs_a_lat", "max") << " m/s^2\n"
             << "  controller " << fleet["controller_us_per_step_median"].get<double>()
-            << " us per vehicle and step (median), wall time " << s["wall_time_s"].get<double>()
-            << " s, real-time factor " << s["real_time_factor"].get<double>() << "\n"
-            << "outputs: " << r.out_dir.string()
+            << " us per vehicle and step (median), real-time factor " << s["real_time_factor"].get<double>() << "\n"
+            << wallTimeBreakdown(s) << "outputs: " << r.out_dir.string()
             << "/ (fcd.xml, collisions.xml, vehicles.csv, summary.json, plans.jsonl; see the README's Outputs)\n";
 }
 
@@ -221,9 +233,8 @@ void addRunCommand(CLI::App& parent, CommandAction& run) {
                 << "  from SUMO's fcd: peak |a_lat| " << figure("road_frame", "peak_abs_a_lat")
                 << " m/s^2 (road frame), peak 0.5 s avg |j_lat| " << figure("vehicle_frame", "peak_avg_j_lat_0_5s")
                 << " m/s^3, peak |j_lat| " << figure("vehicle_frame", "peak_abs_j_lat") << " m/s^3 (vehicle frame)\n"
-                << "  wall time " << s["wall_time_s"].get<double>() << " s, real-time factor "
-                << std::lround(s["real_time_factor"].get<double>()) << "\n"
-                << "outputs: " << r.out_dir.string()
+                << "  real-time factor " << std::lround(s["real_time_factor"].get<double>()) << "\n"
+                << wallTimeBreakdown(s) << "outputs: " << r.out_dir.string()
                 << "/ (fcd.xml, collisions.xml, ego.csv, summary.json, lanes.json, plans.jsonl, series.csv; see the README's Outputs)\n";
       if (!a->no_plots) {
         try {  // a plot that fails is a warning: the run itself succeeded

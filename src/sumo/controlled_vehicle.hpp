@@ -41,6 +41,7 @@ class ControlledVehicle {
     LatencyHistogram* latency = nullptr;
     CorridorCache* corridors = nullptr;  ///< shared corridors (a fleet's)
     double traffic_range_m = kTrafficRangeM;  ///< the vehicles it is given are within this
+    PhaseClock* clock = nullptr;  ///< its corridors, controller, signals and placement timed
   };
 
   /// `route`: its route, on which it is at edge `index`.
@@ -72,7 +73,12 @@ class ControlledVehicle {
   /// else takes the gap it is heading for.
   void drive(double t, double dt, const std::vector<SeenVehicle>& world, const std::vector<std::size_t>& nearby,
              TrafficProjections& projections, GuiView* view) {
-    followRoute();
+    {
+      PhaseClock::Scope timed(logs_.clock, PhaseClock::corridors);
+      followRoute();
+    }
+    std::optional<PhaseClock::Scope> timed;
+    timed.emplace(logs_.clock, PhaseClock::controllers);
     const std::shared_ptr<const control::Corridor>& corridor = window_.corridor();
     const control::CurveProjection here = controller_->position();
     const double window = logs_.traffic_range_m + 50.0;  // a vehicle's s differs from its distance on curves
@@ -87,16 +93,20 @@ class ControlledVehicle {
                             projections.of(corridor, i, 1, *v.changing_to, here.s - window, here.s + window).lateral,
                             v.speed, v.length, v.width});
     }
+    timed.emplace(logs_.clock, PhaseClock::signals);
     controller_->setStopLine(stopLine(here));
+    timed.emplace(logs_.clock, PhaseClock::controllers);
     const std::string before = step_.manoeuvre;
     step_ = controller_->step(t, dt, traffic_);
     if (logs_.latency) logs_.latency->add(step_.plan_time_us);
     // The edge the corridor puts it on is SUMO's hint (it halves the mapping
     // onto the route); on a junction's lane, none.
     const bool on_edge = !step_.lane_id.empty() && step_.lane_id.front() != ':';
+    timed.emplace(logs_.clock, PhaseClock::placement);
     Api::Vehicle::moveToXY(id_, on_edge ? step_.lane_id.substr(0, step_.lane_id.rfind('_')) : "",
                            on_edge ? step_.lane : -1, step_.q.x, step_.q.y, toSumoAngleDeg(step_.q.theta),
                            kMoveToXYExactPoseOnRoute);
+    timed.emplace(logs_.clock, PhaseClock::bookkeeping);
     if (view) view->showPlan(step_.plan, step_.manoeuvre);
     if (logs_.plans && (steps_ % logs_.plan_every == 0 || step_.manoeuvre != before))
       writePlanLine(*logs_.plans, id_, t, step_.plan, step_.manoeuvre);

@@ -102,6 +102,7 @@ class FleetRun {
       if (!plans_) throw std::runtime_error("cannot write " + (result.out_dir / "plans.jsonl").string());
       if (!std::getenv("SUMO_HOME")) setenv("SUMO_HOME", "/usr/share/sumo", 0);
       try {
+        PhaseClock::Scope timed(&clock_, PhaseClock::sumo_start);
         Api::Simulation::start(sumoCommand(scenario_, options_, result.out_dir, requested_end));
       } catch (const std::exception& e) {
         throw std::runtime_error(std::string("SUMO failed to start on ") + scenario_.sumocfg.string() + ": " + e.what());
@@ -120,13 +121,21 @@ class FleetRun {
       while (Api::Simulation::getTime() < end_time - 0.5 * dt_ &&
              (std::isfinite(end_time) || Api::Simulation::getMinExpectedNumber() > 0)) {
         sim_time = Api::Simulation::getTime();
+        std::optional<PhaseClock::Scope> timed;
+        timed.emplace(&clock_, PhaseClock::world);
         std::vector<SeenVehicle> world = readVehicles<Api>(sizes_, /*with_lanes=*/true);
+        timed.emplace(&clock_, PhaseClock::corridors);
         admit();
+        timed.emplace(&clock_, PhaseClock::bookkeeping);
         observe(world, sim_time - dt_);
+        timed.reset();
         driveAll(world, sim_time);
+        timed.emplace(&clock_, PhaseClock::sumo_step);
         Api::Simulation::step();
+        timed.emplace(&clock_, PhaseClock::bookkeeping);
         ++steps;
         leaveAndRecord(sim_time);
+        timed.reset();
         if (options_.progress) {
           const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
           if (wall - last_progress > 1.0) {
@@ -139,6 +148,7 @@ class FleetRun {
       }
       if (options_.progress && last_progress > 0) std::cerr << "\n";
       // The vehicles still on the road at the end: their figures so far.
+      PhaseClock::Scope timed(&clock_, PhaseClock::analysis);
       std::vector<std::string> remaining;
       for (const auto& [id, observed] : observed_) remaining.push_back(id);
       for (const auto& id : remaining) finish(id);
@@ -182,6 +192,7 @@ class FleetRun {
                         {"controller_us_per_step_median", latency_.median()},
                         {"max_vehicles_at_once", max_present_},
                         {"max_controlled_at_once", max_controlled_}};
+    summary["wall_time_breakdown_s"] = clock_.toJson();
     return finishRun(std::move(result), std::move(summary), steps, sim_time, wall_start);
   }
 
@@ -207,7 +218,7 @@ class FleetRun {
                                id, Api::Vehicle::getRoute(id),
                                std::size_t(std::max(Api::Vehicle::getRouteIndex(id), 0)), vclass, options_,
                                typename ControlledVehicle<Api>::Logs{nullptr, &plans_, kFleetPlanEvery, &latency_,
-                                                                     &corridors_, kFleetTrafficRangeM}));
+                                                                     &corridors_, kFleetTrafficRangeM, &clock_}));
       } catch (const std::exception& e) {
         // Its route cannot be followed: SUMO drives it, and the summary says why.
         dropped_.push_back({id, Api::Simulation::getTime(), std::string("not driven: ") + e.what()});
@@ -263,7 +274,10 @@ class FleetRun {
         order.emplace_back(-(world[i].x * std::cos(world[i].heading) + world[i].y * std::sin(world[i].heading)), i);
     std::sort(order.begin(), order.end());
     for (const auto& [key, i] : order) {
-      grid_.query(world[i].x, world[i].y, kFleetTrafficRangeM, near_);
+      {
+        PhaseClock::Scope timed(&clock_, PhaseClock::world);
+        grid_.query(world[i].x, world[i].y, kFleetTrafficRangeM, near_);
+      }
       driver_of_[i]->drive(t, dt_, world, near_, projections_, nullptr);
       world[i].changing_to = driver_of_[i]->changingTo();
     }
@@ -342,6 +356,7 @@ class FleetRun {
   std::ofstream plans_;
   VehicleSizes sizes_;
   LatencyHistogram latency_;
+  PhaseClock clock_;
   control::SpatialGrid grid_{kFleetTrafficRangeM / 2};
   Continuations<Api> continuations_;
   CorridorCache corridors_;

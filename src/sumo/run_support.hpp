@@ -240,6 +240,51 @@ class LatencyHistogram {
   std::size_t count_ = 0;
 };
 
+/// Where a run's wall time goes, summed over its steps: summary.json
+/// "wall_time_breakdown_s" (what SUMO costs against what ccpilot adds).
+class PhaseClock {
+ public:
+  enum Phase {
+    sumo_start,  ///< Simulation::start: loading the net and routes
+    corridors,   ///< building the route corridors
+    world,       ///< reading every vehicle's pose from SUMO
+    controllers, ///< the controllers' steps, their traffic projected
+    signals,     ///< signals and junction foes asked of SUMO
+    placement,   ///< Vehicle::moveToXY (SUMO maps the pose onto its lanes)
+    sumo_step,   ///< Simulation::step (SUMO's own vehicles, outputs)
+    bookkeeping, ///< departures, arrivals, rows and streamed figures
+    analysis,    ///< the figures read back from SUMO's outputs
+    kPhases
+  };
+  /// Adds the time from its construction to its end to `phase`.
+  class Scope {
+   public:
+    Scope(PhaseClock* clock, Phase phase) : clock_(clock), phase_(phase) {
+      if (clock_) start_ = std::chrono::steady_clock::now();
+    }
+    ~Scope() {
+      if (clock_) clock_->seconds_[phase_] += std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    }
+    Scope(const Scope&) = delete;
+    Scope& operator=(const Scope&) = delete;
+
+   private:
+    PhaseClock* clock_;
+    Phase phase_;
+    std::chrono::steady_clock::time_point start_;
+  };
+  json toJson() const {
+    static constexpr const char* kNames[kPhases] = {"sumo_start", "corridors", "world",     "controllers", "signals",
+                                                    "placement",  "sumo_step", "bookkeeping", "analysis"};
+    json out = json::object();
+    for (int p = 0; p < kPhases; ++p) out[kNames[p]] = seconds_[p];
+    return out;
+  }
+
+ private:
+  double seconds_[kPhases] = {};
+};
+
 /// The SUMO command line of a run: the scenario's .sumocfg, ccpilot's outputs,
 /// the baseline's lane-change model; --end only where the user or ccpilot.json
 /// sets one (else the .sumocfg's own begin, end and step length hold).

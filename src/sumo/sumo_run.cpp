@@ -224,6 +224,7 @@ RunResult runWith(const Scenario& scenario, const RunOptions& options) {
   VehicleSizes sizes;
   LatencyHistogram latency;
   TrafficProjections projections;
+  PhaseClock clock;
   try {
     fs::create_directories(result.out_dir);
     std::ofstream ego_csv(result.out_dir / "ego.csv");
@@ -239,6 +240,7 @@ RunResult runWith(const Scenario& scenario, const RunOptions& options) {
     std::optional<GuiView> view;
     if (options.gui) view.emplace(/*quit_at_end=*/true);
     try {
+      PhaseClock::Scope timed(&clock, PhaseClock::sumo_start);
       Api::Simulation::start(view ? view->command(args) : args);
     } catch (const std::exception& e) {
       throw std::runtime_error(std::string("SUMO failed to start on ") + scenario.sumocfg.string() + ": " + e.what());
@@ -274,9 +276,11 @@ RunResult runWith(const Scenario& scenario, const RunOptions& options) {
     const std::size_t route_index = std::size_t(std::max(Api::Vehicle::getRouteIndex(ego), 0));
     const bool ccpilot_drives = options.driver != EgoDriver::sumo;
     try {
+      PhaseClock::Scope timed(&clock, PhaseClock::corridors);
+      typename ControlledVehicle<Api>::Logs logs{&ego_csv, &plans_log, 1, &latency};
+      logs.clock = &clock;
       if (ccpilot_drives)
-        driven.emplace(ego, route, route_index, vclass, options,
-                       typename ControlledVehicle<Api>::Logs{&ego_csv, &plans_log, 1, &latency});
+        driven.emplace(ego, route, route_index, vclass, options, logs);
       else
         sumo_route.emplace(route, route_index, vclass, kInf), sumo_route_id = Api::Vehicle::getRouteID(ego);
     } catch (const control::CorridorError& e) {
@@ -300,6 +304,8 @@ RunResult runWith(const Scenario& scenario, const RunOptions& options) {
     // Read the world, drive, step SUMO, record; until the end or the ego's arrival.
     while (Api::Simulation::getTime() < end_time - 0.5 * dt) {
       sim_time = Api::Simulation::getTime();
+      std::optional<PhaseClock::Scope> timed;
+      timed.emplace(&clock, PhaseClock::world);
       const std::vector<SeenVehicle> world = readVehicles<Api>(sizes);
       if (driven) {
         std::vector<std::size_t> nearby;
@@ -307,6 +313,7 @@ RunResult runWith(const Scenario& scenario, const RunOptions& options) {
         for (std::size_t i = 0; i < world.size(); ++i)
           if (std::hypot(world[i].x - q.x, world[i].y - q.y) <= kTrafficRangeM) nearby.push_back(i);
         projections.nextStep(world.size());
+        timed.reset();
         driven->drive(sim_time, dt, world, nearby, projections, view ? &*view : nullptr);
       } else if (!sumo_commands.empty() && sim_time >= sumo_commands.front().time) {
         const control::CommandedChange command = sumo_commands.front();
@@ -331,7 +338,9 @@ RunResult runWith(const Scenario& scenario, const RunOptions& options) {
                    : vehicleMiddle({p.x, p.y}, fromSumoAngleDeg(Api::Vehicle::getAngle(ego)), length);
         view->followEgo(ego, middle.x(), middle.y(), Api::Vehicle::getLaneID(ego));
       }
+      timed.emplace(&clock, PhaseClock::sumo_step);
       Api::Simulation::step();
+      timed.emplace(&clock, PhaseClock::bookkeeping);
       ++steps;
       pacer.wait();
       const auto teleported = Api::Simulation::getStartingTeleportIDList();
@@ -377,6 +386,7 @@ RunResult runWith(const Scenario& scenario, const RunOptions& options) {
     // The analysis reads the whole route as driven in one corridor: the one
     // the controller drove on where it spanned it, else built now.
     const CorridorWindow<Api>& window = driven ? driven->corridorWindow() : *sumo_route;
+    PhaseClock::Scope timed(&clock, PhaseClock::analysis);
     corridor = window.coversWholeRoute() ? window.corridor()
                                          : std::make_shared<const control::Corridor>(
                                                routeEdges<Api>(window.route(), window.start(), vclass));
@@ -424,6 +434,7 @@ RunResult runWith(const Scenario& scenario, const RunOptions& options) {
     for (const auto& c : sumo_commands) outcomes.push_back({c, "timed_out", "the run ended before the command's time", sim_time});
   }
   summary["commands"] = commandsJson(outcomes);
+  summary["wall_time_breakdown_s"] = clock.toJson();
   for (const auto& o : outcomes)
     if (o.status != "done")
       std::cerr << "ccpilot run: warning: lane change to the " << control::sideName(o.command.direction)

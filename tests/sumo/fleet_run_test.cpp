@@ -126,6 +126,13 @@ TEST(FleetRun, VehiclesDepartAndArriveDuringTheRun) {
   EXPECT_EQ(ids.size(), 8u);
   EXPECT_TRUE(r.summary["fleet"]["dropped"].empty()) << r.summary["fleet"]["dropped"].dump();
   EXPECT_EQ(r.summary["fleet"]["traffic"]["controlled"]["arrivals"], 8);
+  // Where the wall time went: ccpilot's controllers and SUMO's moveToXY among it.
+  const auto& breakdown = r.summary["wall_time_breakdown_s"];
+  EXPECT_GT(breakdown["controllers"].get<double>(), 0.0);
+  EXPECT_GT(breakdown["placement"].get<double>(), 0.0);
+  EXPECT_GT(breakdown["sumo_step"].get<double>(), 0.0);
+  EXPECT_LT(breakdown["controllers"].get<double>() + breakdown["sumo_step"].get<double>(),
+            r.summary["wall_time_s"].get<double>());
   pugi::xml_document trips;
   ASSERT_TRUE(trips.load_file((dir / "tripinfo.xml").c_str()));
   int arrived = 0;

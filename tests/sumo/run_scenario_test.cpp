@@ -38,6 +38,23 @@ void expectSafeAndComfortable(const nlohmann::json& s) {
   EXPECT_LE(s["road_frame"]["peak_abs_a_lat"].get<double>(), kAccelerationLimit);
 }
 
+// summary.json's wall-time breakdown: every phase timed within the run's
+// wall time; the controllers and moveToXY only when ccpilot drives.
+void expectWallTimeBreakdown(const nlohmann::json& s, bool ccpilot_drives) {
+  const auto& b = s["wall_time_breakdown_s"];
+  double sum = 0.0;
+  for (const char* phase : {"sumo_start", "corridors", "world", "controllers", "signals", "placement", "sumo_step",
+                            "bookkeeping", "analysis"}) {
+    ASSERT_TRUE(b.contains(phase)) << phase;
+    EXPECT_GE(b[phase].get<double>(), 0.0) << phase;
+    sum += b[phase].get<double>();
+  }
+  EXPECT_LE(sum, s["wall_time_s"].get<double>());
+  for (const char* phase : {"sumo_start", "sumo_step", "world", "analysis"}) EXPECT_GT(b[phase].get<double>(), 0.0) << phase;
+  for (const char* phase : {"controllers", "placement"})
+    EXPECT_EQ(b[phase].get<double>() > 0.0, ccpilot_drives) << phase;
+}
+
 TEST(RunScenario, HighwayOvertakeCompletesWithBoundedJerk) {
   const RunResult r = run("highway_overtake", {}, "overtake");
   ASSERT_TRUE(r.ok) << r.message;
@@ -87,6 +104,8 @@ TEST(RunScenario, BaselinesHaveLargerJerkThanDcc) {
   EXPECT_LE(jerk(dcc), kJerkLimit);
   EXPECT_GT(jerk(pp), 2.0 * jerk(dcc));
   EXPECT_GT(jerk(instant), 100.0 * jerk(dcc));
+  expectWallTimeBreakdown(dcc.summary, true);
+  expectWallTimeBreakdown(instant.summary, false);
 }
 
 TEST(RunScenario, UnknownEgoIsAnErrorWithSummary) {
