@@ -63,7 +63,7 @@ for round in $(seq "$rounds"); do
     --quiet --no-plots > "$dir/run.txt"
   read -r wall rss < "$dir/time"
   echo "round $round: ccpilot (all)  wall ${wall} s, real-time factor $(python3 -c "print(round($seconds/$wall, 1))"), peak RSS $((rss / 1024)) MiB"
-  sed -n 2,4p "$dir/run.txt" | sed 's/^/    /'
+  sed -n 2,5p "$dir/run.txt" | sed 's/^/    /'
   best_ccpilot=$(min "$best_ccpilot" "$wall")
 done
 python3 - "$dir/out/summary.json" "$best_plain" "$best_ccpilot" <<'PY'
