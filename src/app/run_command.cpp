@@ -4,6 +4,7 @@
 #include <iomanip>
 #include <iostream>
 #include <sstream>
+#include <utility>
 
 #include "ccpilot/app/cli.hpp"
 #include "ccpilot/app/commands.hpp"
@@ -220,15 +221,20 @@ void addRunCommand(CLI::App& parent, CommandAction& run) {
       }
       const auto& s = r.summary;
       const auto figure = [&](const char* frame, const char* key) { return s[frame][key].get<double>(); };
-      std::ostringstream durations;
-      durations << std::setprecision(3);
-      for (const auto& lc : s["lane_changes"])
-        durations << (durations.tellp() > 0 ? ", " : " (") << lc["duration_s"].get<double>() << " s";
-      if (durations.tellp() > 0) durations << ")";
+      // The controller's own count where it drove, then what SUMO's fcd shows
+      // (on urban nets the fcd can show changes where a turn's lanes cross the reference).
+      std::ostringstream changes;
+      changes << std::setprecision(3) << "  lane changes ";
+      if (s.contains("lane_changes_started"))
+        changes << s["lane_changes_completed"].get<int>() << "/" << s["lane_changes_started"].get<int>()
+                << " completed by the controller, ";
+      changes << s["lane_changes"].size() << " in SUMO's fcd";
+      const char* separator = " (";
+      for (const auto& lc : s["lane_changes"]) changes << std::exchange(separator, ", ") << lc["duration_s"].get<double>() << " s";
+      if (!s["lane_changes"].empty()) changes << ")";
       std::cout << std::setprecision(3) << "ccpilot run " << scenario.name << " ("
                 << s["controller"].get<std::string>() << "): " << r.message << "\n"
-                << "  lane changes " << s.value("lane_changes_completed", 0) << "/" << s.value("lane_changes_started", 0)
-                << " completed" << durations.str() << ", overtakes " << s.value("overtakes_completed", 0)
+                << changes.str() << ", overtakes " << s["fcd"].value("overtakes_completed", 0)
                 << ", collisions " << s["collisions"] << ", footprint overlaps " << s["footprint_overlaps"] << "\n"
                 << "  from SUMO's fcd: peak |a_lat| " << figure("road_frame", "peak_abs_a_lat")
                 << " m/s^2 (road frame), peak 0.5 s avg |j_lat| " << figure("vehicle_frame", "peak_avg_j_lat_0_5s")
