@@ -425,12 +425,76 @@ void findSingleLines(const Core& core, const Scan& scan, LineSlot slot, Misalign
   }
 }
 
+// Whether both turns reach κmax, bending the same way, at scan samples lo
+// and hi: then they do so all the way between (|δ| of each is linear there and
+// no turn vanishes strictly between samples).
+bool cappedBetween(const Core& core, const Scan& scan, int lo, int hi) {
+  const Turn &a_lo = scan.eval[lo].a, &a_hi = scan.eval[hi].a, &b_lo = scan.eval[lo].b, &b_hi = scan.eval[hi].b;
+  const double cap_a = core.shape_a.kappa_max, cap_b = core.shape_b.kappa_max;
+  return a_lo.sign != 0.0 && a_lo.sign == a_hi.sign && b_lo.sign != 0.0 && b_lo.sign == b_hi.sign &&
+         a_lo.peak == cap_a && a_hi.peak == cap_a && b_lo.peak == cap_b && b_hi.peak == cap_b;
+}
+
+// A capped turn's displacement is c + u(δ)·w (CappedTurn), c and w mirrored
+// for a right turn.
+Vec mirrored(const Vec& v, double sign) { return {v.x(), sign * v.y()}; }
+
+// The single-line paths between samples lo and hi where both turns are
+// capped, in closed form. There R(θC) = K − m turned by θC (eq. 17 with
+// D_A = c_A + u(δA) w_A, D_B = c_B + u(δB) w_B, θC + δB = θB): K = chord −
+// c_A turned by θA − w_B turned by θB, m = w_A + c_B. The misalignment of a
+// line slot is then a0 + a1 cos δA + a2 sin δA, whose roots are those of a
+// line and the unit circle: CC-Dubins' tangents between two circles.
+template <bool kLoops>
+void solveCappedRoots(const Core& core, const Scan& scan, LineSlot slot, int lo, int hi, CoreSolution& best) {
+  const double sign_a = scan.eval[lo].a.sign, sign_b = scan.eval[lo].b.sign;
+  const CappedTurn &turn_a = core.shape_a.capped(), &turn_b = core.shape_b.capped();
+  const Vec& u_a = core.u_a;
+  const Vec& u_b = core.u_b;
+  const Vec k = core.chord - rotate(mirrored(turn_a.centre, sign_a), u_a) -
+                rotate(mirrored(turn_b.end_from_centre, sign_b), u_b);
+  const Vec m = mirrored(turn_a.end_from_centre, sign_a) + mirrored(turn_b.centre, sign_b);
+  // u_c = cos δ u_a + sin δ u_a⊥ gives the coefficients.
+  double a0, a1, a2;
+  if (slot == LineSlot::c) {
+    a0 = -m.y(); a1 = cross(u_a, k); a2 = -u_a.dot(k);
+  } else if (slot == LineSlot::a) {
+    a0 = cross(u_a, k); a1 = -m.y(); a2 = -m.x();
+  } else {
+    const double cos_t = u_a.dot(u_b), sin_t = cross(u_a, u_b);
+    a0 = cross(u_b, k); a1 = m.x() * sin_t - m.y() * cos_t; a2 = -m.x() * cos_t - m.y() * sin_t;
+  }
+  const double rho = std::sqrt(a1 * a1 + a2 * a2);
+  if (!(rho > 0.0)) return;
+  const double t = -a0 / rho;
+  if (!(std::abs(t) <= 1.0)) return;
+  // u(δ) = t n ± √(1 − t²) n⊥ with n = (a1, a2)/ρ.
+  const Vec n(a1 / rho, a2 / rho), normal(-n.y(), n.x());
+  const double across = std::sqrt(1.0 - t * t);
+  const double lo_deflection = scan.deflection[lo], hi_deflection = scan.deflection[hi];
+  for (double side : {-1.0, 1.0}) {
+    const Vec rotation = t * n + side * across * normal;
+    double deflection = std::atan2(rotation.y(), rotation.x());
+    // Into [lo, lo + 2π).
+    if (deflection < lo_deflection) deflection += 2.0 * kPi;
+    if (!(deflection > lo_deflection && deflection < hi_deflection)) continue;
+    const Core::Eval e = core.evaluate<kLoops>(deflection, wrapNear(core.turning - deflection), rotation,
+                                               rotate(u_a, rotation));
+    keepSingleLine(core, e, slot, kClosureTolerance, best);
+    if (across == 0.0) break;
+  }
+}
+
 // The single-line paths of a bracket. A dip is searched for a sign change
 // first (Brent's minimisation), and both of its roots are solved.
 template <bool kLoops>
 void solveBracket(const Core& core, const Scan& scan, const RootBracket& bracket, const Misalignments& g,
                   CoreSolution& best) {
   const int lo = bracket.lo, hi = bracket.hi, lowest = bracket.lowest;
+  if (cappedBetween(core, scan, lo, hi)) {
+    solveCappedRoots<kLoops>(core, scan, bracket.slot, lo, hi, best);
+    return;
+  }
   if (lowest < 0) {
     solveRoot<kLoops>(core, bracket.slot, scan.deflection[lo], g[lo], scan.deflection[hi], g[hi], best);
     return;
