@@ -230,11 +230,16 @@ namespace {
 // between the samples (24 golden-section probes each) shortened none of
 // 45000 seeded queries of nine families by more than 4e-11 of its length;
 // tests/geometry/shortest_test.cpp checks the planner against a dense search
-// that refines them all.
-void keepTwoLinePaths(const Core& core, const Scan& scan, ZeroLine zero, CoreSolution& best) {
-  for (int i = 0; i < scan.size; ++i)
-    if (scan.at_break[i])
-      if (const auto l = lineLengths(core, scan.eval[i], zero)) keepIfShorter(best, core, scan.eval[i], *l);
+// that refines them all. The lines cover at least |R|: a break whose turns
+// and |R| cannot beat the best has no two-line path worth solving.
+void keepTwoLinePaths(const Core& core, const Scan& scan, CoreSolution& best) {
+  for (int i = 0; i < scan.size; ++i) {
+    if (!scan.at_break[i]) continue;
+    const Core::Eval& e = scan.eval[i];
+    if (!e.valid || e.a.length() + e.b.length() + core.fixed_length + e.residual.norm() >= best.length) continue;
+    for (ZeroLine zero : {ZeroLine::b, ZeroLine::a, ZeroLine::c})
+      if (const auto l = lineLengths(core, e, zero)) keepIfShorter(best, core, e, *l);
+  }
 }
 
 // Where the shortest path has a single line, the minimum of eq. 18 sits on the
@@ -570,7 +575,6 @@ CoreSolution solveWays(const Core& core, double shorter_than) {
         endsMet(core, scan.eval[i], none))
       keepIfShorter(best, core, scan.eval[i], none);
   }
-  for (ZeroLine zero : {ZeroLine::b, ZeroLine::a, ZeroLine::c}) keepTwoLinePaths(core, scan, zero, best);
   // Single-line paths between the samples cost a root search each: from the
   // bracket with the lowest bound up, while it could still beat the best.
   std::array<Misalignments, 3> g;
@@ -583,6 +587,9 @@ CoreSolution solveWays(const Core& core, double shorter_than) {
     if (bracket.length_bound >= best.length) break;
     solveBracket<kLoops>(core, scan, bracket, g[int(bracket.slot)], best);
   }
+  // Two-line paths last: the single-line ones, nearly always the shortest,
+  // rule most breaks out unsolved.
+  keepTwoLinePaths(core, scan, best);
   return best;
 }
 
