@@ -60,6 +60,11 @@ Complex unitDisplacement(double a, double b) {
   if (a < 0.0) return std::conj(unitDisplacement(-a, -b));
   // Complete the square: aτ²/2 + bτ = (π/2) z² − b²/(2a), z = √(a/π) (τ + b/a).
   const double scale = std::sqrt(kPi / a);
+  if (b == 0.0) {
+    // From κ = 0 (a clothoid leaving a line): F(0) = 0, no phase.
+    const FresnelCS f = fresnel(std::sqrt(a / kPi));
+    return scale * Complex(f.c, f.s);
+  }
   const double z0 = b / std::sqrt(kPi * a);
   const double z1 = z0 + std::sqrt(a / kPi);
   const FresnelCS f0 = fresnel(z0);
@@ -70,10 +75,11 @@ Complex unitDisplacement(double a, double b) {
 }  // namespace
 
 Configuration advance(const Configuration& q, double sigma, double s) {
-  // Split so each piece turns at most kMaxPieceTurn; s may be negative (walking back).
+  // Split a clothoid so each piece turns at most kMaxPieceTurn; s may be negative (walking back).
   const double kappa_end = q.kappa + sigma * s;
   const double turn = std::max(std::abs(q.kappa), std::abs(kappa_end)) * std::abs(s);
-  const int pieces = std::max(1, int(std::ceil(turn / kMaxPieceTurn)));
+  // An arc's closed form (unitDisplacement at a = 0) is exact at any turn.
+  const int pieces = sigma == 0.0 ? 1 : std::max(1, int(std::ceil(turn / kMaxPieceTurn)));
   const double piece = s / pieces;
   Configuration r = q;
   for (int i = 0; i < pieces; ++i) {
