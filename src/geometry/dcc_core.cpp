@@ -129,9 +129,24 @@ struct ScanRotations {
 
 }  // namespace
 
-// scanCore for a core of short-way turns (kLoops false) or with loops.
+namespace {
+
+// Whether a turn of this deflection cannot be the one a sitting end is on
+// (turnMeets without making the turn): it bends the other way or stays
+// below the end's curvature.
+bool missesSittingEnd(const End& end, double deflection, const TurnShape& shape) {
+  const double magnitude = std::abs(deflection);
+  return end.kind == EndKind::sitting && magnitude > kNegligibleDeflection &&
+         !reaches(end, deflection > 0.0 ? 1.0 : -1.0, turnPeak(magnitude, shape));
+}
+
+}  // namespace
+
+// scanCore for a core of short-way turns (kLoops false) or with loops. With
+// skip_unmet, samples whose turns miss a sitting end (invalid, both turns
+// present) are not evaluated: their eval is Core::Eval{} with a zero residual.
 template <bool kLoops>
-Scan scanWays(const Core& core) {
+Scan scanWays(const Core& core, bool skip_unmet) {
   static const ScanRotations rotations;
   const double theta_a = core.start.core.theta;
   const double chord_length = core.chord_length;
@@ -203,6 +218,8 @@ Scan scanWays(const Core& core) {
   std::merge(samples.begin(), samples.begin() + kUniformSamples, samples.begin() + kUniformSamples,
              samples.begin() + scan.size, merged.begin());
   scan.size = int(std::unique(merged.begin(), merged.begin() + scan.size) - merged.begin());
+  const bool skip_sitting =
+      skip_unmet && (core.start.kind == EndKind::sitting || core.goal.kind == EndKind::sitting);
   for (int i = 0; i < scan.size; ++i) {
     const auto [deflection, side, at_break, rotation_a] = merged[i];
     scan.at_break[i] = at_break;
@@ -212,6 +229,15 @@ Scan scanWays(const Core& core) {
     // turning 0 it is −π at δA = π, where wrapNear would give +π.
     double deflection_b = side * kPi;
     if (side == 0) deflection_b = deflection == kPi && core.turning == 0.0 ? -kPi : wrapNear(core.turning - deflection);
+    if (skip_sitting) {
+      const double turn_a = kLoops && core.ways.long_a ? longWay(deflection) : deflection;
+      const double turn_b = kLoops && core.ways.long_b ? longWay(deflection_b) : deflection_b;
+      if (std::abs(turn_a) > kNegligibleDeflection && std::abs(turn_b) > kNegligibleDeflection &&
+          (missesSittingEnd(core.start, turn_a, core.shape_a) || missesSittingEnd(core.goal, turn_b, core.shape_b))) {
+        scan.eval[i] = Core::Eval{Turn{}, Turn{}, Vec(1.0, 0.0), Vec(0.0, 0.0), false};
+        continue;
+      }
+    }
     scan.eval[i] = core.evaluate<kLoops>(deflection, deflection_b, rotation_a, rotate(core.u_a, rotation_a));
   }
   for (int i = 0; i + 1 < scan.size; ++i)
@@ -563,7 +589,7 @@ void solveBracket(const Core& core, const Scan& scan, const RootBracket& bracket
 
 template <bool kLoops>
 CoreSolution solveWays(const Core& core, double shorter_than) {
-  const Scan scan = scanWays<kLoops>(core);
+  const Scan scan = scanWays<kLoops>(core, true);
   CoreSolution best;
   best.length = shorter_than;
   // A path without lines: the core closes by its turns alone, as the rest of
@@ -595,7 +621,9 @@ CoreSolution solveWays(const Core& core, double shorter_than) {
 
 }  // namespace
 
-Scan scanCore(const Core& core) { return core.ways.any() ? scanWays<true>(core) : scanWays<false>(core); }
+Scan scanCore(const Core& core) {
+  return core.ways.any() ? scanWays<true>(core, false) : scanWays<false>(core, false);
+}
 
 CoreSolution solveCore(const Core& core, double shorter_than) {
   return core.ways.any() ? solveWays<true>(core, shorter_than) : solveWays<false>(core, shorter_than);

@@ -18,7 +18,7 @@ Turn makeTurn(double deflection, const Vec& rotation, const TurnShape& shape) {
   t.sigma1 = sigma1;
   t.sigma2 = sigma2;
   // Peak curvature (eq. 6–7) and clothoid deflections k²/(2σ) (eq. 12).
-  t.peak = std::min(std::sqrt(shape.sigma_peak * magnitude), kappa_max);
+  t.peak = turnPeak(magnitude, shape);
   t.length1 = t.peak * shape.inverse_sigma1;
   t.length2 = t.peak * shape.inverse_sigma2;
   const double turn1 = 0.5 * t.peak * t.length1;

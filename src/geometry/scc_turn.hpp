@@ -1,5 +1,7 @@
 #pragma once
 // One SCC turn (paper §2.2): its shape, its closed-form displacement, its segments.
+#include <algorithm>
+#include <cmath>
 #include <optional>
 #include <vector>
 
@@ -63,6 +65,11 @@ struct TurnShape {
  private:
   mutable std::optional<CappedTurn> capped_;
 };
+
+// Peak curvature of a turn of |deflection| `magnitude` (eq. 6–7), capped at κmax.
+inline double turnPeak(double magnitude, const TurnShape& shape) {
+  return std::min(std::sqrt(shape.sigma_peak * magnitude), shape.kappa_max);
+}
 
 // `rotation` is the unit vector u(deflection), which the caller knows
 // without trigonometry.
