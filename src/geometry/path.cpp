@@ -21,6 +21,10 @@ constexpr double kSeriesSharpnessLimit = 1e-2;
 // Longest heading change integrated in one piece: keeps the series in b and
 // the Fresnel arguments small, so every piece is accurate to rounding.
 constexpr double kMaxPieceTurn = 1.0;  // [rad]
+// A clothoid whose end curvature is this small against its start's ends at
+// κ = 0 but for the rounding of κ0 + σs (a few ulp): walked back from there
+// it moves by below 1e-15 ℓ²|κ0| from the piece taken exactly.
+constexpr double kZeroCurvatureEnd = 1e-15;
 
 // r·e^{iθ}, as std::polar but by unitVector.
 Complex polar(double r, double theta) {
@@ -75,6 +79,14 @@ Complex unitDisplacement(double a, double b) {
 }  // namespace
 
 Configuration advance(const Configuration& q, double sigma, double s) {
+  const double end_heading = q.theta + q.kappa * s + 0.5 * sigma * s * s;
+  if (sigma != 0.0 && q.kappa != 0.0 && std::abs(q.kappa + sigma * s) <= kZeroCurvatureEnd * std::abs(q.kappa)) {
+    // A clothoid that unwinds to κ = 0 (a turn's last, an end's transition):
+    // walked back from its end it starts at κ = 0, whose first piece costs one
+    // Fresnel integral instead of two and a phase.
+    const Configuration back = advance({0.0, 0.0, end_heading, 0.0}, sigma, -s);
+    return {q.x - back.x, q.y - back.y, wrapAngle(end_heading), q.kappa + sigma * s};
+  }
   // Split a clothoid so each piece turns at most kMaxPieceTurn; s may be negative (walking back).
   const double kappa_end = q.kappa + sigma * s;
   const double turn = std::max(std::abs(q.kappa), std::abs(kappa_end)) * std::abs(s);
@@ -92,7 +104,7 @@ Configuration advance(const Configuration& q, double sigma, double s) {
     r.theta += b + 0.5 * a;
     r.kappa += sigma * piece;
   }
-  r.theta = wrapAngle(q.theta + q.kappa * s + 0.5 * sigma * s * s);  // exact, not accumulated
+  r.theta = wrapAngle(end_heading);  // exact, not accumulated
   r.kappa = kappa_end;
   return r;
 }

@@ -36,6 +36,28 @@ TEST(Advance, MatchesQuadratureOnRandomPieces) {
   }
 }
 
+// A turn's last clothoid and an end's transition unwind to κ = 0 exactly
+// (advance walks them back from their end): both directions, both signs.
+TEST(Advance, ClothoidUnwindingToZeroMatchesQuadrature) {
+  const unsigned seed = 20261218;
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int i = 0; i < 5000; ++i) {
+    Configuration q{10 * unit(rng) - 5, 10 * unit(rng) - 5, 2 * kPi * unit(rng) - kPi, 0.0};
+    q.kappa = std::pow(10.0, -4.0 + 4.5 * unit(rng)) * (unit(rng) < 0.5 ? -1.0 : 1.0);
+    const double sharpness = std::pow(10.0, -6.0 + 6.5 * unit(rng));
+    const double s = std::abs(q.kappa) / sharpness * (i % 2 == 0 ? 1.0 : -1.0);
+    if (std::abs(q.kappa * s) > 30.0) continue;  // at most ~30 rad of heading change, as above
+    const double sigma = -q.kappa / s;
+    const Configuration exact = advance(q, sigma, s);
+    const Configuration reference = testing::integrateSegment(q, sigma, s);
+    ASSERT_NEAR(exact.x, reference.x, kExactTolerance) << "seed " << seed << " i " << i;
+    ASSERT_NEAR(exact.y, reference.y, kExactTolerance) << "seed " << seed << " i " << i;
+    ASSERT_NEAR(wrapAngle(exact.theta - reference.theta), 0.0, 1e-12) << "i " << i;
+    ASSERT_NEAR(exact.kappa, 0.0, 1e-15) << "i " << i;
+  }
+}
+
 TEST(Advance, ClothoidFromZeroLandsOnFresnelClosedForm) {
   // Annex A: from κ = 0 with sharpness σ, after ℓ: (√(π/σ) C(γ), √(π/σ) S(γ)), γ = ℓ√(σ/π).
   const double sigma = 0.5, length = 3.0;
