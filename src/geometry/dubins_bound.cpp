@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "ccpilot/geometry/unit_vector.hpp"
 #include "planning_basics.hpp"
 
 namespace ccpilot::geometry::planning {
@@ -16,8 +17,9 @@ double straight(double p2) { return std::sqrt(std::max(p2, 0.0)); }
 
 // Into [0, 2π); a turn within rounding of a full one is none, so that a word
 // whose arc vanishes is not taken a circle longer (the bound only loosens).
+// By floor rather than fmod: the angles here are sums of a few headings.
 double turnOf(double angle) {
-  double a = std::fmod(angle, 2.0 * kPi);
+  double a = angle - 2.0 * kPi * std::floor(angle * (0.5 / kPi));
   if (a < 0.0) a += 2.0 * kPi;
   return a > 2.0 * kPi - 1e-9 ? 0.0 : a;
 }
@@ -31,8 +33,9 @@ double dubinsLength(const Configuration& from, const Configuration& to, double k
   const double d = std::hypot(dx, dy) * kappa_max;
   const double phi = d > 0.0 ? std::atan2(dy, dx) : 0.0;
   const double alpha = turnOf(from.theta - phi), beta = turnOf(to.theta - phi);
-  const double sa = std::sin(alpha), ca = std::cos(alpha), sb = std::sin(beta), cb = std::cos(beta);
-  const double cab = std::cos(alpha - beta);
+  const UnitVector ua = unitVector(alpha), ub = unitVector(beta);
+  const double sa = ua.sin, ca = ua.cos, sb = ub.sin, cb = ub.cos;
+  const double cab = ca * cb + sa * sb;  // cos(α − β)
   double best = kInf;
   auto keep = [&](double t, double p, double q) { best = std::min(best, t + p + q); };
   // LSL, RSR: the outer tangents.
