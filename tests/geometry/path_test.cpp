@@ -12,12 +12,30 @@ namespace {
 
 constexpr double kExactTolerance = 1e-9;  // [m], closed form vs quadrature
 
+// advance(q, sigma, s) against quadrature of the same piece.
+::testing::AssertionResult matchesQuadrature(const Configuration& q, double sigma, double s) {
+  const Configuration exact = advance(q, sigma, s);
+  const Configuration reference = testing::integrateSegment(q, sigma, s);
+  if (std::abs(exact.x - reference.x) <= kExactTolerance && std::abs(exact.y - reference.y) <= kExactTolerance &&
+      std::abs(wrapAngle(exact.theta - reference.theta)) <= 1e-12 && std::abs(exact.kappa - reference.kappa) <= 1e-15)
+    return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << "advance (" << exact.x << ", " << exact.y << ", " << exact.theta << ", "
+                                       << exact.kappa << ") vs quadrature (" << reference.x << ", " << reference.y
+                                       << ", " << reference.theta << ", " << reference.kappa << ")";
+}
+
+// A pose in a 10 m square, any heading, κ = 0.
+Configuration randomPose(std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  return {10 * unit(rng) - 5, 10 * unit(rng) - 5, 2 * kPi * unit(rng) - kPi, 0.0};
+}
+
 TEST(Advance, MatchesQuadratureOnRandomPieces) {
   const unsigned seed = 20261214;
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   for (int i = 0; i < 20000; ++i) {
-    Configuration q{10 * unit(rng) - 5, 10 * unit(rng) - 5, 2 * kPi * unit(rng) - kPi, 0.0};
+    Configuration q = randomPose(rng);
     // Curvature and sharpness over many decades, both signs; lengths to 300 m.
     const double kappa_scale = std::pow(10.0, -4.0 + 4.0 * unit(rng));
     const double sigma_scale = std::pow(10.0, -8.0 + 8.5 * unit(rng));
@@ -27,12 +45,7 @@ TEST(Advance, MatchesQuadratureOnRandomPieces) {
     const double s_max = std::min(300.0, 30.0 / (kappa_scale + std::sqrt(sigma_scale)));
     double s = 0.01 + s_max * unit(rng);
     if (i % 5 == 0) s = -s;  // walking back along the piece
-    const Configuration exact = advance(q, sigma, s);
-    const Configuration reference = testing::integrateSegment(q, sigma, s);
-    ASSERT_NEAR(exact.x, reference.x, kExactTolerance) << "seed " << seed << " i " << i;
-    ASSERT_NEAR(exact.y, reference.y, kExactTolerance) << "seed " << seed << " i " << i;
-    ASSERT_NEAR(wrapAngle(exact.theta - reference.theta), 0.0, 1e-12) << "i " << i;
-    ASSERT_NEAR(exact.kappa, reference.kappa, 1e-15) << "i " << i;
+    ASSERT_TRUE(matchesQuadrature(q, sigma, s)) << "seed " << seed << " i " << i;
   }
 }
 
@@ -42,20 +55,17 @@ TEST(Advance, ClothoidUnwindingToZeroMatchesQuadrature) {
   const unsigned seed = 20261218;
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
+  int checked = 0;
   for (int i = 0; i < 5000; ++i) {
-    Configuration q{10 * unit(rng) - 5, 10 * unit(rng) - 5, 2 * kPi * unit(rng) - kPi, 0.0};
+    Configuration q = randomPose(rng);
     q.kappa = std::pow(10.0, -4.0 + 4.5 * unit(rng)) * (unit(rng) < 0.5 ? -1.0 : 1.0);
     const double sharpness = std::pow(10.0, -6.0 + 6.5 * unit(rng));
     const double s = std::abs(q.kappa) / sharpness * (i % 2 == 0 ? 1.0 : -1.0);
     if (std::abs(q.kappa * s) > 30.0) continue;  // at most ~30 rad of heading change, as above
-    const double sigma = -q.kappa / s;
-    const Configuration exact = advance(q, sigma, s);
-    const Configuration reference = testing::integrateSegment(q, sigma, s);
-    ASSERT_NEAR(exact.x, reference.x, kExactTolerance) << "seed " << seed << " i " << i;
-    ASSERT_NEAR(exact.y, reference.y, kExactTolerance) << "seed " << seed << " i " << i;
-    ASSERT_NEAR(wrapAngle(exact.theta - reference.theta), 0.0, 1e-12) << "i " << i;
-    ASSERT_NEAR(exact.kappa, 0.0, 1e-15) << "i " << i;
+    ASSERT_TRUE(matchesQuadrature(q, -q.kappa / s, s)) << "seed " << seed << " i " << i;
+    ++checked;
   }
+  EXPECT_GT(checked, 1000);
 }
 
 TEST(Advance, ClothoidFromZeroLandsOnFresnelClosedForm) {
