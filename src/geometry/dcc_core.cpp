@@ -129,9 +129,24 @@ struct ScanRotations {
 
 }  // namespace
 
-// scanCore for a core of short-way turns (kLoops false) or with loops.
+namespace {
+
+// Whether a turn of this deflection cannot be the one a sitting end is on
+// (turnMeets without making the turn): it bends the other way or stays
+// below the end's curvature.
+bool missesSittingEnd(const End& end, double deflection, const TurnShape& shape) {
+  const double magnitude = std::abs(deflection);
+  return end.kind == EndKind::sitting && magnitude > kNegligibleDeflection &&
+         !reaches(end, deflection > 0.0 ? 1.0 : -1.0, turnPeak(magnitude, shape));
+}
+
+}  // namespace
+
+// scanCore for a core of short-way turns (kLoops false) or with loops. With
+// skip_unmet, samples whose turns miss a sitting end (invalid, both turns
+// present) are not evaluated: their eval is Core::Eval{} with a zero residual.
 template <bool kLoops>
-Scan scanWays(const Core& core) {
+Scan scanWays(const Core& core, bool skip_unmet) {
   static const ScanRotations rotations;
   const double theta_a = core.start.core.theta;
   const double chord_length = core.chord_length;
@@ -203,6 +218,8 @@ Scan scanWays(const Core& core) {
   std::merge(samples.begin(), samples.begin() + kUniformSamples, samples.begin() + kUniformSamples,
              samples.begin() + scan.size, merged.begin());
   scan.size = int(std::unique(merged.begin(), merged.begin() + scan.size) - merged.begin());
+  const bool skip_sitting =
+      skip_unmet && (core.start.kind == EndKind::sitting || core.goal.kind == EndKind::sitting);
   for (int i = 0; i < scan.size; ++i) {
     const auto [deflection, side, at_break, rotation_a] = merged[i];
     scan.at_break[i] = at_break;
@@ -212,6 +229,15 @@ Scan scanWays(const Core& core) {
     // turning 0 it is −π at δA = π, where wrapNear would give +π.
     double deflection_b = side * kPi;
     if (side == 0) deflection_b = deflection == kPi && core.turning == 0.0 ? -kPi : wrapNear(core.turning - deflection);
+    if (skip_sitting) {
+      const double turn_a = kLoops && core.ways.long_a ? longWay(deflection) : deflection;
+      const double turn_b = kLoops && core.ways.long_b ? longWay(deflection_b) : deflection_b;
+      if (std::abs(turn_a) > kNegligibleDeflection && std::abs(turn_b) > kNegligibleDeflection &&
+          (missesSittingEnd(core.start, turn_a, core.shape_a) || missesSittingEnd(core.goal, turn_b, core.shape_b))) {
+        scan.eval[i] = Core::Eval{Turn{}, Turn{}, Vec(1.0, 0.0), Vec(0.0, 0.0), false};
+        continue;
+      }
+    }
     scan.eval[i] = core.evaluate<kLoops>(deflection, deflection_b, rotation_a, rotate(core.u_a, rotation_a));
   }
   for (int i = 0; i + 1 < scan.size; ++i)
@@ -230,11 +256,16 @@ namespace {
 // between the samples (24 golden-section probes each) shortened none of
 // 45000 seeded queries of nine families by more than 4e-11 of its length;
 // tests/geometry/shortest_test.cpp checks the planner against a dense search
-// that refines them all.
-void keepTwoLinePaths(const Core& core, const Scan& scan, ZeroLine zero, CoreSolution& best) {
-  for (int i = 0; i < scan.size; ++i)
-    if (scan.at_break[i])
-      if (const auto l = lineLengths(core, scan.eval[i], zero)) keepIfShorter(best, core, scan.eval[i], *l);
+// that refines them all. The lines cover at least |R|: a break whose turns
+// and |R| cannot beat the best has no two-line path worth solving.
+void keepTwoLinePaths(const Core& core, const Scan& scan, CoreSolution& best) {
+  for (int i = 0; i < scan.size; ++i) {
+    if (!scan.at_break[i]) continue;
+    const Core::Eval& e = scan.eval[i];
+    if (!e.valid || e.a.length() + e.b.length() + core.fixed_length + e.residual.norm() >= best.length) continue;
+    for (ZeroLine zero : {ZeroLine::b, ZeroLine::a, ZeroLine::c})
+      if (const auto l = lineLengths(core, e, zero)) keepIfShorter(best, core, e, *l);
+  }
 }
 
 // Where the shortest path has a single line, the minimum of eq. 18 sits on the
@@ -425,12 +456,76 @@ void findSingleLines(const Core& core, const Scan& scan, LineSlot slot, Misalign
   }
 }
 
+// Whether both turns reach κmax, bending the same way, at scan samples lo
+// and hi: then they do so all the way between (|δ| of each is linear there and
+// no turn vanishes strictly between samples).
+bool cappedBetween(const Core& core, const Scan& scan, int lo, int hi) {
+  const Turn &a_lo = scan.eval[lo].a, &a_hi = scan.eval[hi].a, &b_lo = scan.eval[lo].b, &b_hi = scan.eval[hi].b;
+  const double cap_a = core.shape_a.kappa_max, cap_b = core.shape_b.kappa_max;
+  return a_lo.sign != 0.0 && a_lo.sign == a_hi.sign && b_lo.sign != 0.0 && b_lo.sign == b_hi.sign &&
+         a_lo.peak == cap_a && a_hi.peak == cap_a && b_lo.peak == cap_b && b_hi.peak == cap_b;
+}
+
+// A capped turn's displacement is c + u(δ)·w (CappedTurn), c and w mirrored
+// for a right turn.
+Vec mirrored(const Vec& v, double sign) { return {v.x(), sign * v.y()}; }
+
+// The single-line paths between samples lo and hi where both turns are
+// capped, in closed form. There R(θC) = K − m turned by θC (eq. 17 with
+// D_A = c_A + u(δA) w_A, D_B = c_B + u(δB) w_B, θC + δB = θB): K = chord −
+// c_A turned by θA − w_B turned by θB, m = w_A + c_B. The misalignment of a
+// line slot is then a0 + a1 cos δA + a2 sin δA, whose roots are those of a
+// line and the unit circle: CC-Dubins' tangents between two circles.
+template <bool kLoops>
+void solveCappedRoots(const Core& core, const Scan& scan, LineSlot slot, int lo, int hi, CoreSolution& best) {
+  const double sign_a = scan.eval[lo].a.sign, sign_b = scan.eval[lo].b.sign;
+  const CappedTurn &turn_a = core.shape_a.capped(), &turn_b = core.shape_b.capped();
+  const Vec& u_a = core.u_a;
+  const Vec& u_b = core.u_b;
+  const Vec k = core.chord - rotate(mirrored(turn_a.centre, sign_a), u_a) -
+                rotate(mirrored(turn_b.end_from_centre, sign_b), u_b);
+  const Vec m = mirrored(turn_a.end_from_centre, sign_a) + mirrored(turn_b.centre, sign_b);
+  // u_c = cos δ u_a + sin δ u_a⊥ gives the coefficients.
+  double a0, a1, a2;
+  if (slot == LineSlot::c) {
+    a0 = -m.y(); a1 = cross(u_a, k); a2 = -u_a.dot(k);
+  } else if (slot == LineSlot::a) {
+    a0 = cross(u_a, k); a1 = -m.y(); a2 = -m.x();
+  } else {
+    const double cos_t = u_a.dot(u_b), sin_t = cross(u_a, u_b);
+    a0 = cross(u_b, k); a1 = m.x() * sin_t - m.y() * cos_t; a2 = -m.x() * cos_t - m.y() * sin_t;
+  }
+  const double rho = std::sqrt(a1 * a1 + a2 * a2);
+  if (!(rho > 0.0)) return;
+  const double t = -a0 / rho;
+  if (!(std::abs(t) <= 1.0)) return;
+  // u(δ) = t n ± √(1 − t²) n⊥ with n = (a1, a2)/ρ.
+  const Vec n(a1 / rho, a2 / rho), normal(-n.y(), n.x());
+  const double across = std::sqrt(1.0 - t * t);
+  const double lo_deflection = scan.deflection[lo], hi_deflection = scan.deflection[hi];
+  for (double side : {-1.0, 1.0}) {
+    const Vec rotation = t * n + side * across * normal;
+    double deflection = std::atan2(rotation.y(), rotation.x());
+    // Into [lo, lo + 2π).
+    if (deflection < lo_deflection) deflection += 2.0 * kPi;
+    if (!(deflection > lo_deflection && deflection < hi_deflection)) continue;
+    const Core::Eval e = core.evaluate<kLoops>(deflection, wrapNear(core.turning - deflection), rotation,
+                                               rotate(u_a, rotation));
+    keepSingleLine(core, e, slot, kClosureTolerance, best);
+    if (across == 0.0) break;
+  }
+}
+
 // The single-line paths of a bracket. A dip is searched for a sign change
 // first (Brent's minimisation), and both of its roots are solved.
 template <bool kLoops>
 void solveBracket(const Core& core, const Scan& scan, const RootBracket& bracket, const Misalignments& g,
                   CoreSolution& best) {
   const int lo = bracket.lo, hi = bracket.hi, lowest = bracket.lowest;
+  if (cappedBetween(core, scan, lo, hi)) {
+    solveCappedRoots<kLoops>(core, scan, bracket.slot, lo, hi, best);
+    return;
+  }
   if (lowest < 0) {
     solveRoot<kLoops>(core, bracket.slot, scan.deflection[lo], g[lo], scan.deflection[hi], g[hi], best);
     return;
@@ -494,7 +589,7 @@ void solveBracket(const Core& core, const Scan& scan, const RootBracket& bracket
 
 template <bool kLoops>
 CoreSolution solveWays(const Core& core, double shorter_than) {
-  const Scan scan = scanWays<kLoops>(core);
+  const Scan scan = scanWays<kLoops>(core, true);
   CoreSolution best;
   best.length = shorter_than;
   // A path without lines: the core closes by its turns alone, as the rest of
@@ -506,7 +601,6 @@ CoreSolution solveWays(const Core& core, double shorter_than) {
         endsMet(core, scan.eval[i], none))
       keepIfShorter(best, core, scan.eval[i], none);
   }
-  for (ZeroLine zero : {ZeroLine::b, ZeroLine::a, ZeroLine::c}) keepTwoLinePaths(core, scan, zero, best);
   // Single-line paths between the samples cost a root search each: from the
   // bracket with the lowest bound up, while it could still beat the best.
   std::array<Misalignments, 3> g;
@@ -519,12 +613,17 @@ CoreSolution solveWays(const Core& core, double shorter_than) {
     if (bracket.length_bound >= best.length) break;
     solveBracket<kLoops>(core, scan, bracket, g[int(bracket.slot)], best);
   }
+  // Two-line paths last: the single-line ones, nearly always the shortest,
+  // rule most breaks out unsolved.
+  keepTwoLinePaths(core, scan, best);
   return best;
 }
 
 }  // namespace
 
-Scan scanCore(const Core& core) { return core.ways.any() ? scanWays<true>(core) : scanWays<false>(core); }
+Scan scanCore(const Core& core) {
+  return core.ways.any() ? scanWays<true>(core, false) : scanWays<false>(core, false);
+}
 
 CoreSolution solveCore(const Core& core, double shorter_than) {
   return core.ways.any() ? solveWays<true>(core, shorter_than) : solveWays<false>(core, shorter_than);
