@@ -289,16 +289,18 @@ class FleetRun {
   void leaveAndRecord(double t) {
     for (const auto& id : Api::Simulation::getArrivedIDList()) {
       if (!observed_.count(id)) continue;
-      // SUMO's arrival (its arrivalPos may lie before the route's end).
-      traffic_->addArrival(id, observed_.at(id).controlled);
+      // SUMO's arrival (its arrivalPos may lie before the route's end); its
+      // figures first, while the traffic figures still know its lane changes.
+      const bool controlled = observed_.at(id).controlled;
       finish(id);
+      traffic_->addArrival(id, controlled);
     }
     for (const auto& id : Api::Simulation::getStartingTeleportIDList()) {
       if (!fleet_.count(id)) continue;
       dropped_.push_back({id, t, "teleported by SUMO"});
       Api::Vehicle::remove(id, libsumo::REMOVE_VAPORIZED);
-      traffic_->addRemoval(id);
       finish(id);
+      traffic_->addRemoval(id);
     }
     // Controlled vehicles gone without being reported (removed through
     // another client): dropped, before their rows are read.
@@ -312,8 +314,8 @@ class FleetRun {
         if (!on_road.count(id)) gone.push_back(id);
       for (const auto& id : gone) {
         dropped_.push_back({id, t, "removed by SUMO"});
-        traffic_->addRemoval(id);
         finish(id);
+        traffic_->addRemoval(id);
       }
     }
     std::vector<std::string> at_end;
@@ -323,12 +325,13 @@ class FleetRun {
     }
     for (const auto& id : at_end) {
       Api::Vehicle::remove(id, libsumo::REMOVE_ARRIVED);
-      traffic_->addArrival(id, true);
       finish(id);
+      traffic_->addArrival(id, true);
     }
   }
 
-  /// A vehicle leaves the run: its figures are final.
+  /// A vehicle leaves the run: its figures are final (called before the
+  /// traffic figures forget it).
   void finish(const std::string& id) {
     const auto known = observed_.find(id);
     if (known == observed_.end()) return;

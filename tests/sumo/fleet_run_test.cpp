@@ -87,7 +87,7 @@ TEST(FleetRun, TwoControlledVehiclesHeadingForOneGapDoNotTakeItTogether) {
     <vehicle id="b" type="car" route="through" depart="0" departLane="3" departPos="60" departSpeed="28"/>
     <vehicle id="truck_a" type="truck" route="through" depart="0" departLane="1" departPos="150" departSpeed="20"/>
     <vehicle id="truck_b" type="truck" route="through" depart="0" departLane="3" departPos="146" departSpeed="20"/>
-)", 60.0);
+)", 120.0);
   RunOptions o;
   o.fleet_ids = {"a", "b"};
   const RunResult r = run(dir, o, dir / "out");
@@ -106,6 +106,22 @@ TEST(FleetRun, TwoControlledVehiclesHeadingForOneGapDoNotTakeItTogether) {
   ASSERT_GT(b_in, 0.0) << "b never overtook";
   // b waits until a is in and ahead: not within the same few seconds.
   EXPECT_GT(b_in, a_in + 2.0) << "a in at " << a_in << " s, b at " << b_in << " s";
+  // Both arrive at the road's end before the run does, and vehicles.csv
+  // keeps the lane changes each made on the way (out to lane 2 at least).
+  EXPECT_EQ(r.summary["fleet"]["traffic"]["controlled"]["arrivals"], 2);
+  std::ifstream csv(r.out_dir / "vehicles.csv");
+  std::string line;
+  std::getline(csv, line);
+  std::map<std::string, int> lane_changes;
+  while (std::getline(csv, line)) {
+    std::stringstream fields(line);
+    std::string field;
+    std::vector<std::string> row;
+    while (std::getline(fields, field, ',')) row.push_back(field);
+    lane_changes[row.at(0)] = std::stoi(row.at(3));
+  }
+  EXPECT_GE(lane_changes["a"], 1);
+  EXPECT_GE(lane_changes["b"], 1);
 }
 
 TEST(FleetRun, VehiclesDepartAndArriveDuringTheRun) {
