@@ -635,13 +635,15 @@ ControlStep HighwayController::step(double t, double dt, const std::vector<Traff
         planned.reset();
     }
     if (!planned && manoeuvre_.kind == Manoeuvre::Kind::keep) {
-      // Back onto the lane: the nearest end point on it the bounds reach. A lane
-      // whose curvature steps (an arc joined to a straight, as nets often are)
-      // cannot be followed within σmax(v): then the sharpness bound is relaxed,
-      // and the measured jerk shows what the road demanded.
+      // Back onto the lane: the nearest end point on it the bounds reach (from a
+      // change called off as it began, heading off the lane and turning, that
+      // is up to four targets' distance away at road speed). A lane whose
+      // curvature steps (an arc joined to a straight, as nets often are)
+      // cannot be followed within σmax(v): then the sharpness bound is
+      // relaxed, and the measured jerk shows what the road demanded.
       const double base = std::max(60.0, params_.keep_lane_target_time * speed_);
       for (double sharpness_factor : {1.0, 2.0, 4.0, 8.0}) {
-        for (double stretch : {1.0, 1.5, 2.0}) {
+        for (double stretch : {1.0, 1.5, 2.0, 3.0, 4.0}) {
           const double target_s = lane_s + stretch * base;
           const double base_kappa = target_lane.centre.at(lane_s + 0.5 * stretch * base).kappa;
           if ((planned = planTo(target_lane.centre.at(target_s), base_kappa, Path(), 0.0, speed_, status,

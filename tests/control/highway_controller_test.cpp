@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <memory>
 
 namespace ccpilot::control {
@@ -60,6 +61,24 @@ TEST(JunctionRules, WithRoomPastTheExitTheEgoCrossesAndQueues) {
   const double s = stoppedAt(340.0);
   EXPECT_GT(s, 325.0);
   EXPECT_LT(s, 335.0);
+}
+
+TEST(LaneKeeping, BackOntoTheLaneFromABarelyBegunChangeStaysWithinTheJerkBound) {
+  // Where a change called off at 0.16 m left a car in a 17 km fleet: heading
+  // 0.0107 rad off the lane, turning away at κ 4.9e-4 1/m, 31.3 m/s. The way
+  // back at σmax(v) is longer than the usual lane-keeping targets; it must
+  // still be taken within j_max (it was at 1.5 σmax: 0.77 m/s³ in SUMO's fcd).
+  RouteEdge road{"road", {straight("road_0", 0, 3000)}, {}};
+  road.lanes[0].speed_limit = 33.3;
+  HighwayController controller(std::make_shared<const Corridor>(std::vector<RouteEdge>{road}), HighwayParams{}, {});
+  controller.reset({500.0, 0.16, 0.0107, 4.9e-4}, 31.3);
+  double peak_jerk = 0.0;
+  for (double t = 0; t < 20.0; t += 0.1) {
+    const ControlStep step = controller.step(t, 0.1, {});
+    peak_jerk = std::max(peak_jerk, std::pow(step.speed, 3) * std::abs(step.sigma));
+  }
+  EXPECT_LE(peak_jerk, HighwayParams{}.comfort.lateral_jerk_max * 1.001);
+  EXPECT_LT(std::abs(controller.position().lateral), 0.01);  // back on the centre
 }
 
 }  // namespace
