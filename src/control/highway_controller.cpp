@@ -196,10 +196,11 @@ struct PredictedEgoMotion {
 
 }  // namespace
 
-std::optional<double> HighwayController::laneChangeSpeed(std::size_t lane, double s, double duration,
+std::optional<double> HighwayController::laneChangeSpeed(std::size_t from, std::size_t lane, double s,
+                                                        double duration,
                                                         const std::vector<TrafficVehicle>& traffic) const {
   const CorridorLane& l = corridor_->lanes()[lane];
-  const CorridorLane& own = corridor_->lanes()[manoeuvre_.to];
+  const CorridorLane& own = corridor_->lanes()[from];
   const double l_offset = l.offsetAt(s), l_width = l.widthAt(s);
   const double own_offset = own.offsetAt(s), own_width = own.widthAt(s);
   // SUMO's vehicles only react once the ego's bumper crosses, so the gaps are
@@ -442,11 +443,15 @@ void HighwayController::decide(double t, double s, double lateral,
   const std::size_t here = manoeuvre_.to;
   const CorridorLane& own = corridor_->lanes()[here];
   if (manoeuvre_.kind == Manoeuvre::Kind::change) {
-    // Abort if the target lane stops being safe while most of the change is ahead.
+    // Abort if the target lane stops being safe while most of the change is
+    // ahead: judged as the change was begun (from the lane being left, over
+    // the same horizon), so a start is not called off the next step by a
+    // stricter test of the same traffic (in a fleet, half the starts were).
     const double remaining = manoeuvre_.plan.length();
     const bool early = corridor_->laneAt(s, lateral).value_or(manoeuvre_.from) == manoeuvre_.from;
     if (early && remaining > 0.3 * laneChangeLength(3.5, speed_) &&
-        !laneChangeSpeed(manoeuvre_.to, s, remaining / std::max(speed_, 1.0), traffic)) {
+        !laneChangeSpeed(manoeuvre_.from, manoeuvre_.to, s, std::min(remaining / std::max(speed_, 1.0), duration),
+                         traffic)) {
       const std::size_t back = manoeuvre_.from;
       if (startChange(back, speed_, false, false, "")) {
         manoeuvre_.kind = Manoeuvre::Kind::abort;
@@ -472,7 +477,7 @@ void HighwayController::decide(double t, double s, double lateral,
     const auto to = corridor_->neighbour(here, s, command.direction);
     if (!to) {
       decideCommand("refused", noLaneThatWay(command.direction, own.pieceAtReference(s).id), t);
-    } else if (const auto speed = laneChangeSpeed(*to, s, duration, traffic);
+    } else if (const auto speed = laneChangeSpeed(here, *to, s, duration, traffic);
                speed && startChange(*to, *speed, false, false, "")) {
       decideCommand("done", "", t);
     } else if (t - command.time >= params_.command_timeout) {
@@ -498,7 +503,7 @@ void HighwayController::decide(double t, double s, double lateral,
       leader->s - leader->length - s < std::max(80.0, 5.0 * speed_) &&
       corridor_->remaining(here, s) > kNoOvertakeBeforeLaneEndM &&
       corridor_->remaining(*left, s) > kNoOvertakeBeforeLaneEndM) {
-    if (const auto speed = laneChangeSpeed(*left, s, duration, traffic)) {
+    if (const auto speed = laneChangeSpeed(here, *left, s, duration, traffic)) {
       startChange(*left, *speed, true, false, std::string(leader->id));
       return;
     }
@@ -514,7 +519,7 @@ void HighwayController::decide(double t, double s, double lateral,
       const double gap = v.s - v.length - s;
       if (gap > -params_.ego_length && gap < std::max(100.0, 6.0 * speed_) && v.speed < desired - 1.0) return;
     }
-    if (const auto speed = laneChangeSpeed(*right, s, duration, traffic)) {
+    if (const auto speed = laneChangeSpeed(here, *right, s, duration, traffic)) {
       const bool was_overtake = !overtaken_.empty();
       if (startChange(*right, *speed, false, was_overtake, overtaken_)) overtaken_.clear();
     }
@@ -533,7 +538,7 @@ bool HighwayController::mandatoryChange(double t, double s, const std::vector<Tr
   if (left > need->count * (change + 10.0 * speed_) + 200.0) return false;
   const double duration = laneChangeLength(3.5, speed_) / std::max(speed_, 1.0);
   merge_lane_ = need->toward;  // until a gap is taken, the speed lines the ego up with one
-  if (const auto speed = laneChangeSpeed(need->toward, s, duration, traffic);
+  if (const auto speed = laneChangeSpeed(here, need->toward, s, duration, traffic);
       speed && startChange(need->toward, *speed, false, false, "")) {
     merge_lane_.reset();
     manoeuvre_.mandatory = true;

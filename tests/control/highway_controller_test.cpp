@@ -81,5 +81,35 @@ TEST(LaneKeeping, BackOntoTheLaneFromABarelyBegunChangeStaysWithinTheJerkBound) 
   EXPECT_LT(std::abs(controller.position().lateral), 0.01);  // back on the centre
 }
 
+// Two 3.5 m lanes of a straight 4 km road, lane 0 at y = 0, lane 1 at y = 3.5.
+std::shared_ptr<const Corridor> twoLaneRoad() {
+  RouteEdge road{"road", {straight("road_0", 0, 4000), straight("road_1", 0, 4000)}, {}};
+  road.lanes[1].sumo_index = 1;
+  for (auto& p : road.lanes[1].shape) p.y() = 3.5;
+  for (auto& lane : road.lanes) lane.speed_limit = 33.3;
+  return std::make_shared<const Corridor>(std::vector<RouteEdge>{road});
+}
+
+TEST(LaneChanges, ACarThatCutsIntoTheTargetLaneGetsTheChangeCalledOff) {
+  // The ego begins to overtake into an empty lane 1; 1 s later a car appears
+  // there beside it (joining from nowhere the start could see): it goes back.
+  HighwayController controller(twoLaneRoad(), HighwayParams{}, {});
+  controller.reset({100.0, 0.0, 0.0, 0.0}, 30.0);
+  double begun = -1.0;
+  for (double t = 0; t < 20.0; t += 0.1) {
+    std::vector<TrafficVehicle> traffic{{"truck", 190.0 + 22.0 * t, 0.0, 22.0, 12.0, 2.5}};
+    if (begun >= 0 && t > begun + 1.0) {
+      const double s = controller.position().s;
+      traffic.push_back({"cut_in", s + 6.0, 3.5, 30.0, 4.6, 1.8});
+    }
+    const ControlStep step = controller.step(t, 0.1, traffic);
+    if (begun < 0 && step.manoeuvre == "change_left") begun = t;
+  }
+  ASSERT_GE(begun, 0.0) << "never began to overtake";
+  EXPECT_EQ(controller.counts().lane_changes_aborted, 1);
+  EXPECT_EQ(controller.counts().lane_changes_completed, 0);
+  EXPECT_LT(std::abs(controller.position().lateral), 0.05);  // back on lane 0's centre
+}
+
 }  // namespace
 }  // namespace ccpilot::control

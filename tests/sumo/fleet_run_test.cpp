@@ -11,6 +11,8 @@
 #include <pugixml.hpp>
 #include <sstream>
 
+#include <nlohmann/json.hpp>
+
 #include "ccpilot/sumo/fcd_reader.hpp"
 #include "ccpilot/sumo/sumo_run.hpp"
 #include "sumo_test_support.hpp"
@@ -122,6 +124,39 @@ TEST(FleetRun, TwoControlledVehiclesHeadingForOneGapDoNotTakeItTogether) {
   }
   EXPECT_GE(lane_changes["a"], 1);
   EXPECT_GE(lane_changes["b"], 1);
+}
+
+TEST(FleetRun, ChangesBegunInDenseTrafficAreNotCalledOffTheNextStep) {
+  // motorway_fleet with every car driven: a change judged safe as it begins is
+  // not called off one step later by a stricter test of the same traffic (the
+  // call-off once judged from the target lane over the whole plan: 150 of 304
+  // changes begun in 300 s were, one step after).
+  RunOptions o;
+  o.fleet_share = 1.0;
+  o.end_time = 120.0;
+  const fs::path dir = scratch("call_offs");
+  const RunResult r = run(kScenarios / "motorway_fleet", o, dir / "out");
+  ASSERT_TRUE(r.ok) << r.message;
+  std::map<std::string, std::pair<std::string, double>> last;  // id -> (manoeuvre, since)
+  int begun = 0, called_off_next_step = 0;
+  std::ifstream plans(r.out_dir / "plans.jsonl");
+  for (std::string line; std::getline(plans, line);) {
+    const auto j = nlohmann::json::parse(line);
+    const std::string id = j["id"], manoeuvre = j["manoeuvre"];
+    const double t = j["t"];
+    auto& [previous, since] = last[id];
+    if (manoeuvre != previous) {
+      const bool changing = previous.rfind("change", 0) == 0;
+      if (changing && t - since < 0.15) ++called_off_next_step;
+      if (manoeuvre.rfind("change", 0) == 0) ++begun;
+      previous = manoeuvre;
+      since = t;
+    }
+  }
+  EXPECT_GT(begun, 20);
+  EXPECT_LE(called_off_next_step, 2) << "of " << begun << " changes begun";
+  EXPECT_EQ(r.summary["collisions"], 0);
+  EXPECT_EQ(r.summary["footprint_overlaps"], 0);
 }
 
 TEST(FleetRun, VehiclesDepartAndArriveDuringTheRun) {

@@ -160,9 +160,10 @@ class HighwayController {
   std::optional<double> gapAlignedSpeed(std::size_t lane, double s, const std::vector<TrafficVehicle>& traffic) const;
   /// Whether the current plan takes the ego laterally clear of v before it reaches v.
   bool movesClearBeforeReaching(const TrafficVehicle& v) const;
-  /// nullopt unless a change to `lane` starting at s is safe over `duration`;
-  /// else the speed the ego is predicted to reach by its end, to design it for.
-  std::optional<double> laneChangeSpeed(std::size_t lane, double s, double duration,
+  /// nullopt unless a change from lane `from` to `lane` starting at s is safe
+  /// over `duration`; else the speed the ego is predicted to reach by its
+  /// end, to design it for.
+  std::optional<double> laneChangeSpeed(std::size_t from, std::size_t lane, double s, double duration,
                                         const std::vector<TrafficVehicle>& traffic) const;
   void decide(double t, double s, double lateral, const std::vector<TrafficVehicle>& traffic);
   /// A change the route requires now (the ego's lane ends soon): tries it and
