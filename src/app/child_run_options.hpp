@@ -6,9 +6,11 @@
 #include <filesystem>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
+#include "ccpilot/control/highway_controller.hpp"
 #include "ccpilot/sumo/run_processes.hpp"
 #include "shipped_files.hpp"
 
@@ -20,7 +22,35 @@ struct ChildRunArgs {
   std::string ego;      ///< not given (empty): each scenario's own ego; "A,B": a fleet
   std::string ego_type;   ///< not given (empty): no vType selects a fleet
   std::string ego_share;  ///< not given (empty): no share selects a fleet; passed on as given
+  std::vector<std::string> lane_changes;  ///< TIME:left|right, commanded in every run
 };
+
+/// A commanded lane change, TIME:left or TIME:right (--lane-change).
+inline control::CommandedChange parseLaneChange(const std::string& text) {
+  const auto colon = text.find(':');
+  const std::string when = text.substr(0, colon), where = colon == std::string::npos ? "" : text.substr(colon + 1);
+  std::size_t used = 0;
+  double t = -1;
+  try {
+    t = std::stod(when, &used);
+  } catch (const std::exception&) {
+  }
+  if (used != when.size() || !(t >= 0) || (where != "left" && where != "right"))
+    throw CLI::ValidationError("--lane-change", "expected TIME:left or TIME:right, got '" + text + "'");
+  return {t, where == "left" ? 1 : -1};
+}
+
+/// --lane-change for compare: checked here, passed on to every run (each
+/// controller gets the same commands; SUMO's own lane changes for the baselines).
+inline void addLaneChangeOption(CLI::App& cmd, std::vector<std::string>& lane_changes) {
+  cmd.add_option("--lane-change", lane_changes,
+                 "commanded lane change TIME:left|right for every run (repeatable; e.g. for lane_change, "
+                 "whose ego otherwise keeps its lane)")
+      ->check([](const std::string& text) {
+        parseLaneChange(text);
+        return std::string();
+      });
+}
 
 inline void addJobsOption(CLI::App& cmd, int& jobs) {
   cmd.add_option("--jobs", jobs, "runs at a time (each its own process)")->check(CLI::PositiveNumber)->capture_default_str();
@@ -49,7 +79,7 @@ inline void addFleetOptions(CLI::App& cmd, ChildRunArgs& args) {
 
 /// Sets the fields sumo::CompareOptions and sumo::SweepOptions share: the runs
 /// at a time, this binary to start, the plot scripts, and --end, --ego, --ego-type
-/// and --ego-share for every run.
+/// --ego-share and --lane-change for every run.
 template <class Options>
 void setChildRuns(const ChildRunArgs& args, Options& options) {
   options.jobs = args.jobs;
@@ -60,6 +90,7 @@ void setChildRuns(const ChildRunArgs& args, Options& options) {
   if (!args.ego.empty()) options.run_args.insert(options.run_args.end(), {"--ego", args.ego});
   if (!args.ego_type.empty()) options.run_args.insert(options.run_args.end(), {"--ego-type", args.ego_type});
   if (!args.ego_share.empty()) options.run_args.insert(options.run_args.end(), {"--ego-share", args.ego_share});
+  for (const auto& change : args.lane_changes) options.run_args.insert(options.run_args.end(), {"--lane-change", change});
 }
 
 }  // namespace ccpilot::app

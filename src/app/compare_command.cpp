@@ -31,6 +31,7 @@ void addCompareCommand(CLI::App& parent, CommandAction& run) {
   addEndOption(*cmd, a->runs.end_s);
   addEgoOption(*cmd, a->runs.ego);
   addFleetOptions(*cmd, a->runs);
+  addLaneChangeOption(*cmd, a->runs.lane_changes);
   cmd->callback([a, &run] {
     run = [a] {
       sumo::CompareOptions o;

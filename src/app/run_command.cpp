@@ -11,6 +11,7 @@
 #include "ccpilot/sumo/comparison.hpp"
 #include "ccpilot/sumo/replay.hpp"
 #include "ccpilot/sumo/sumo_run.hpp"
+#include "child_run_options.hpp"
 #include "shipped_files.hpp"
 
 namespace ccpilot::app {
@@ -85,20 +86,6 @@ void printFleet(const std::string& scenario, const sumo::RunResult& r) {
             << " us per vehicle and step (median), real-time factor " << s["real_time_factor"].get<double>() << "\n"
             << wallTimeBreakdown(s) << "outputs: " << r.out_dir.string()
             << "/ (fcd.xml, collisions.xml, vehicles.csv, summary.json, plans.jsonl; see the README's Outputs)\n";
-}
-
-control::CommandedChange parseLaneChange(const std::string& text) {
-  const auto colon = text.find(':');
-  const std::string when = text.substr(0, colon), where = colon == std::string::npos ? "" : text.substr(colon + 1);
-  std::size_t used = 0;
-  double t = -1;
-  try {
-    t = std::stod(when, &used);
-  } catch (const std::exception&) {
-  }
-  if (used != when.size() || !(t >= 0) || (where != "left" && where != "right"))
-    throw CLI::ValidationError("--lane-change", "expected TIME:left or TIME:right, got '" + text + "'");
-  return {t, where == "left" ? 1 : -1};
 }
 
 }  // namespace

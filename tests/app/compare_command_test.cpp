@@ -100,6 +100,21 @@ TEST(CompareCommand, FleetShareReachesEveryRunAndTheTableHasTheFleetColumns) {
   EXPECT_NE(r.out.find("<controller>/ with each run's fcd.xml, summary.json, vehicles.csv)"), std::string::npos) << r.out;
 }
 
+TEST(CompareCommand, CommandedLaneChangesReachEveryRunAndBadOnesAreRefused) {
+  // lane_change's ego keeps its lane unless commanded: with --lane-change
+  // every controller makes the change, SUMO's through changeLane.
+  const ScratchDir dir;
+  const std::string args = "compare sumo_scenarios/lane_change --controllers dcc,sumo-instant --end 15 --jobs 2 --out '" +
+                           dir.path().string() + "'";
+  const auto r = runCcpilot(args + " --lane-change 3:left");
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  const auto table = readTable(dir.path() / "comparison.csv");
+  for (const char* c : {"dcc", "sumo-instant"}) EXPECT_EQ(table.at(c).at("lane_changes"), "1") << c;
+  const auto bad = runCcpilot(args + " --lane-change 3:up");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("expected TIME:left or TIME:right, got '3:up'"), std::string::npos) << bad.err;
+}
+
 TEST(CompareCommand, ProgressComesBeforeTheTable) {
   const ScratchDir dir;
   const std::string args = "compare sumo_scenarios/lane_change --controllers dcc,sumo-instant --end 3 --jobs 2 --out '" +
