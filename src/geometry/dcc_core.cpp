@@ -173,8 +173,8 @@ Scan scanWays(const Core& core, bool skip_unmet) {
   auto add = [&](double deflection, int side = 0) {
     samples[scan.size++] = {deflection, side, true, unit(deflection)};
   };
-  auto add_known = [&](double deflection, const Vec& rotation) {
-    samples[scan.size++] = {deflection, 0, true, rotation};
+  auto add_known = [&](double deflection, const Vec& rotation, int side = 0) {
+    samples[scan.size++] = {deflection, side, true, rotation};
   };
   auto add_between = [&](double deflection, const Vec& rotation) {
     samples[scan.size++] = {deflection, 0, false, rotation};
@@ -192,14 +192,16 @@ Scan scanWays(const Core& core, bool skip_unmet) {
   add_known(-kPi, rotations.right_half_turn);  // a right half turn, the limit from above of turn A's wrap
   add_known(kPi, rotations.left_half_turn);
   // Turn B wraps at θC = θB − π; away from turn A's own wrap, both of its half turns.
+  // u(θB − θA) from the headings' unit vectors, and u(θB − θA − π) = −u(θB − θA).
+  const Vec turning_rotation(core.u_a.dot(core.u_b), cross(core.u_a, core.u_b));
   const double b_wrap = wrapNear(core.turning - kPi);
   if (std::abs(b_wrap) < kPi) {
     scan.b_wrap = b_wrap;
-    add(b_wrap, -1);
-    add(b_wrap, 1);
+    add_known(b_wrap, -turning_rotation, -1);
+    add_known(b_wrap, -turning_rotation, 1);
   }
   add_known(0.0, Vec(1.0, 0.0));
-  add(core.turning);
+  add_known(core.turning, turning_rotation);
   // Where a turn first reaches a sitting end's curvature, |δ| = κ²/σ. A turn
   // the long way reaches it beyond 2π − |δ| in the scan's coordinate where
   // κ²/σ is in [π, 2π) (below π every loop reaches it).
