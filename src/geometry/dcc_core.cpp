@@ -123,6 +123,12 @@ struct ScanRotations {
     while (chordOffset(k) >= kUniformSpacing) ++k;
     return k;
   }
+  // Below this cosine of the angle between a heading and the chord, the
+  // first offset is finer than kChordSampleDepth of that turn.
+  static double nearChordCosine() {
+    static const double cosine = std::cos(chordOffset(firstChordLevel()) / kChordSampleDepth) - 1e-9;
+    return cosine;
+  }
   std::array<Vec, kUniformSamples> uniform;
   std::array<Vec, kChordSamples / 2> chord_offset;
 };
@@ -150,11 +156,6 @@ Scan scanWays(const Core& core, bool skip_unmet) {
   static const ScanRotations rotations;
   const double theta_a = core.start.core.theta;
   const double chord_length = core.chord_length;
-  const double theta_chord = chord_length > 0 ? std::atan2(core.chord.y(), core.chord.x()) : theta_a;
-  // u(θchord − θA)
-  const Vec chord_rotation = chord_length > 0 ? Vec(core.u_a.dot(core.chord) / chord_length,
-                                                    cross(core.u_a, core.chord) / chord_length)
-                                              : Vec(1.0, 0.0);
   Scan scan;
   struct Sample {
     double deflection;
@@ -180,14 +181,25 @@ Scan scanWays(const Core& core, bool skip_unmet) {
     samples[scan.size++] = {deflection, 0, false, rotation};
   };
   for (int i = 0; i < kUniformSamples; ++i) add_between(ScanRotations::uniformDeflection(i), rotations.uniform[i]);
-  const double smaller_chord_turn = std::min(std::abs(wrapNear(theta_chord - theta_a)),
-                                             std::abs(wrapNear(core.goal.core.theta - theta_chord)));
-  for (int k = ScanRotations::firstChordLevel(); k < kChordSamples / 2; ++k) {
-    const double offset = ScanRotations::chordOffset(k);
-    if (offset < kChordSampleDepth * smaller_chord_turn) break;
-    const Vec& u = rotations.chord_offset[k];
-    add_between(wrapNear(theta_chord + offset - theta_a), rotate(chord_rotation, u));
-    add_between(wrapNear(theta_chord - offset - theta_a), rotate(chord_rotation, Vec(u.x(), -u.y())));
+  // Both headings more than the first offset's reach from the chord (by their
+  // cosines, with a margin far above the rounding of atan2): no chord samples,
+  // and no atan2 for θchord.
+  const double near_chord = ScanRotations::nearChordCosine() * chord_length;
+  if (!(core.u_a.dot(core.chord) < near_chord && core.u_b.dot(core.chord) < near_chord)) {
+    const double theta_chord = chord_length > 0 ? std::atan2(core.chord.y(), core.chord.x()) : theta_a;
+    // u(θchord − θA)
+    const Vec chord_rotation = chord_length > 0 ? Vec(core.u_a.dot(core.chord) / chord_length,
+                                                      cross(core.u_a, core.chord) / chord_length)
+                                                : Vec(1.0, 0.0);
+    const double smaller_chord_turn = std::min(std::abs(wrapNear(theta_chord - theta_a)),
+                                               std::abs(wrapNear(core.goal.core.theta - theta_chord)));
+    for (int k = ScanRotations::firstChordLevel(); k < kChordSamples / 2; ++k) {
+      const double offset = ScanRotations::chordOffset(k);
+      if (offset < kChordSampleDepth * smaller_chord_turn) break;
+      const Vec& u = rotations.chord_offset[k];
+      add_between(wrapNear(theta_chord + offset - theta_a), rotate(chord_rotation, u));
+      add_between(wrapNear(theta_chord - offset - theta_a), rotate(chord_rotation, Vec(u.x(), -u.y())));
+    }
   }
   add_known(-kPi, rotations.right_half_turn);  // a right half turn, the limit from above of turn A's wrap
   add_known(kPi, rotations.left_half_turn);
