@@ -420,10 +420,11 @@ struct Brackets {
 // brackets of the others.
 void findSingleLines(const Core& core, const Scan& scan, LineSlot slot, Misalignments& g, CoreSolution& best,
                      Brackets& brackets) {
-  for (int i = 0; i < scan.size; ++i) g[i] = misalignment(core, scan.eval[i], slot);
-  const auto& joined = scan.joined;
-  for (int i = 0; i < scan.size; ++i)
+  for (int i = 0; i < scan.size; ++i) {
+    g[i] = misalignment(core, scan.eval[i], slot);
     if (std::abs(g[i]) <= kDegenerateMiss) keepSingleLine(core, scan.eval[i], slot, kDegenerateMiss, best);
+  }
+  const auto& joined = scan.joined;
   // A parabola through a dip (three samples of one sign, the middle one of
   // least |g|) or one sample further on either side (the dip of a function
   // steeper on one side is missed by the first alone), in δ and, at a cusp
@@ -448,21 +449,24 @@ void findSingleLines(const Core& core, const Scan& scan, LineSlot slot, Misalign
       brackets.push_back({slot, i, i + 1, -1, lengthBound(core, scan, i, i + 1)});
       continue;
     }
-    const double sign = g[i] > 0.0 ? 1.0 : -1.0;
-    const int lower = sign * g[i] < sign * g[i + 1] ? i : i + 1;
+    // Of one sign here: |g| at both samples.
+    const double here = std::abs(g[i]), next = std::abs(g[i + 1]);
     // The dip about sample i + 1.
     const int mid = i + 1;
-    if (lower == mid && mid + 1 < scan.size && joined[mid] && g[mid] * g[mid + 1] > 0.0 &&
-        sign * g[mid] <= sign * g[mid + 1] &&
-        (dips(i, mid, sign) || dips(i - 1, mid, sign) || dips(mid, mid, sign))) {
-      brackets.push_back({slot, i, mid + 1, mid, lengthBound(core, scan, i, mid + 1)});
-      continue;
+    if (here >= next && mid + 1 < scan.size && joined[mid] && g[mid] * g[mid + 1] > 0.0 &&
+        next <= std::abs(g[mid + 1])) {
+      const double sign = g[i] > 0.0 ? 1.0 : -1.0;
+      if (dips(i, mid, sign) || dips(i - 1, mid, sign) || dips(mid, mid, sign)) {
+        brackets.push_back({slot, i, mid + 1, mid, lengthBound(core, scan, i, mid + 1)});
+        continue;
+      }
     }
     // |g| falling so fast toward the lower sample that the same slope would
     // cross zero within another interval, where a dip has no neighbour to
     // fit a parabola to: at the ends of a continuous piece of the core (a
     // wrap of turn B, the scan's ends) and at a cusp.
-    if (!(sign * g[lower] < std::abs(g[i + 1] - g[i]))) continue;
+    if (!(std::min(here, next) < std::abs(next - here))) continue;
+    const int lower = here < next ? i : i + 1;
     const bool at_edge = lower == 0 || lower + 1 == scan.size || !joined[lower - 1] || !joined[lower] ||
                          scan.deflection[lower] == 0.0 || scan.deflection[lower] == core.turning;
     if (at_edge)
