@@ -97,8 +97,10 @@ Configuration advance(const Configuration& q, double sigma, double s) {
   for (int i = 0; i < pieces; ++i) {
     const double a = sigma * piece * piece;
     const double b = r.kappa * piece;
-    // A line's unit displacement is exactly 1.
-    const Complex d = a == 0.0 && b == 0.0 ? polar(piece, r.theta) : piece * polar(1.0, r.theta) * unitDisplacement(a, b);
+    // A line's unit displacement is exactly 1; an arc's, e^{ib/2} sinc(b/2),
+    // turns with the heading in one unit vector.
+    const Complex d = a == 0.0 ? polar(piece * sinc(0.5 * b), r.theta + 0.5 * b)
+                               : piece * polar(1.0, r.theta) * unitDisplacement(a, b);
     r.x += d.real();
     r.y += d.imag();
     r.theta += b + 0.5 * a;
