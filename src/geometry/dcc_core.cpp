@@ -133,6 +133,26 @@ struct ScanRotations {
   std::array<Vec, kChordSamples / 2> chord_offset;
 };
 
+// Turn A at the uniform samples depends on its shape alone: made once per
+// thread for the last shape seen, so that queries of one shape (a benchmark
+// set, a controller's replans) copy them instead of making them, two in five
+// with Fresnel integrals.
+const std::array<Turn, kUniformSamples>& uniformTurns(const TurnShape& shape, const ScanRotations& rotations) {
+  struct Made {
+    double sigma1 = 0.0, sigma2 = 0.0, kappa_max = 0.0;  // the shape they are of (none yet: σ > 0)
+    std::array<Turn, kUniformSamples> turns;
+  };
+  thread_local Made made;
+  if (made.sigma1 != shape.sigma1 || made.sigma2 != shape.sigma2 || made.kappa_max != shape.kappa_max) {
+    for (int i = 0; i < kUniformSamples; ++i)
+      made.turns[i] = makeTurn(ScanRotations::uniformDeflection(i), rotations.uniform[i], shape);
+    made.sigma1 = shape.sigma1;
+    made.sigma2 = shape.sigma2;
+    made.kappa_max = shape.kappa_max;
+  }
+  return made.turns;
+}
+
 }  // namespace
 
 namespace {
@@ -161,7 +181,8 @@ Scan scanWays(const Core& core, bool skip_unmet) {
     double deflection;
     int side;  // at turn B's wrap
     bool at_break;
-    Vec rotation;  // u(deflection)
+    signed char uniform;  // index of a uniform sample, −1 for the others
+    Vec rotation;         // u(deflection)
     // Ordered by δ and side; of equal ones a break first, so that unique keeps it.
     bool operator<(const Sample& other) const {
       if (deflection != other.deflection) return deflection < other.deflection;
@@ -172,15 +193,16 @@ Scan scanWays(const Core& core, bool skip_unmet) {
   };
   std::array<Sample, kMaxScanSamples> samples;
   auto add = [&](double deflection, int side = 0) {
-    samples[scan.size++] = {deflection, side, true, unit(deflection)};
+    samples[scan.size++] = {deflection, side, true, -1, unit(deflection)};
   };
   auto add_known = [&](double deflection, const Vec& rotation, int side = 0) {
-    samples[scan.size++] = {deflection, side, true, rotation};
+    samples[scan.size++] = {deflection, side, true, -1, rotation};
   };
-  auto add_between = [&](double deflection, const Vec& rotation) {
-    samples[scan.size++] = {deflection, 0, false, rotation};
+  auto add_between = [&](double deflection, const Vec& rotation, signed char uniform = -1) {
+    samples[scan.size++] = {deflection, 0, false, uniform, rotation};
   };
-  for (int i = 0; i < kUniformSamples; ++i) add_between(ScanRotations::uniformDeflection(i), rotations.uniform[i]);
+  for (int i = 0; i < kUniformSamples; ++i)
+    add_between(ScanRotations::uniformDeflection(i), rotations.uniform[i], static_cast<signed char>(i));
   // Both headings more than the first offset's reach from the chord (by their
   // cosines, with a margin far above the rounding of atan2): no chord samples,
   // and no atan2 for θchord.
@@ -234,8 +256,11 @@ Scan scanWays(const Core& core, bool skip_unmet) {
   scan.size = int(std::unique(merged.begin(), merged.begin() + scan.size) - merged.begin());
   const bool skip_sitting =
       skip_unmet && (core.start.kind == EndKind::sitting || core.goal.kind == EndKind::sitting);
+  // A loop of turn A is not the short turn made there.
+  const std::array<Turn, kUniformSamples>* uniform_turns =
+      kLoops && core.ways.long_a ? nullptr : &uniformTurns(core.shape_a, rotations);
   for (int i = 0; i < scan.size; ++i) {
-    const auto [deflection, side, at_break, rotation_a] = merged[i];
+    const auto [deflection, side, at_break, uniform, rotation_a] = merged[i];
     scan.at_break[i] = at_break;
     scan.deflection[i] = deflection;
     scan.side[i] = side;
@@ -252,7 +277,10 @@ Scan scanWays(const Core& core, bool skip_unmet) {
         continue;
       }
     }
-    scan.eval[i] = core.evaluate<kLoops>(deflection, deflection_b, rotation_a, rotate(core.u_a, rotation_a));
+    const Vec u_c = rotate(core.u_a, rotation_a);
+    scan.eval[i] = uniform >= 0 && uniform_turns
+                       ? core.evaluate<kLoops>((*uniform_turns)[uniform], deflection, deflection_b, u_c)
+                       : core.evaluate<kLoops>(deflection, deflection_b, rotation_a, u_c);
   }
   for (int i = 0; i + 1 < scan.size; ++i)
     scan.joined[i] = scan.eval[i].valid && scan.eval[i + 1].valid && scan.belowWrap(i) == scan.belowWrap(i + 1);

@@ -75,18 +75,20 @@ struct Core {
 
   template <bool kLoops = false>
   Eval evaluate(double deflection_a, double deflection_b, const Vec& rotation_a, const Vec& u_c) const {
+    // A turn the long way has the same u(δ): only its deflection changes.
+    const double turn_a = kLoops && ways.long_a ? longWay(deflection_a) : deflection_a;
+    return evaluate<kLoops>(makeTurn(turn_a, rotation_a, shape_a), deflection_a, deflection_b, u_c);
+  }
+
+  // With turn A made already (for deflection_a, the way `ways` says).
+  template <bool kLoops = false>
+  Eval evaluate(const Turn& turn_a, double deflection_a, double deflection_b, const Vec& u_c) const {
     Eval e;
     e.u_c = u_c;
     // u(θB − θC) from the unit vectors of the headings.
     const Vec rotation_b(u_c.dot(u_b), cross(u_c, u_b));
-    if constexpr (kLoops) {
-      // A turn the long way has the same u(δ): only its deflection changes.
-      e.a = makeTurn(ways.long_a ? longWay(deflection_a) : deflection_a, rotation_a, shape_a);
-      e.b = makeTurn(ways.long_b ? longWay(deflection_b) : deflection_b, rotation_b, shape_b);
-    } else {
-      e.a = makeTurn(deflection_a, rotation_a, shape_a);
-      e.b = makeTurn(deflection_b, rotation_b, shape_b);
-    }
+    e.a = turn_a;
+    e.b = makeTurn(kLoops && ways.long_b ? longWay(deflection_b) : deflection_b, rotation_b, shape_b);
     e.valid = e.a.sign == 0.0 || e.b.sign == 0.0 || (turnMeets(e.a, start) && turnMeets(e.b, goal));
     // A loop of a vanished turn is a full circle: never part of a shortest path.
     if (kLoops && ((ways.long_a && std::abs(deflection_a) <= kNegligibleDeflection) ||

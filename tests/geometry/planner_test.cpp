@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <thread>
 
 #include "path_checks.hpp"
 
@@ -272,6 +273,38 @@ TEST(Planner, FarFromTheOriginPlansTheSamePath) {
       EXPECT_EQ(far.path.segments()[i].sigma, near.path.segments()[i].sigma) << c.planner << " " << i;
     }
   }
+}
+
+TEST(Dcc, APlanDoesNotDependOnTheShapesOfEarlierPlans) {
+  // The scan keeps turn A at its uniform samples per thread for the last
+  // shape planned: a plan after one of another shape must be the plan a fresh
+  // thread makes, to the bit. The softest and the sharpest clothoids, whose
+  // turns differ by metres, over goals in every direction.
+  const std::array<ClothoidAlphas, 2> shapes{{{0.0, 0.0, 0.0, 0.0}, {1.0, 1.0, 1.0, 1.0}}};
+  std::vector<Configuration> goals;
+  std::mt19937_64 rng(1616);
+  std::uniform_real_distribution<double> xy(-12.0, 12.0), heading(-kPi, kPi);
+  for (int i = 0; i < 100; ++i) goals.push_back({xy(rng), xy(rng), heading(rng), 0.0});
+  const Configuration start{0, 0, 0, 0};
+  std::array<std::vector<PlanResult>, 2> fresh;
+  for (int k = 0; k < 2; ++k)
+    std::thread([&, k] {
+      for (const Configuration& goal : goals) fresh[k].push_back(planDcc(start, goal, kPaperBounds, shapes[k]));
+    }).join();
+  int differ = 0;
+  for (std::size_t q = 0; q < goals.size(); ++q) {
+    if (fresh[0][q].ok() != fresh[1][q].ok() || fresh[0][q].path.length() != fresh[1][q].path.length()) ++differ;
+    for (int k = 0; k < 2; ++k) {  // alternating shapes, each after the other
+      const PlanResult r = planDcc(start, goals[q], kPaperBounds, shapes[k]);
+      ASSERT_EQ(r.status, fresh[k][q].status) << q << " " << k;
+      ASSERT_EQ(r.path.segments().size(), fresh[k][q].path.segments().size()) << q << " " << k;
+      for (std::size_t i = 0; i < r.path.segments().size(); ++i) {
+        EXPECT_EQ(r.path.segments()[i].length, fresh[k][q].path.segments()[i].length) << q << " " << k << " " << i;
+        EXPECT_EQ(r.path.segments()[i].kappa, fresh[k][q].path.segments()[i].kappa) << q << " " << k << " " << i;
+      }
+    }
+  }
+  EXPECT_EQ(differ, int(goals.size()));  // the two shapes plan apart everywhere
 }
 
 // ---- bad input -----------------------------------------------------------
