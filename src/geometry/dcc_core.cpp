@@ -278,9 +278,13 @@ Scan scanWays(const Core& core, bool skip_unmet) {
       }
     }
     const Vec u_c = rotate(core.u_a, rotation_a);
-    scan.eval[i] = uniform >= 0 && uniform_turns
-                       ? core.evaluate<kLoops>((*uniform_turns)[uniform], deflection, deflection_b, u_c)
-                       : core.evaluate<kLoops>(deflection, deflection_b, rotation_a, u_c);
+    Core::Eval& e = scan.eval[i];
+    if (uniform >= 0 && uniform_turns) {
+      e.a = (*uniform_turns)[uniform];
+      core.evaluateAfterTurnA<kLoops>(e, deflection, deflection_b, u_c);
+    } else {
+      core.evaluate<kLoops>(e, deflection, deflection_b, rotation_a, u_c);
+    }
   }
   for (int i = 0; i + 1 < scan.size; ++i)
     scan.joined[i] = scan.eval[i].valid && scan.eval[i + 1].valid && scan.belowWrap(i) == scan.belowWrap(i + 1);
@@ -366,7 +370,7 @@ void solveRoot(const Core& core, LineSlot slot, double lo, double g_lo, double h
     deflection_a = g_hi == g_lo ? 0.5 * (lo + hi) : (lo * g_hi - hi * g_lo) / (g_hi - g_lo);
     if (!(deflection_a > lo && deflection_a < hi)) deflection_a = 0.5 * (lo + hi);
     if (!(deflection_a > lo && deflection_a < hi)) break;
-    e = core.evaluate<kLoops>(deflection_a);
+    core.evaluate<kLoops>(e, deflection_a);
     if (!e.valid) return;
     g = misalignment(core, e, slot);
     if (std::abs(g) < 1e-13 * (1.0 + e.residual.norm()) || hi - lo < 1e-15) break;

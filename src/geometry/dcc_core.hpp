@@ -68,26 +68,38 @@ struct Core {
   // (the search's hot path, which pays nothing for loops).
   template <bool kLoops = false>
   Eval evaluate(double deflection_a) const {
-    const Vec rotation_a = unit(deflection_a);
-    const Vec u_c = rotate(u_a, rotation_a);
-    return evaluate<kLoops>(deflection_a, wrapNear(turning - deflection_a), rotation_a, u_c);
+    Eval e;
+    evaluate<kLoops>(e, deflection_a);
+    return e;
   }
 
   template <bool kLoops = false>
   Eval evaluate(double deflection_a, double deflection_b, const Vec& rotation_a, const Vec& u_c) const {
-    // A turn the long way has the same u(δ): only its deflection changes.
-    const double turn_a = kLoops && ways.long_a ? longWay(deflection_a) : deflection_a;
-    return evaluate<kLoops>(makeTurn(turn_a, rotation_a, shape_a), deflection_a, deflection_b, u_c);
+    Eval e;
+    evaluate<kLoops>(e, deflection_a, deflection_b, rotation_a, u_c);
+    return e;
   }
 
-  // With turn A made already (for deflection_a, the way `ways` says).
+  // Into e: the scan fills its array in place, a root search reuses one.
   template <bool kLoops = false>
-  Eval evaluate(const Turn& turn_a, double deflection_a, double deflection_b, const Vec& u_c) const {
-    Eval e;
+  void evaluate(Eval& e, double deflection_a) const {
+    const Vec rotation_a = unit(deflection_a);
+    evaluate<kLoops>(e, deflection_a, wrapNear(turning - deflection_a), rotation_a, rotate(u_a, rotation_a));
+  }
+
+  template <bool kLoops = false>
+  void evaluate(Eval& e, double deflection_a, double deflection_b, const Vec& rotation_a, const Vec& u_c) const {
+    // A turn the long way has the same u(δ): only its deflection changes.
+    e.a = makeTurn(kLoops && ways.long_a ? longWay(deflection_a) : deflection_a, rotation_a, shape_a);
+    evaluateAfterTurnA<kLoops>(e, deflection_a, deflection_b, u_c);
+  }
+
+  // With e.a made already (for deflection_a, the way `ways` says).
+  template <bool kLoops = false>
+  void evaluateAfterTurnA(Eval& e, double deflection_a, double deflection_b, const Vec& u_c) const {
     e.u_c = u_c;
     // u(θB − θC) from the unit vectors of the headings.
     const Vec rotation_b(u_c.dot(u_b), cross(u_c, u_b));
-    e.a = turn_a;
     e.b = makeTurn(kLoops && ways.long_b ? longWay(deflection_b) : deflection_b, rotation_b, shape_b);
     e.valid = e.a.sign == 0.0 || e.b.sign == 0.0 || (turnMeets(e.a, start) && turnMeets(e.b, goal));
     // A loop of a vanished turn is a full circle: never part of a shortest path.
@@ -95,7 +107,6 @@ struct Core {
                    (ways.long_b && std::abs(deflection_b) <= kNegligibleDeflection)))
       e.valid = false;
     e.residual = chord - rotate(e.a.displacement, u_a) - rotate(e.b.displacement, u_c);
-    return e;
   }
 };
 
