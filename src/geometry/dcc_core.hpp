@@ -52,13 +52,14 @@ struct Core {
   double turning;     // θB − θA, wrapped: the deflections of turns A and B add up to it
   TurnShape shape_a, shape_b;
 
+  // Uninitialised by default, as Turn is: the scan holds an array of them.
   struct Eval {
     Turn a, b;
     Vec u_c;       // direction of lC
     Vec residual;  // R(θC) of eq. 17: what the lines lA, lC, lB must cover
     // Both turns meet the sitting ends; with a vanished turn, whether the
     // path does depends on its lines too (see endsMet).
-    bool valid = false;
+    bool valid;
   };
 
   // The core at θC = θA + δA. Turn B's deflection is taken from the wrapped
