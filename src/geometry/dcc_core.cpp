@@ -170,7 +170,8 @@ bool missesSittingEnd(const End& end, double deflection, const TurnShape& shape)
 
 // scanCore for a core of short-way turns (kLoops false) or with loops. With
 // skip_unmet, samples whose turns miss a sitting end (invalid, both turns
-// present) are not evaluated: their eval is Core::Eval{} with a zero residual.
+// present) are not evaluated: their eval is invalid, with a zero residual
+// (its turns unset: only valid evaluations' turns are read).
 template <bool kLoops>
 Scan scanWays(const Core& core, bool skip_unmet) {
   static const ScanRotations rotations;
@@ -273,7 +274,10 @@ Scan scanWays(const Core& core, bool skip_unmet) {
       const double turn_b = kLoops && core.ways.long_b ? longWay(deflection_b) : deflection_b;
       if (std::abs(turn_a) > kNegligibleDeflection && std::abs(turn_b) > kNegligibleDeflection &&
           (missesSittingEnd(core.start, turn_a, core.shape_a) || missesSittingEnd(core.goal, turn_b, core.shape_b))) {
-        scan.eval[i] = Core::Eval{Turn{}, Turn{}, Vec(1.0, 0.0), Vec(0.0, 0.0), false};
+        Core::Eval& e = scan.eval[i];
+        e.valid = false;
+        e.u_c = Vec(1.0, 0.0);
+        e.residual = Vec(0.0, 0.0);
         continue;
       }
     }
