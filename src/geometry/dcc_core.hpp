@@ -38,7 +38,8 @@ struct Core {
         fixed_length(fixedLength(s) + fixedLength(g)),
         turning(wrapAngle(g.core.theta - s.core.theta)),
         shape_a(sharpness.a1, sharpness.a2, std::min(kappa_limit, s.peak_limit)),
-        shape_b(sharpness.b1, sharpness.b2, std::min(kappa_limit, g.peak_limit)) {}
+        shape_b(sharpness.b1, sharpness.b2, std::min(kappa_limit, g.peak_limit)),
+        sitting_end(s.kind == EndKind::sitting || g.kind == EndKind::sitting) {}
 
   const End& start;
   const End& goal;
@@ -51,6 +52,7 @@ struct Core {
   double fixed_length;  // what the ends add to the core's length (fixedLength)
   double turning;     // θB − θA, wrapped: the deflections of turns A and B add up to it
   TurnShape shape_a, shape_b;
+  bool sitting_end;  // either end sits on its turn's clothoid: only then can a turn miss it
 
   // Uninitialised by default, as Turn is: the scan holds an array of them.
   struct Eval {
@@ -102,7 +104,7 @@ struct Core {
     // u(θB − θC) from the unit vectors of the headings.
     const Vec rotation_b(u_c.dot(u_b), cross(u_c, u_b));
     e.b = makeTurn(kLoops && ways.long_b ? longWay(deflection_b) : deflection_b, rotation_b, shape_b);
-    e.valid = e.a.sign == 0.0 || e.b.sign == 0.0 || (turnMeets(e.a, start) && turnMeets(e.b, goal));
+    e.valid = !sitting_end || e.a.sign == 0.0 || e.b.sign == 0.0 || (turnMeets(e.a, start) && turnMeets(e.b, goal));
     // A loop of a vanished turn is a full circle: never part of a shortest path.
     if (kLoops && ((ways.long_a && std::abs(deflection_a) <= kNegligibleDeflection) ||
                    (ways.long_b && std::abs(deflection_b) <= kNegligibleDeflection)))
