@@ -135,8 +135,8 @@ struct ScanRotations {
 
 // Turn A at the uniform samples depends on its shape alone: made once per
 // thread for the last shape seen, so that queries of one shape (a benchmark
-// set, a controller's replans) copy them instead of making them, two in five
-// with Fresnel integrals.
+// set, a controller's replans) copy them instead of making them (at
+// σ = κmax = 1, six of the sixteen with Fresnel integrals).
 const std::array<Turn, kUniformSamples>& uniformTurns(const TurnShape& shape, const ScanRotations& rotations) {
   struct Made {
     double sigma1 = 0.0, sigma2 = 0.0, kappa_max = 0.0;  // the shape they are of (none yet: σ > 0)
