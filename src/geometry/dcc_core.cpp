@@ -123,9 +123,35 @@ struct ScanRotations {
     while (chordOffset(k) >= kUniformSpacing) ++k;
     return k;
   }
+  // Below this cosine of the angle between a heading and the chord, the
+  // first offset is finer than kChordSampleDepth of that turn.
+  static double nearChordCosine() {
+    static const double cosine = std::cos(chordOffset(firstChordLevel()) / kChordSampleDepth) - 1e-9;
+    return cosine;
+  }
   std::array<Vec, kUniformSamples> uniform;
   std::array<Vec, kChordSamples / 2> chord_offset;
 };
+
+// Turn A at the uniform samples depends on its shape alone: made once per
+// thread for the last shape seen, so that queries of one shape (a benchmark
+// set, a controller's replans) copy them instead of making them (at
+// σ = κmax = 1, six of the sixteen with Fresnel integrals).
+const std::array<Turn, kUniformSamples>& uniformTurns(const TurnShape& shape, const ScanRotations& rotations) {
+  struct Made {
+    double sigma1 = 0.0, sigma2 = 0.0, kappa_max = 0.0;  // the shape they are of (none yet: σ > 0)
+    std::array<Turn, kUniformSamples> turns;
+  };
+  thread_local Made made;
+  if (made.sigma1 != shape.sigma1 || made.sigma2 != shape.sigma2 || made.kappa_max != shape.kappa_max) {
+    for (int i = 0; i < kUniformSamples; ++i)
+      made.turns[i] = makeTurn(ScanRotations::uniformDeflection(i), rotations.uniform[i], shape);
+    made.sigma1 = shape.sigma1;
+    made.sigma2 = shape.sigma2;
+    made.kappa_max = shape.kappa_max;
+  }
+  return made.turns;
+}
 
 }  // namespace
 
@@ -144,23 +170,20 @@ bool missesSittingEnd(const End& end, double deflection, const TurnShape& shape)
 
 // scanCore for a core of short-way turns (kLoops false) or with loops. With
 // skip_unmet, samples whose turns miss a sitting end (invalid, both turns
-// present) are not evaluated: their eval is Core::Eval{} with a zero residual.
+// present) are not evaluated: their eval is invalid, with a zero residual
+// (its turns unset: only valid evaluations' turns are read).
 template <bool kLoops>
 Scan scanWays(const Core& core, bool skip_unmet) {
   static const ScanRotations rotations;
   const double theta_a = core.start.core.theta;
   const double chord_length = core.chord_length;
-  const double theta_chord = chord_length > 0 ? std::atan2(core.chord.y(), core.chord.x()) : theta_a;
-  // u(θchord − θA)
-  const Vec chord_rotation = chord_length > 0 ? Vec(core.u_a.dot(core.chord) / chord_length,
-                                                    cross(core.u_a, core.chord) / chord_length)
-                                              : Vec(1.0, 0.0);
   Scan scan;
   struct Sample {
     double deflection;
     int side;  // at turn B's wrap
     bool at_break;
-    Vec rotation;  // u(deflection)
+    signed char uniform;  // index of a uniform sample, −1 for the others
+    Vec rotation;         // u(deflection)
     // Ordered by δ and side; of equal ones a break first, so that unique keeps it.
     bool operator<(const Sample& other) const {
       if (deflection != other.deflection) return deflection < other.deflection;
@@ -171,35 +194,49 @@ Scan scanWays(const Core& core, bool skip_unmet) {
   };
   std::array<Sample, kMaxScanSamples> samples;
   auto add = [&](double deflection, int side = 0) {
-    samples[scan.size++] = {deflection, side, true, unit(deflection)};
+    samples[scan.size++] = {deflection, side, true, -1, unit(deflection)};
   };
-  auto add_known = [&](double deflection, const Vec& rotation) {
-    samples[scan.size++] = {deflection, 0, true, rotation};
+  auto add_known = [&](double deflection, const Vec& rotation, int side = 0) {
+    samples[scan.size++] = {deflection, side, true, -1, rotation};
   };
-  auto add_between = [&](double deflection, const Vec& rotation) {
-    samples[scan.size++] = {deflection, 0, false, rotation};
+  auto add_between = [&](double deflection, const Vec& rotation, signed char uniform = -1) {
+    samples[scan.size++] = {deflection, 0, false, uniform, rotation};
   };
-  for (int i = 0; i < kUniformSamples; ++i) add_between(ScanRotations::uniformDeflection(i), rotations.uniform[i]);
-  const double smaller_chord_turn = std::min(std::abs(wrapNear(theta_chord - theta_a)),
-                                             std::abs(wrapNear(core.goal.core.theta - theta_chord)));
-  for (int k = ScanRotations::firstChordLevel(); k < kChordSamples / 2; ++k) {
-    const double offset = ScanRotations::chordOffset(k);
-    if (offset < kChordSampleDepth * smaller_chord_turn) break;
-    const Vec& u = rotations.chord_offset[k];
-    add_between(wrapNear(theta_chord + offset - theta_a), rotate(chord_rotation, u));
-    add_between(wrapNear(theta_chord - offset - theta_a), rotate(chord_rotation, Vec(u.x(), -u.y())));
+  for (int i = 0; i < kUniformSamples; ++i)
+    add_between(ScanRotations::uniformDeflection(i), rotations.uniform[i], static_cast<signed char>(i));
+  // Both headings more than the first offset's reach from the chord (by their
+  // cosines, with a margin far above the rounding of atan2): no chord samples,
+  // and no atan2 for θchord.
+  const double near_chord = ScanRotations::nearChordCosine() * chord_length;
+  if (!(core.u_a.dot(core.chord) < near_chord && core.u_b.dot(core.chord) < near_chord)) {
+    const double theta_chord = chord_length > 0 ? std::atan2(core.chord.y(), core.chord.x()) : theta_a;
+    // u(θchord − θA)
+    const Vec chord_rotation = chord_length > 0 ? Vec(core.u_a.dot(core.chord) / chord_length,
+                                                      cross(core.u_a, core.chord) / chord_length)
+                                                : Vec(1.0, 0.0);
+    const double smaller_chord_turn = std::min(std::abs(wrapNear(theta_chord - theta_a)),
+                                               std::abs(wrapNear(core.goal.core.theta - theta_chord)));
+    for (int k = ScanRotations::firstChordLevel(); k < kChordSamples / 2; ++k) {
+      const double offset = ScanRotations::chordOffset(k);
+      if (offset < kChordSampleDepth * smaller_chord_turn) break;
+      const Vec& u = rotations.chord_offset[k];
+      add_between(wrapNear(theta_chord + offset - theta_a), rotate(chord_rotation, u));
+      add_between(wrapNear(theta_chord - offset - theta_a), rotate(chord_rotation, Vec(u.x(), -u.y())));
+    }
   }
   add_known(-kPi, rotations.right_half_turn);  // a right half turn, the limit from above of turn A's wrap
   add_known(kPi, rotations.left_half_turn);
   // Turn B wraps at θC = θB − π; away from turn A's own wrap, both of its half turns.
+  // u(θB − θA) from the headings' unit vectors, and u(θB − θA − π) = −u(θB − θA).
+  const Vec turning_rotation(core.u_a.dot(core.u_b), cross(core.u_a, core.u_b));
   const double b_wrap = wrapNear(core.turning - kPi);
   if (std::abs(b_wrap) < kPi) {
     scan.b_wrap = b_wrap;
-    add(b_wrap, -1);
-    add(b_wrap, 1);
+    add_known(b_wrap, -turning_rotation, -1);
+    add_known(b_wrap, -turning_rotation, 1);
   }
   add_known(0.0, Vec(1.0, 0.0));
-  add(core.turning);
+  add_known(core.turning, turning_rotation);
   // Where a turn first reaches a sitting end's curvature, |δ| = κ²/σ. A turn
   // the long way reaches it beyond 2π − |δ| in the scan's coordinate where
   // κ²/σ is in [π, 2π) (below π every loop reaches it).
@@ -220,8 +257,11 @@ Scan scanWays(const Core& core, bool skip_unmet) {
   scan.size = int(std::unique(merged.begin(), merged.begin() + scan.size) - merged.begin());
   const bool skip_sitting =
       skip_unmet && (core.start.kind == EndKind::sitting || core.goal.kind == EndKind::sitting);
+  // A loop of turn A is not the short turn made there.
+  const std::array<Turn, kUniformSamples>* uniform_turns =
+      kLoops && core.ways.long_a ? nullptr : &uniformTurns(core.shape_a, rotations);
   for (int i = 0; i < scan.size; ++i) {
-    const auto [deflection, side, at_break, rotation_a] = merged[i];
+    const auto [deflection, side, at_break, uniform, rotation_a] = merged[i];
     scan.at_break[i] = at_break;
     scan.deflection[i] = deflection;
     scan.side[i] = side;
@@ -234,11 +274,21 @@ Scan scanWays(const Core& core, bool skip_unmet) {
       const double turn_b = kLoops && core.ways.long_b ? longWay(deflection_b) : deflection_b;
       if (std::abs(turn_a) > kNegligibleDeflection && std::abs(turn_b) > kNegligibleDeflection &&
           (missesSittingEnd(core.start, turn_a, core.shape_a) || missesSittingEnd(core.goal, turn_b, core.shape_b))) {
-        scan.eval[i] = Core::Eval{Turn{}, Turn{}, Vec(1.0, 0.0), Vec(0.0, 0.0), false};
+        Core::Eval& e = scan.eval[i];
+        e.valid = false;
+        e.u_c = Vec(1.0, 0.0);
+        e.residual = Vec(0.0, 0.0);
         continue;
       }
     }
-    scan.eval[i] = core.evaluate<kLoops>(deflection, deflection_b, rotation_a, rotate(core.u_a, rotation_a));
+    const Vec u_c = rotate(core.u_a, rotation_a);
+    Core::Eval& e = scan.eval[i];
+    if (uniform >= 0 && uniform_turns) {
+      e.a = (*uniform_turns)[uniform];
+      core.evaluateAfterTurnA<kLoops>(e, deflection, deflection_b, u_c);
+    } else {
+      core.evaluate<kLoops>(e, deflection, deflection_b, rotation_a, u_c);
+    }
   }
   for (int i = 0; i + 1 < scan.size; ++i)
     scan.joined[i] = scan.eval[i].valid && scan.eval[i + 1].valid && scan.belowWrap(i) == scan.belowWrap(i + 1);
@@ -324,7 +374,7 @@ void solveRoot(const Core& core, LineSlot slot, double lo, double g_lo, double h
     deflection_a = g_hi == g_lo ? 0.5 * (lo + hi) : (lo * g_hi - hi * g_lo) / (g_hi - g_lo);
     if (!(deflection_a > lo && deflection_a < hi)) deflection_a = 0.5 * (lo + hi);
     if (!(deflection_a > lo && deflection_a < hi)) break;
-    e = core.evaluate<kLoops>(deflection_a);
+    core.evaluate<kLoops>(e, deflection_a);
     if (!e.valid) return;
     g = misalignment(core, e, slot);
     if (std::abs(g) < 1e-13 * (1.0 + e.residual.norm()) || hi - lo < 1e-15) break;
@@ -406,10 +456,11 @@ struct Brackets {
 // brackets of the others.
 void findSingleLines(const Core& core, const Scan& scan, LineSlot slot, Misalignments& g, CoreSolution& best,
                      Brackets& brackets) {
-  for (int i = 0; i < scan.size; ++i) g[i] = misalignment(core, scan.eval[i], slot);
-  const auto& joined = scan.joined;
-  for (int i = 0; i < scan.size; ++i)
+  for (int i = 0; i < scan.size; ++i) {
+    g[i] = misalignment(core, scan.eval[i], slot);
     if (std::abs(g[i]) <= kDegenerateMiss) keepSingleLine(core, scan.eval[i], slot, kDegenerateMiss, best);
+  }
+  const auto& joined = scan.joined;
   // A parabola through a dip (three samples of one sign, the middle one of
   // least |g|) or one sample further on either side (the dip of a function
   // steeper on one side is missed by the first alone), in δ and, at a cusp
@@ -434,21 +485,24 @@ void findSingleLines(const Core& core, const Scan& scan, LineSlot slot, Misalign
       brackets.push_back({slot, i, i + 1, -1, lengthBound(core, scan, i, i + 1)});
       continue;
     }
-    const double sign = g[i] > 0.0 ? 1.0 : -1.0;
-    const int lower = sign * g[i] < sign * g[i + 1] ? i : i + 1;
+    // Of one sign here: |g| at both samples.
+    const double here = std::abs(g[i]), next = std::abs(g[i + 1]);
     // The dip about sample i + 1.
     const int mid = i + 1;
-    if (lower == mid && mid + 1 < scan.size && joined[mid] && g[mid] * g[mid + 1] > 0.0 &&
-        sign * g[mid] <= sign * g[mid + 1] &&
-        (dips(i, mid, sign) || dips(i - 1, mid, sign) || dips(mid, mid, sign))) {
-      brackets.push_back({slot, i, mid + 1, mid, lengthBound(core, scan, i, mid + 1)});
-      continue;
+    if (here >= next && mid + 1 < scan.size && joined[mid] && g[mid] * g[mid + 1] > 0.0 &&
+        next <= std::abs(g[mid + 1])) {
+      const double sign = g[i] > 0.0 ? 1.0 : -1.0;
+      if (dips(i, mid, sign) || dips(i - 1, mid, sign) || dips(mid, mid, sign)) {
+        brackets.push_back({slot, i, mid + 1, mid, lengthBound(core, scan, i, mid + 1)});
+        continue;
+      }
     }
     // |g| falling so fast toward the lower sample that the same slope would
     // cross zero within another interval, where a dip has no neighbour to
     // fit a parabola to: at the ends of a continuous piece of the core (a
     // wrap of turn B, the scan's ends) and at a cusp.
-    if (!(sign * g[lower] < std::abs(g[i + 1] - g[i]))) continue;
+    if (!(std::min(here, next) < std::abs(next - here))) continue;
+    const int lower = here < next ? i : i + 1;
     const bool at_edge = lower == 0 || lower + 1 == scan.size || !joined[lower - 1] || !joined[lower] ||
                          scan.deflection[lower] == 0.0 || scan.deflection[lower] == core.turning;
     if (at_edge)

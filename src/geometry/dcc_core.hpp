@@ -38,7 +38,8 @@ struct Core {
         fixed_length(fixedLength(s) + fixedLength(g)),
         turning(wrapAngle(g.core.theta - s.core.theta)),
         shape_a(sharpness.a1, sharpness.a2, std::min(kappa_limit, s.peak_limit)),
-        shape_b(sharpness.b1, sharpness.b2, std::min(kappa_limit, g.peak_limit)) {}
+        shape_b(sharpness.b1, sharpness.b2, std::min(kappa_limit, g.peak_limit)),
+        sitting_end(s.kind == EndKind::sitting || g.kind == EndKind::sitting) {}
 
   const End& start;
   const End& goal;
@@ -51,14 +52,16 @@ struct Core {
   double fixed_length;  // what the ends add to the core's length (fixedLength)
   double turning;     // θB − θA, wrapped: the deflections of turns A and B add up to it
   TurnShape shape_a, shape_b;
+  bool sitting_end;  // either end sits on its turn's clothoid: only then can a turn miss it
 
+  // Uninitialised by default, as Turn is: the scan holds an array of them.
   struct Eval {
     Turn a, b;
     Vec u_c;       // direction of lC
     Vec residual;  // R(θC) of eq. 17: what the lines lA, lC, lB must cover
     // Both turns meet the sitting ends; with a vanished turn, whether the
     // path does depends on its lines too (see endsMet).
-    bool valid = false;
+    bool valid;
   };
 
   // The core at θC = θA + δA. Turn B's deflection is taken from the wrapped
@@ -68,32 +71,45 @@ struct Core {
   // (the search's hot path, which pays nothing for loops).
   template <bool kLoops = false>
   Eval evaluate(double deflection_a) const {
-    const Vec rotation_a = unit(deflection_a);
-    const Vec u_c = rotate(u_a, rotation_a);
-    return evaluate<kLoops>(deflection_a, wrapNear(turning - deflection_a), rotation_a, u_c);
+    Eval e;
+    evaluate<kLoops>(e, deflection_a);
+    return e;
   }
 
   template <bool kLoops = false>
   Eval evaluate(double deflection_a, double deflection_b, const Vec& rotation_a, const Vec& u_c) const {
     Eval e;
+    evaluate<kLoops>(e, deflection_a, deflection_b, rotation_a, u_c);
+    return e;
+  }
+
+  // Into e: the scan fills its array in place, a root search reuses one.
+  template <bool kLoops = false>
+  void evaluate(Eval& e, double deflection_a) const {
+    const Vec rotation_a = unit(deflection_a);
+    evaluate<kLoops>(e, deflection_a, wrapNear(turning - deflection_a), rotation_a, rotate(u_a, rotation_a));
+  }
+
+  template <bool kLoops = false>
+  void evaluate(Eval& e, double deflection_a, double deflection_b, const Vec& rotation_a, const Vec& u_c) const {
+    // A turn the long way has the same u(δ): only its deflection changes.
+    e.a = makeTurn(kLoops && ways.long_a ? longWay(deflection_a) : deflection_a, rotation_a, shape_a);
+    evaluateAfterTurnA<kLoops>(e, deflection_a, deflection_b, u_c);
+  }
+
+  // With e.a made already (for deflection_a, the way `ways` says).
+  template <bool kLoops = false>
+  void evaluateAfterTurnA(Eval& e, double deflection_a, double deflection_b, const Vec& u_c) const {
     e.u_c = u_c;
     // u(θB − θC) from the unit vectors of the headings.
     const Vec rotation_b(u_c.dot(u_b), cross(u_c, u_b));
-    if constexpr (kLoops) {
-      // A turn the long way has the same u(δ): only its deflection changes.
-      e.a = makeTurn(ways.long_a ? longWay(deflection_a) : deflection_a, rotation_a, shape_a);
-      e.b = makeTurn(ways.long_b ? longWay(deflection_b) : deflection_b, rotation_b, shape_b);
-    } else {
-      e.a = makeTurn(deflection_a, rotation_a, shape_a);
-      e.b = makeTurn(deflection_b, rotation_b, shape_b);
-    }
-    e.valid = e.a.sign == 0.0 || e.b.sign == 0.0 || (turnMeets(e.a, start) && turnMeets(e.b, goal));
+    e.b = makeTurn(kLoops && ways.long_b ? longWay(deflection_b) : deflection_b, rotation_b, shape_b);
+    e.valid = !sitting_end || e.a.sign == 0.0 || e.b.sign == 0.0 || (turnMeets(e.a, start) && turnMeets(e.b, goal));
     // A loop of a vanished turn is a full circle: never part of a shortest path.
     if (kLoops && ((ways.long_a && std::abs(deflection_a) <= kNegligibleDeflection) ||
                    (ways.long_b && std::abs(deflection_b) <= kNegligibleDeflection)))
       e.valid = false;
     e.residual = chord - rotate(e.a.displacement, u_a) - rotate(e.b.displacement, u_c);
-    return e;
   }
 };
 
