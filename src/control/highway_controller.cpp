@@ -42,6 +42,19 @@ constexpr double kQueueSpeed = 2.0;
 // is called off by keeping that lane [m].
 constexpr double kBarelyBegunM = 0.3;
 
+// A lane back onto which lane keeping aims farther than two targets ahead
+// runs at most this curved there (R ≥ 400 m, a motorway's curves) [1/m].
+constexpr double kStraightForFarTargets = 2.5e-3;
+
+double peakCurvature(const CorridorLane& lane, double u_from, double u_to) {
+  const auto& samples = lane.peak_curvature;
+  double peak = 0.0;
+  for (auto i = std::size_t(std::max(u_from, 0.0) / CorridorLane::kPeakCurvatureStepM);
+       i < samples.size() && double(i) * CorridorLane::kPeakCurvatureStepM <= u_to; ++i)
+    peak = std::max(peak, samples[i]);
+  return peak;
+}
+
 // Relative increase of the peak sharpness over the current plan's that counts
 // as a sharper replan (the same path replanned differs by rounding only).
 constexpr double kSharperPlanTolerance = 1e-6;
@@ -642,14 +655,17 @@ ControlStep HighwayController::step(double t, double dt, const std::vector<Traff
     if (!planned && manoeuvre_.kind == Manoeuvre::Kind::keep) {
       // Back onto the lane: the nearest end point on it the bounds reach (from a
       // change called off as it began, heading off the lane and turning, that
-      // is up to four targets' distance away at road speed). A lane whose
-      // curvature steps (an arc joined to a straight, as nets often are)
-      // cannot be followed within σmax(v): then the sharpness bound is
-      // relaxed, and the measured jerk shows what the road demanded.
+      // is up to four targets' distance away at road speed, where the lane
+      // runs straight that far: around an urban corner a far target would
+      // leave the lane for as long). A lane whose curvature steps (an arc
+      // joined to a straight, as nets often are) cannot be followed within
+      // σmax(v): then the sharpness bound is relaxed, and the measured jerk
+      // shows what the road demanded.
       const double base = std::max(60.0, params_.keep_lane_target_time * speed_);
       for (double sharpness_factor : {1.0, 2.0, 4.0, 8.0}) {
         for (double stretch : {1.0, 1.5, 2.0, 3.0, 4.0}) {
           const double target_s = lane_s + stretch * base;
+          if (stretch > 2.0 && peakCurvature(target_lane, lane_s, target_s) > kStraightForFarTargets) break;
           const double base_kappa = target_lane.centre.at(lane_s + 0.5 * stretch * base).kappa;
           if ((planned = planTo(target_lane.centre.at(target_s), base_kappa, Path(), 0.0, speed_, status,
                                 sharpness_factor))) {

@@ -159,6 +159,33 @@ TEST(FleetRun, ChangesBegunInDenseTrafficAreNotCalledOffTheNextStep) {
   EXPECT_EQ(r.summary["footprint_overlaps"], 0);
 }
 
+TEST(FleetRun, OnARandomUrbanNetFootprintsOverlapOnlyAtTheKnownLevel) {
+  // README's known limit, as a user would make it: netgenerate's random
+  // 60-junction net, randomTrips, half the cars driven. SUMO sees no
+  // collision; footprints overlap in 58-60 vehicle-steps at junctions (104
+  // when lane keeping aimed up to four targets ahead around urban corners).
+  const fs::path dir = scratch("urban");
+  const std::string tools = "/usr/share/sumo/tools";
+  const std::string make = "cd '" + dir.string() +
+                           "' && export SUMO_HOME=/usr/share/sumo && netgenerate --rand --rand.iterations 60 --seed 3 --default.lanenumber 2 -o net.xml "
+                           "> /dev/null 2>&1 && python3 " + tools + "/randomTrips.py -n net.xml -e 120 -p 1.5 --seed 5 "
+                           "-r routes.xml -o trips.xml > /dev/null 2>&1";
+  ASSERT_EQ(std::system(make.c_str()), 0) << make;
+  std::ofstream(dir / "run.sumocfg") << R"(<configuration>
+    <input><net-file value="net.xml"/><route-files value="routes.xml"/></input>
+    <time><begin value="0"/><end value="200"/><step-length value="0.1"/></time>
+    <report><xml-validation value="never"/><xml-validation.net value="never"/><xml-validation.routes value="never"/></report>
+</configuration>
+)";
+  RunOptions o;
+  o.fleet_share = 0.5;
+  const RunResult r = run(dir, o, dir / "out");
+  ASSERT_TRUE(r.ok) << r.message;
+  EXPECT_GT(controlled(r).size(), 30u);
+  EXPECT_EQ(r.summary["collisions"], 0);
+  EXPECT_LE(r.summary["footprint_overlaps"].get<int>(), 70);
+}
+
 TEST(FleetRun, VehiclesDepartAndArriveDuringTheRun) {
   // lane_change's 2 km road: a car every 5 s for the first 40 s, all driven
   // by ccpilot; each arrives at the road's end, as SUMO's tripinfo says.
