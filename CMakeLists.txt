@@ -74,7 +74,7 @@ endforeach()
 target_link_libraries(test_sumo PRIVATE PNG::PNG)  # reads replay screenshots
 target_compile_definitions(test_app PRIVATE CCPILOT_BUILD_DIR="${CMAKE_BINARY_DIR}")  # installs it in a scratch prefix
 add_test(NAME sumo.Gui COMMAND xvfb-run -a -s "-screen 0 1280x800x24" $<TARGET_FILE:test_sumo> --gtest_filter=Gui.*)
-set_tests_properties(sumo.Gui PROPERTIES LABELS sumo ENVIRONMENT "SUMO_HOME=/usr/share/sumo" TIMEOUT 600)
+set_tests_properties(sumo.Gui PROPERTIES LABELS sumo ENVIRONMENT "SUMO_HOME=/usr/share/sumo" TIMEOUT 600 RUN_SERIAL TRUE)
 # The shipped scenarios regenerate byte-identically and run to their ends under SUMO alone.
 add_test(NAME scenarios.SumoAlone COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/sumo_scenarios/check.py)
 set_tests_properties(scenarios.SumoAlone PROPERTIES LABELS sumo ENVIRONMENT "SUMO_HOME=/usr/share/sumo")
