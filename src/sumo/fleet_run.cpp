@@ -288,19 +288,14 @@ class FleetRun {
   /// is taken off the road as arrived.
   void leaveAndRecord(double t) {
     for (const auto& id : Api::Simulation::getArrivedIDList()) {
-      if (!observed_.count(id)) continue;
-      // SUMO's arrival (its arrivalPos may lie before the route's end); its
-      // figures first, while the traffic figures still know its lane changes.
-      const bool controlled = observed_.at(id).controlled;
-      finish(id);
-      traffic_->addArrival(id, controlled);
+      // SUMO's arrival (its arrivalPos may lie before the route's end).
+      if (observed_.count(id)) leave(id, Leaving::arrived);
     }
     for (const auto& id : Api::Simulation::getStartingTeleportIDList()) {
       if (!fleet_.count(id)) continue;
       dropped_.push_back({id, t, "teleported by SUMO"});
       Api::Vehicle::remove(id, libsumo::REMOVE_VAPORIZED);
-      finish(id);
-      traffic_->addRemoval(id);
+      leave(id, Leaving::removed);
     }
     // Controlled vehicles gone without being reported (removed through
     // another client): dropped, before their rows are read.
@@ -314,8 +309,7 @@ class FleetRun {
         if (!on_road.count(id)) gone.push_back(id);
       for (const auto& id : gone) {
         dropped_.push_back({id, t, "removed by SUMO"});
-        finish(id);
-        traffic_->addRemoval(id);
+        leave(id, Leaving::removed);
       }
     }
     std::vector<std::string> at_end;
@@ -325,13 +319,25 @@ class FleetRun {
     }
     for (const auto& id : at_end) {
       Api::Vehicle::remove(id, libsumo::REMOVE_ARRIVED);
-      finish(id);
-      traffic_->addArrival(id, true);
+      leave(id, Leaving::arrived);
     }
   }
 
-  /// A vehicle leaves the run: its figures are final (called before the
-  /// traffic figures forget it).
+  enum class Leaving { arrived, removed };
+
+  /// A vehicle leaves the road: its figures first, then the traffic figures
+  /// forget it (they hold its lane changes; the other way round, vehicles.csv
+  /// had 0 for every vehicle that left).
+  void leave(const std::string& id, Leaving how) {
+    const bool controlled = observed_.at(id).controlled;
+    finish(id);
+    if (how == Leaving::arrived)
+      traffic_->addArrival(id, controlled);
+    else
+      traffic_->addRemoval(id);
+  }
+
+  /// A vehicle leaves the run (or the run ends with it on the road): its figures are final.
   void finish(const std::string& id) {
     const auto known = observed_.find(id);
     if (known == observed_.end()) return;
