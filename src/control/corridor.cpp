@@ -175,6 +175,14 @@ double CorridorLane::centreAt(double s) const {
   return interpolate(offset_samples_s, offset_samples_u, sampleInterval(*this, s), s);
 }
 
+double CorridorLane::peakCurvature(double u_from, double u_to) const {
+  double peak = 0.0;
+  for (auto i = std::size_t(std::max(u_from, 0.0) / kPeakCurvatureStepM);
+       i < peak_curvature.size() && double(i) * kPeakCurvatureStepM <= u_to; ++i)
+    peak = std::max(peak, peak_curvature[i]);
+  return peak;
+}
+
 const CorridorLane::Piece& CorridorLane::pieceAt(double u) const {
   const auto it = std::upper_bound(pieces.begin(), pieces.end(), u,
                                    [](double value, const Piece& p) { return value < p.begin; });

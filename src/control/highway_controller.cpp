@@ -46,15 +46,6 @@ constexpr double kBarelyBegunM = 0.3;
 // runs at most this curved there (R ≥ 400 m, a motorway's curves) [1/m].
 constexpr double kStraightForFarTargets = 2.5e-3;
 
-double peakCurvature(const CorridorLane& lane, double u_from, double u_to) {
-  const auto& samples = lane.peak_curvature;
-  double peak = 0.0;
-  for (auto i = std::size_t(std::max(u_from, 0.0) / CorridorLane::kPeakCurvatureStepM);
-       i < samples.size() && double(i) * CorridorLane::kPeakCurvatureStepM <= u_to; ++i)
-    peak = std::max(peak, samples[i]);
-  return peak;
-}
-
 // Relative increase of the peak sharpness over the current plan's that counts
 // as a sharper replan (the same path replanned differs by rounding only).
 constexpr double kSharperPlanTolerance = 1e-6;
@@ -662,10 +653,14 @@ ControlStep HighwayController::step(double t, double dt, const std::vector<Traff
       // σmax(v): then the sharpness bound is relaxed, and the measured jerk
       // shows what the road demanded.
       const double base = std::max(60.0, params_.keep_lane_target_time * speed_);
+      double farthest = 2.0;  // targets ahead, in units of base
+      while (farthest < 4.0 &&
+             target_lane.peakCurvature(lane_s, lane_s + (farthest + 1.0) * base) <= kStraightForFarTargets)
+        farthest += 1.0;
       for (double sharpness_factor : {1.0, 2.0, 4.0, 8.0}) {
         for (double stretch : {1.0, 1.5, 2.0, 3.0, 4.0}) {
+          if (stretch > farthest) break;
           const double target_s = lane_s + stretch * base;
-          if (stretch > 2.0 && peakCurvature(target_lane, lane_s, target_s) > kStraightForFarTargets) break;
           const double base_kappa = target_lane.centre.at(lane_s + 0.5 * stretch * base).kappa;
           if ((planned = planTo(target_lane.centre.at(target_s), base_kappa, Path(), 0.0, speed_, status,
                                 sharpness_factor))) {

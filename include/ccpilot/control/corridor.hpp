@@ -77,6 +77,8 @@ struct CorridorLane {
   /// junction's short turn is not stepped over.
   static constexpr double kPeakCurvatureStepM = 10.0;
   std::vector<double> peak_curvature;
+  /// The largest |κ| of `centre` between u_from and u_to (by those stretches).
+  double peakCurvature(double u_from, double u_to) const;
 
   /// Lateral position of its centre from the reference at reference s (clamped to its extent).
   double offsetAt(double s) const;
