@@ -340,9 +340,10 @@ RunResult runWith(const Scenario& scenario, const RunOptions& options) {
       }
       timed.emplace(&clock, PhaseClock::sumo_step);
       Api::Simulation::step();
-      timed.emplace(&clock, PhaseClock::bookkeeping);
+      timed.reset();
       ++steps;
-      pacer.wait();
+      pacer.wait();  // a live view's real time: no phase of the run's
+      timed.emplace(&clock, PhaseClock::bookkeeping);
       const auto teleported = Api::Simulation::getStartingTeleportIDList();
       if (std::find(teleported.begin(), teleported.end(), ego) != teleported.end())
         throw std::runtime_error("SUMO teleported the ego '" + ego + "' at t = " + fixed(sim_time, 1) + " s");
