@@ -168,12 +168,61 @@ bool missesSittingEnd(const End& end, double deflection, const TurnShape& shape)
 
 }  // namespace
 
+// How far a turn of this shape, the short way, can displace its end: below
+// the cap |D| ≤ T, which grows with |δ|; capped, D = c + u(δ) w (CappedTurn).
+double turnReach(const TurnShape& shape) {
+  const double cap = std::min(shape.kappa_max * shape.kappa_max / shape.sigma_peak, kPi);
+  const double below_cap = makeTurn(cap, Vec(1.0, 0.0), shape).length();
+  if (cap == kPi) return below_cap;
+  const CappedTurn& capped = shape.capped();
+  return std::max(below_cap, capped.centre.norm() + capped.end_from_centre.norm());
+}
+
+// Which lines can close a core of short-way turns, from what the turns can
+// reach: R = chord − D_A turned by θA − D_B turned by θC (eq. 17) lies
+// within ρ = reach_A + reach_B of the chord. Where the chord is longer than
+// ρ, a single line l u (l ≥ 0) points within α = asin(ρ/|chord|) of the
+// chord and there is no path without lines: lA alone only if θA is that
+// close to the chord's heading, lB alone only if θB is, and lC alone only
+// where θC = θA + δA is, a window of δA about θchord − θA.
+struct LineCone {
+  bool narrow = false;                // |chord| > ρ: what follows applies
+  bool line_a = true, line_b = true;  // lA (lB) alone may close the core
+  double centre = 0.0, half_width = kPi;  // the window of δA for lC alone
+
+  LineCone() = default;  // no cone: any line may close the core (loops reach further)
+  explicit LineCone(const Core& core) {
+    // The rounding of R (a few ulp of the chord) and of the bound itself.
+    const double reach = (turnReach(core.shape_a) + turnReach(core.shape_b)) * (1.0 + 1e-9) + 1e-9 +
+                         kRoundingSlack * core.chord_length;
+    if (!(core.chord_length > reach)) return;
+    narrow = true;
+    auto within = [&](const Vec& u) { return u.dot(core.chord) > 0.0 && std::abs(cross(u, core.chord)) <= reach; };
+    line_a = within(core.u_a);
+    line_b = within(core.u_b);
+    centre = std::atan2(cross(core.u_a, core.chord), core.u_a.dot(core.chord));
+    half_width = std::asin(reach / core.chord_length) * (1.0 + 1e-9) + 1e-12;
+  }
+  // Whether δA in [lo, hi] can reach the window.
+  bool admitsC(double lo, double hi) const {
+    if (!narrow) return true;
+    double to_centre = centre - lo;
+    if (to_centre < 0.0) to_centre += 2.0 * kPi;
+    return to_centre <= hi - lo || std::abs(wrapNear(lo - centre)) <= half_width ||
+           std::abs(wrapNear(hi - centre)) <= half_width;
+  }
+};
+
 // scanCore for a core of short-way turns (kLoops false) or with loops. With
 // skip_unmet, samples whose turns miss a sitting end (invalid, both turns
 // present) are not evaluated: their eval is invalid, with a zero residual
-// (its turns unset: only valid evaluations' turns are read).
+// (its turns unset: only valid evaluations' turns are read). With a window
+// (a path's lines only lC alone, within the window: LineCone), the samples
+// between the breaks are taken only within two uniform spacings of it: so
+// every interval that reaches the window, and the neighbours a dip is judged
+// by, are those of the whole scan.
 template <bool kLoops>
-Scan scanWays(const Core& core, bool skip_unmet) {
+Scan scanWays(const Core& core, bool skip_unmet, const LineCone* window = nullptr) {
   static const ScanRotations rotations;
   const double theta_a = core.start.core.theta;
   const double chord_length = core.chord_length;
@@ -193,17 +242,41 @@ Scan scanWays(const Core& core, bool skip_unmet) {
     bool operator==(const Sample& other) const { return deflection == other.deflection && side == other.side; }
   };
   std::array<Sample, kMaxScanSamples> samples;
+  const bool skip_sitting =
+      skip_unmet && (core.start.kind == EndKind::sitting || core.goal.kind == EndKind::sitting);
+  // Whether the turns at θC = θA + δ, both present, miss a sitting end (turn
+  // B's deflection given): then the sample is no path, the search reads
+  // nothing of it.
+  auto unmet = [&](double deflection, double deflection_b) {
+    const double turn_a = kLoops && core.ways.long_a ? longWay(deflection) : deflection;
+    const double turn_b = kLoops && core.ways.long_b ? longWay(deflection_b) : deflection_b;
+    return std::abs(turn_a) > kNegligibleDeflection && std::abs(turn_b) > kNegligibleDeflection &&
+           (missesSittingEnd(core.start, turn_a, core.shape_a) || missesSittingEnd(core.goal, turn_b, core.shape_b));
+  };
   auto add = [&](double deflection, int side = 0) {
     samples[scan.size++] = {deflection, side, true, -1, unit(deflection)};
   };
   auto add_known = [&](double deflection, const Vec& rotation, int side = 0) {
     samples[scan.size++] = {deflection, side, true, -1, rotation};
   };
+  // The samples between the breaks are left out where they would be unmet:
+  // they only bracket roots, and no root of an unmet stretch is a path. A
+  // sitting end's turn is met on one interval of δ, whose ends are breaks.
+  const double window_reach = window ? window->half_width + 2.0 * kUniformSpacing : kInf;
   auto add_between = [&](double deflection, const Vec& rotation, signed char uniform = -1) {
+    if (window && !(std::abs(wrapNear(deflection - window->centre)) <= window_reach)) return;
+    if (skip_sitting && unmet(deflection, wrapNear(core.turning - deflection))) return;
     samples[scan.size++] = {deflection, 0, false, uniform, rotation};
   };
-  for (int i = 0; i < kUniformSamples; ++i)
-    add_between(ScanRotations::uniformDeflection(i), rotations.uniform[i], static_cast<signed char>(i));
+  if (skip_sitting || window) {
+    for (int i = 0; i < kUniformSamples; ++i)
+      add_between(ScanRotations::uniformDeflection(i), rotations.uniform[i], static_cast<signed char>(i));
+  } else {
+    for (int i = 0; i < kUniformSamples; ++i)
+      samples[i] = {ScanRotations::uniformDeflection(i), 0, false, static_cast<signed char>(i), rotations.uniform[i]};
+    scan.size = kUniformSamples;
+  }
+  const int uniform_count = scan.size;
   // Both headings more than the first offset's reach from the chord (by their
   // cosines, with a margin far above the rounding of atan2): no chord samples,
   // and no atan2 for θchord.
@@ -250,13 +323,11 @@ Scan scanWays(const Core& core, bool skip_unmet) {
     add(wrapNear(core.turning -
                  loop_break(sittingDeflection(core.goal, core.sigma.b1, core.sigma.b2), core.ways.long_b)));
   // The uniform samples come first and in order: sort the rest and merge.
-  std::sort(samples.begin() + kUniformSamples, samples.begin() + scan.size);
+  std::sort(samples.begin() + uniform_count, samples.begin() + scan.size);
   std::array<Sample, kMaxScanSamples> merged;
-  std::merge(samples.begin(), samples.begin() + kUniformSamples, samples.begin() + kUniformSamples,
+  std::merge(samples.begin(), samples.begin() + uniform_count, samples.begin() + uniform_count,
              samples.begin() + scan.size, merged.begin());
   scan.size = int(std::unique(merged.begin(), merged.begin() + scan.size) - merged.begin());
-  const bool skip_sitting =
-      skip_unmet && (core.start.kind == EndKind::sitting || core.goal.kind == EndKind::sitting);
   // A loop of turn A is not the short turn made there.
   const std::array<Turn, kUniformSamples>* uniform_turns =
       kLoops && core.ways.long_a ? nullptr : &uniformTurns(core.shape_a, rotations);
@@ -269,17 +340,12 @@ Scan scanWays(const Core& core, bool skip_unmet) {
     // turning 0 it is −π at δA = π, where wrapNear would give +π.
     double deflection_b = side * kPi;
     if (side == 0) deflection_b = deflection == kPi && core.turning == 0.0 ? -kPi : wrapNear(core.turning - deflection);
-    if (skip_sitting) {
-      const double turn_a = kLoops && core.ways.long_a ? longWay(deflection) : deflection;
-      const double turn_b = kLoops && core.ways.long_b ? longWay(deflection_b) : deflection_b;
-      if (std::abs(turn_a) > kNegligibleDeflection && std::abs(turn_b) > kNegligibleDeflection &&
-          (missesSittingEnd(core.start, turn_a, core.shape_a) || missesSittingEnd(core.goal, turn_b, core.shape_b))) {
-        Core::Eval& e = scan.eval[i];
-        e.valid = false;
-        e.u_c = Vec(1.0, 0.0);
-        e.residual = Vec(0.0, 0.0);
-        continue;
-      }
+    if (skip_sitting && unmet(deflection, deflection_b)) {
+      Core::Eval& e = scan.eval[i];
+      e.valid = false;
+      e.u_c = Vec(1.0, 0.0);
+      e.residual = Vec(0.0, 0.0);
+      continue;
     }
     const Vec u_c = rotate(core.u_a, rotation_a);
     Core::Eval& e = scan.eval[i];
@@ -290,8 +356,15 @@ Scan scanWays(const Core& core, bool skip_unmet) {
       core.evaluate<kLoops>(e, deflection, deflection_b, rotation_a, u_c);
     }
   }
-  for (int i = 0; i + 1 < scan.size; ++i)
+  // With the unmet samples left out, neighbours may lie on either side of an
+  // unmet stretch (a vanished turn's sample and a met one): not joined.
+  for (int i = 0; i + 1 < scan.size; ++i) {
     scan.joined[i] = scan.eval[i].valid && scan.eval[i + 1].valid && scan.belowWrap(i) == scan.belowWrap(i + 1);
+    if (scan.joined[i] && skip_sitting) {
+      const double middle = 0.5 * (scan.deflection[i] + scan.deflection[i + 1]);
+      scan.joined[i] = !unmet(middle, wrapNear(core.turning - middle));
+    }
+  }
   return scan;
 }
 
@@ -454,8 +527,8 @@ struct Brackets {
 // The single-line paths at the samples themselves (the degenerate points of
 // the core, a vanished turn or a half turn, are sampled exactly), and the
 // brackets of the others.
-void findSingleLines(const Core& core, const Scan& scan, LineSlot slot, Misalignments& g, CoreSolution& best,
-                     Brackets& brackets) {
+void findSingleLines(const Core& core, const Scan& scan, LineSlot slot, const LineCone& cone, Misalignments& g,
+                     CoreSolution& best, Brackets& brackets) {
   for (int i = 0; i < scan.size; ++i) {
     g[i] = misalignment(core, scan.eval[i], slot);
     if (std::abs(g[i]) <= kDegenerateMiss) keepSingleLine(core, scan.eval[i], slot, kDegenerateMiss, best);
@@ -479,10 +552,15 @@ void findSingleLines(const Core& core, const Scan& scan, LineSlot slot, Misalign
     return parabolaDipsBelowZero(from_cusp(d[0]), sign * g[first], from_cusp(d[1]), sign * g[first + 1],
                                  from_cusp(d[2]), sign * g[first + 2]);
   };
+  // lC alone closes the core only within the cone's window.
+  auto push = [&](int lo, int hi, int lowest) {
+    if (slot != LineSlot::c || cone.admitsC(scan.deflection[lo], scan.deflection[hi]))
+      brackets.push_back({slot, lo, hi, lowest, lengthBound(core, scan, lo, hi)});
+  };
   for (int i = 0; i + 1 < scan.size; ++i) {
     if (!joined[i]) continue;
     if (g[i] * g[i + 1] <= 0.0) {
-      brackets.push_back({slot, i, i + 1, -1, lengthBound(core, scan, i, i + 1)});
+      push(i, i + 1, -1);
       continue;
     }
     // Of one sign here: |g| at both samples.
@@ -493,7 +571,7 @@ void findSingleLines(const Core& core, const Scan& scan, LineSlot slot, Misalign
         next <= std::abs(g[mid + 1])) {
       const double sign = g[i] > 0.0 ? 1.0 : -1.0;
       if (dips(i, mid, sign) || dips(i - 1, mid, sign) || dips(mid, mid, sign)) {
-        brackets.push_back({slot, i, mid + 1, mid, lengthBound(core, scan, i, mid + 1)});
+        push(i, mid + 1, mid);
         continue;
       }
     }
@@ -505,8 +583,7 @@ void findSingleLines(const Core& core, const Scan& scan, LineSlot slot, Misalign
     const int lower = here < next ? i : i + 1;
     const bool at_edge = lower == 0 || lower + 1 == scan.size || !joined[lower - 1] || !joined[lower] ||
                          scan.deflection[lower] == 0.0 || scan.deflection[lower] == core.turning;
-    if (at_edge)
-      brackets.push_back({slot, i, i + 1, lower, lengthBound(core, scan, i, i + 1)});
+    if (at_edge) push(i, i + 1, lower);
   }
 }
 
@@ -643,13 +720,17 @@ void solveBracket(const Core& core, const Scan& scan, const RootBracket& bracket
 
 template <bool kLoops>
 CoreSolution solveWays(const Core& core, double shorter_than) {
-  const Scan scan = scanWays<kLoops>(core, true);
+  const LineCone cone = kLoops ? LineCone() : LineCone(core);
+  const bool line_a = slotAllowed(core, LineSlot::a) && cone.line_a;
+  const bool line_b = slotAllowed(core, LineSlot::b) && cone.line_b;
+  // Where only lC can close the core, only its window needs samples.
+  const Scan scan = scanWays<kLoops>(core, true, cone.narrow && !line_a && !line_b ? &cone : nullptr);
   CoreSolution best;
   best.length = shorter_than;
   // A path without lines: the core closes by its turns alone, as the rest of
   // a plan whose lines are behind the start does (at the samples where a turn
   // vanishes, such as δA = turning for a start on turn B).
-  for (int i = 0; i < scan.size; ++i) {
+  for (int i = 0; i < scan.size && !cone.narrow; ++i) {
     LineLengths none;
     if (scan.eval[i].valid && scan.eval[i].residual.norm() <= kDegenerateMiss &&
         endsMet(core, scan.eval[i], none))
@@ -659,8 +740,9 @@ CoreSolution solveWays(const Core& core, double shorter_than) {
   // bracket with the lowest bound up, while it could still beat the best.
   std::array<Misalignments, 3> g;
   Brackets brackets;
-  for (LineSlot slot : {LineSlot::a, LineSlot::c, LineSlot::b})
-    if (slotAllowed(core, slot)) findSingleLines(core, scan, slot, g[int(slot)], best, brackets);
+  if (line_a) findSingleLines(core, scan, LineSlot::a, cone, g[int(LineSlot::a)], best, brackets);
+  findSingleLines(core, scan, LineSlot::c, cone, g[int(LineSlot::c)], best, brackets);
+  if (line_b) findSingleLines(core, scan, LineSlot::b, cone, g[int(LineSlot::b)], best, brackets);
   std::sort(brackets.begin(), brackets.end(),
             [](const RootBracket& x, const RootBracket& y) { return x.length_bound < y.length_bound; });
   for (const RootBracket& bracket : brackets) {
