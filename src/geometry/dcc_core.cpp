@@ -170,12 +170,13 @@ bool missesSittingEnd(const End& end, double deflection, const TurnShape& shape)
 
 // How far a turn of this shape, the short way, can displace its end: below
 // the cap |D| ≤ T, which grows with |δ|; capped, D = c + u(δ) w (CappedTurn).
+// (The turn just past the cap bounds those below it: no Fresnel integral.)
 double turnReach(const TurnShape& shape) {
-  const double cap = std::min(shape.kappa_max * shape.kappa_max / shape.sigma_peak, kPi);
-  const double below_cap = makeTurn(cap, Vec(1.0, 0.0), shape).length();
-  if (cap == kPi) return below_cap;
+  const double cap = shape.kappa_max * shape.kappa_max / shape.sigma_peak;
+  if (cap >= kPi) return makeTurn(kPi, Vec(-1.0, 0.0), shape).length();
   const CappedTurn& capped = shape.capped();
-  return std::max(below_cap, capped.centre.norm() + capped.end_from_centre.norm());
+  return std::max(makeTurn(cap * (1.0 + 1e-9), Vec(1.0, 0.0), shape).length(),
+                  capped.centre.norm() + capped.end_from_centre.norm());
 }
 
 // Which lines can close a core of short-way turns, from what the turns can
@@ -186,6 +187,7 @@ double turnReach(const TurnShape& shape) {
 // close to the chord's heading, lB alone only if θB is, and lC alone only
 // where θC = θA + δA is, a window of δA about θchord − θA.
 struct LineCone {
+  double reach = kInf;                // ρ
   bool narrow = false;                // |chord| > ρ: what follows applies
   bool line_a = true, line_b = true;  // lA (lB) alone may close the core
   double centre = 0.0, half_width = kPi;  // the window of δA for lC alone
@@ -193,15 +195,29 @@ struct LineCone {
   LineCone() = default;  // no cone: any line may close the core (loops reach further)
   explicit LineCone(const Core& core) {
     // The rounding of R (a few ulp of the chord) and of the bound itself.
-    const double reach = (turnReach(core.shape_a) + turnReach(core.shape_b)) * (1.0 + 1e-9) + 1e-9 +
-                         kRoundingSlack * core.chord_length;
+    reach = (turnReach(core.shape_a) + turnReach(core.shape_b)) * (1.0 + 1e-9) + 1e-9 +
+            kRoundingSlack * core.chord_length;
     if (!(core.chord_length > reach)) return;
     narrow = true;
-    auto within = [&](const Vec& u) { return u.dot(core.chord) > 0.0 && std::abs(cross(u, core.chord)) <= reach; };
-    line_a = within(core.u_a);
-    line_b = within(core.u_b);
+    line_a = nearRay(core, core.u_a);
+    line_b = nearRay(core, core.u_b);
     centre = std::atan2(cross(core.u_a, core.chord), core.u_a.dot(core.chord));
     half_width = std::asin(reach / core.chord_length) * (1.0 + 1e-9) + 1e-12;
+  }
+  // Whether the chord is within ρ of the line l u, l ≥ 0 (|chord| > ρ).
+  bool nearRay(const Core& core, const Vec& u) const {
+    return u.dot(core.chord) > 0.0 && std::abs(cross(u, core.chord)) <= reach;
+  }
+  // Whether two lines, lA and lC (lC and lB, lA and lB), can close the core
+  // with turn C along u_c: the chord within ρ of one of their cones.
+  bool admitsTwoLines(const Core& core, const Vec& u_c) const {
+    auto near_cone = [&](const Vec& u1, const Vec& u2) {
+      const double turn = cross(u1, u2);
+      const bool inside = turn != 0.0 && cross(u1, core.chord) * turn >= 0.0 && cross(core.chord, u2) * turn >= 0.0;
+      return inside || nearRay(core, u1) || nearRay(core, u2);
+    };
+    const bool a = core.start.line_allowed, b = core.goal.line_allowed;
+    return (a && near_cone(core.u_a, u_c)) || (b && near_cone(u_c, core.u_b)) || (a && b && near_cone(core.u_a, core.u_b));
   }
   // Whether δA in [lo, hi] can reach the window.
   bool admitsC(double lo, double hi) const {
@@ -253,18 +269,22 @@ Scan scanWays(const Core& core, bool skip_unmet, const LineCone* window = nullpt
     return std::abs(turn_a) > kNegligibleDeflection && std::abs(turn_b) > kNegligibleDeflection &&
            (missesSittingEnd(core.start, turn_a, core.shape_a) || missesSittingEnd(core.goal, turn_b, core.shape_b));
   };
-  auto add = [&](double deflection, int side = 0) {
-    samples[scan.size++] = {deflection, side, true, -1, unit(deflection)};
+  const double window_reach = window ? window->half_width + 2.0 * kUniformSpacing : kInf;
+  auto in_window = [&](double deflection) {
+    return !window || std::abs(wrapNear(deflection - window->centre)) <= window_reach;
   };
+  // A break away from the window serves only two-line paths: it is left
+  // out where they cannot close the core either.
   auto add_known = [&](double deflection, const Vec& rotation, int side = 0) {
+    if (!in_window(deflection) && !window->admitsTwoLines(core, rotate(core.u_a, rotation))) return;
     samples[scan.size++] = {deflection, side, true, -1, rotation};
   };
+  auto add = [&](double deflection) { add_known(deflection, unit(deflection)); };
   // The samples between the breaks are left out where they would be unmet:
   // they only bracket roots, and no root of an unmet stretch is a path. A
   // sitting end's turn is met on one interval of δ, whose ends are breaks.
-  const double window_reach = window ? window->half_width + 2.0 * kUniformSpacing : kInf;
   auto add_between = [&](double deflection, const Vec& rotation, signed char uniform = -1) {
-    if (window && !(std::abs(wrapNear(deflection - window->centre)) <= window_reach)) return;
+    if (!in_window(deflection)) return;
     if (skip_sitting && unmet(deflection, wrapNear(core.turning - deflection))) return;
     samples[scan.size++] = {deflection, 0, false, uniform, rotation};
   };
