@@ -234,9 +234,10 @@ struct LineCone {
 // present) are not evaluated: their eval is invalid, with a zero residual
 // (its turns unset: only valid evaluations' turns are read). With a window
 // (a path's lines only lC alone, within the window: LineCone), the samples
-// between the breaks are taken only within two uniform spacings of it: so
-// every interval that reaches the window, and the neighbours a dip is judged
-// by, are those of the whole scan.
+// are taken only within three uniform spacings of it (no two samples are
+// farther apart than one): so every interval that reaches the window has
+// its ends within one spacing of it, and it and the four samples about it
+// that a dip is judged by (findSingleLines) are those of the whole scan.
 template <bool kLoops>
 Scan scanWays(const Core& core, bool skip_unmet, const LineCone* window = nullptr) {
   static const ScanRotations rotations;
@@ -269,7 +270,7 @@ Scan scanWays(const Core& core, bool skip_unmet, const LineCone* window = nullpt
     return std::abs(turn_a) > kNegligibleDeflection && std::abs(turn_b) > kNegligibleDeflection &&
            (missesSittingEnd(core.start, turn_a, core.shape_a) || missesSittingEnd(core.goal, turn_b, core.shape_b));
   };
-  const double window_reach = window ? window->half_width + 2.0 * kUniformSpacing : kInf;
+  const double window_reach = window ? window->half_width + 3.0 * kUniformSpacing : kInf;
   auto in_window = [&](double deflection) {
     return !window || std::abs(wrapNear(deflection - window->centre)) <= window_reach;
   };

@@ -5,6 +5,20 @@
 
 namespace ccpilot::geometry::planning {
 
+CappedTurn cappedTurn(double sigma1, double sigma2, double kappa_max) {
+  struct Made {
+    double sigma1, sigma2, kappa_max;  // the shape it is of
+    CappedTurn turn;
+  };
+  constexpr std::size_t kKept = 4;
+  thread_local std::vector<Made> made;  // the oldest first
+  for (const Made& m : made)
+    if (m.sigma1 == sigma1 && m.sigma2 == sigma2 && m.kappa_max == kappa_max) return m.turn;
+  if (made.size() == kKept) made.erase(made.begin());
+  made.push_back({sigma1, sigma2, kappa_max, CappedTurn(sigma1, sigma2, kappa_max)});
+  return made.back().turn;
+}
+
 Turn makeTurn(double deflection, double sigma1, double sigma2, double kappa_max) {
   return makeTurn(deflection, unit(deflection), TurnShape(sigma1, sigma2, kappa_max));
 }

@@ -44,6 +44,12 @@ struct CappedTurn {
   Vec end_from_centre;  // the end of a left turn of δ = 0 from the centre, turned by u(δ)
 };
 
+// CappedTurn of a shape, from a small per-thread cache of the last shapes:
+// a planner's queries mostly share their bounds (a benchmark set, a
+// controller's replans, the end treatments and turns of one query), and each
+// costs two Fresnel integrals and two sines.
+CappedTurn cappedTurn(double sigma1, double sigma2, double kappa_max);
+
 // The sharpness of a turn's two clothoids and what follows from it alone.
 struct TurnShape {
   TurnShape(double s1, double s2, double kappa_limit)
@@ -59,7 +65,7 @@ struct TurnShape {
   // Computed at the first capped turn: a shape used for one turn only (SCC,
   // each step of planSmoothDcc) need not pay for it.
   const CappedTurn& capped() const {
-    if (!capped_) capped_.emplace(sigma1, sigma2, kappa_max);
+    if (!capped_) capped_ = cappedTurn(sigma1, sigma2, kappa_max);
     return *capped_;
   }
 
