@@ -179,6 +179,27 @@ double turnReach(const TurnShape& shape) {
                   capped.centre.norm() + capped.end_from_centre.norm());
 }
 
+// An arc of δA, centre ± half_width on the circle.
+struct Arc {
+  double centre = 0.0, half_width = kPi;
+  bool holds(double deflection, double margin = 0.0) const {
+    return std::abs(wrapNear(deflection - centre)) <= half_width + margin;
+  }
+  // Whether δA in [lo, hi] (lo ≤ hi in (−π, π]) meets the arc.
+  bool meets(double lo, double hi) const {
+    double to_centre = centre - lo;
+    if (to_centre < 0.0) to_centre += 2.0 * kPi;
+    return to_centre <= hi - lo || holds(lo) || holds(hi);
+  }
+};
+
+// A stretch of lC's window where both turns reach κmax: its single-line
+// paths in closed form (solveCappedRoots), no samples.
+struct CappedPiece {
+  double lo, hi;          // δA, lo < hi in [−π, π]
+  double sign_a, sign_b;  // the way the turns bend there
+};
+
 // Which lines can close a core of short-way turns, from what the turns can
 // reach: R = chord − D_A turned by θA − D_B turned by θC (eq. 17) lies
 // within ρ = reach_A + reach_B of the chord. Where the chord is longer than
@@ -190,7 +211,14 @@ struct LineCone {
   double reach = kInf;                // ρ
   bool narrow = false;                // |chord| > ρ: what follows applies
   bool line_a = true, line_b = true;  // lA (lB) alone may close the core
-  double centre = 0.0, half_width = kPi;  // the window of δA for lC alone
+  Arc window;                         // of δA, for lC alone
+  // Where only lC can close the core (split): the window's stretches where
+  // both turns reach κmax, and the arcs about the others, to be sampled.
+  bool split = false;
+  std::array<CappedPiece, 8> capped;
+  int capped_count = 0;
+  std::array<Arc, 8> sampled;
+  int sampled_count = 0;
 
   LineCone() = default;  // no cone: any line may close the core (loops reach further)
   explicit LineCone(const Core& core) {
@@ -199,10 +227,11 @@ struct LineCone {
             kRoundingSlack * core.chord_length;
     if (!(core.chord_length > reach)) return;
     narrow = true;
-    line_a = nearRay(core, core.u_a);
-    line_b = nearRay(core, core.u_b);
-    centre = std::atan2(cross(core.u_a, core.chord), core.u_a.dot(core.chord));
-    half_width = std::asin(reach / core.chord_length) * (1.0 + 1e-9) + 1e-12;
+    line_a = nearRay(core, core.u_a) && core.start.line_allowed;
+    line_b = nearRay(core, core.u_b) && core.goal.line_allowed;
+    window.centre = std::atan2(cross(core.u_a, core.chord), core.u_a.dot(core.chord));
+    window.half_width = std::asin(reach / core.chord_length) * (1.0 + 1e-9) + 1e-12;
+    if (!line_a && !line_b) splitWindow(core);
   }
   // Whether the chord is within ρ of the line l u, l ≥ 0 (|chord| > ρ).
   bool nearRay(const Core& core, const Vec& u) const {
@@ -219,27 +248,68 @@ struct LineCone {
     const bool a = core.start.line_allowed, b = core.goal.line_allowed;
     return (a && near_cone(core.u_a, u_c)) || (b && near_cone(u_c, core.u_b)) || (a && b && near_cone(core.u_a, core.u_b));
   }
-  // Whether δA in [lo, hi] can reach the window.
+  // Whether a root search for lC alone over δA in [lo, hi] can find a path.
   bool admitsC(double lo, double hi) const {
     if (!narrow) return true;
-    double to_centre = centre - lo;
-    if (to_centre < 0.0) to_centre += 2.0 * kPi;
-    return to_centre <= hi - lo || std::abs(wrapNear(lo - centre)) <= half_width ||
-           std::abs(wrapNear(hi - centre)) <= half_width;
+    if (!split) return window.meets(lo, hi);
+    for (int i = 0; i < sampled_count; ++i)
+      if (sampled[i].meets(lo, hi)) return true;
+    return false;
+  }
+
+ private:
+  // The window cut where a turn reaches κmax (|δ| = κmax²/σ, eq. 6–7, a
+  // little beyond for rounding), where turn A wraps (±π) and where turn B
+  // does: each stretch between two cuts is capped or not throughout.
+  void splitWindow(const Core& core) {
+    split = true;
+    const double cap_a = core.shape_a.kappa_max * core.shape_a.kappa_max / core.shape_a.sigma_peak * (1.0 + 1e-9);
+    const double cap_b = core.shape_b.kappa_max * core.shape_b.kappa_max / core.shape_b.sigma_peak * (1.0 + 1e-9);
+    const double c = window.centre, w = window.half_width;
+    std::array<double, 9> cuts;  // as offsets from the centre
+    int count = 0;
+    cuts[count++] = -w;
+    auto cut = [&](double deflection) {
+      const double x = wrapNear(deflection - c);
+      if (std::abs(x) < w) cuts[count++] = x;
+    };
+    if (cap_a < kPi) { cut(cap_a); cut(-cap_a); }
+    if (cap_b < kPi) { cut(core.turning + cap_b); cut(core.turning - cap_b); }
+    cut(kPi);
+    cut(wrapNear(core.turning - kPi));
+    cuts[count++] = w;
+    std::sort(cuts.begin(), cuts.begin() + count);
+    for (int i = 0; i + 1 < count; ++i) {
+      const double x0 = cuts[i], x1 = cuts[i + 1];
+      if (!(x1 > x0)) continue;
+      const double unwrapped = c + 0.5 * (x0 + x1), middle = wrapNear(unwrapped);
+      const double deflection_b = wrapNear(core.turning - middle);
+      if (std::abs(middle) > cap_a && std::abs(deflection_b) > cap_b) {
+        // No wrap of turn A inside: the middle's shift into (−π, π] serves the ends.
+        const double shift = middle - unwrapped;
+        capped[capped_count++] = {c + x0 + shift, c + x1 + shift, middle > 0.0 ? 1.0 : -1.0,
+                                  deflection_b > 0.0 ? 1.0 : -1.0};
+      } else {
+        sampled[sampled_count++] = {middle, 0.5 * (x1 - x0)};
+      }
+    }
   }
 };
 
 // scanCore for a core of short-way turns (kLoops false) or with loops. With
 // skip_unmet, samples whose turns miss a sitting end (invalid, both turns
 // present) are not evaluated: their eval is invalid, with a zero residual
-// (its turns unset: only valid evaluations' turns are read). With a window
-// (a path's lines only lC alone, within the window: LineCone), the samples
-// are taken only within three uniform spacings of it (no two samples are
-// farther apart than one): so every interval that reaches the window has
+// (its turns unset: only valid evaluations' turns are read). With a split
+// cone (a path's lines only lC alone, within its window: LineCone), the
+// samples between the breaks are taken only within three uniform spacings
+// of the arcs it leaves to be sampled (no two samples of the whole scan are
+// farther apart than one): so every interval that reaches such an arc has
 // its ends within one spacing of it, and it and the four samples about it
 // that a dip is judged by (findSingleLines) are those of the whole scan.
+// The breaks are kept within the window, and away from it where two lines
+// may close the core.
 template <bool kLoops>
-Scan scanWays(const Core& core, bool skip_unmet, const LineCone* window = nullptr) {
+Scan scanWays(const Core& core, bool skip_unmet, const LineCone* cone = nullptr) {
   static const ScanRotations rotations;
   const double theta_a = core.start.core.theta;
   const double chord_length = core.chord_length;
@@ -270,14 +340,16 @@ Scan scanWays(const Core& core, bool skip_unmet, const LineCone* window = nullpt
     return std::abs(turn_a) > kNegligibleDeflection && std::abs(turn_b) > kNegligibleDeflection &&
            (missesSittingEnd(core.start, turn_a, core.shape_a) || missesSittingEnd(core.goal, turn_b, core.shape_b));
   };
-  const double window_reach = window ? window->half_width + 3.0 * kUniformSpacing : kInf;
-  auto in_window = [&](double deflection) {
-    return !window || std::abs(wrapNear(deflection - window->centre)) <= window_reach;
+  auto near_sampled = [&](double deflection) {
+    if (!cone) return true;
+    for (int i = 0; i < cone->sampled_count; ++i)
+      if (cone->sampled[i].holds(deflection, 3.0 * kUniformSpacing)) return true;
+    return false;
   };
-  // A break away from the window serves only two-line paths: it is left
-  // out where they cannot close the core either.
   auto add_known = [&](double deflection, const Vec& rotation, int side = 0) {
-    if (!in_window(deflection) && !window->admitsTwoLines(core, rotate(core.u_a, rotation))) return;
+    if (cone && !cone->window.holds(deflection) && !near_sampled(deflection) &&
+        !cone->admitsTwoLines(core, rotate(core.u_a, rotation)))
+      return;
     samples[scan.size++] = {deflection, side, true, -1, rotation};
   };
   auto add = [&](double deflection) { add_known(deflection, unit(deflection)); };
@@ -285,11 +357,11 @@ Scan scanWays(const Core& core, bool skip_unmet, const LineCone* window = nullpt
   // they only bracket roots, and no root of an unmet stretch is a path. A
   // sitting end's turn is met on one interval of δ, whose ends are breaks.
   auto add_between = [&](double deflection, const Vec& rotation, signed char uniform = -1) {
-    if (!in_window(deflection)) return;
+    if (!near_sampled(deflection)) return;
     if (skip_sitting && unmet(deflection, wrapNear(core.turning - deflection))) return;
     samples[scan.size++] = {deflection, 0, false, uniform, rotation};
   };
-  if (skip_sitting || window) {
+  if (skip_sitting || cone) {
     for (int i = 0; i < kUniformSamples; ++i)
       add_between(ScanRotations::uniformDeflection(i), rotations.uniform[i], static_cast<signed char>(i));
   } else {
@@ -628,9 +700,11 @@ Vec mirrored(const Vec& v, double sign) { return {v.x(), sign * v.y()}; }
 // c_A turned by θA − w_B turned by θB, m = w_A + c_B. The misalignment of a
 // line slot is then a0 + a1 cos δA + a2 sin δA, whose roots are those of a
 // line and the unit circle: CC-Dubins' tangents between two circles.
+// For δA strictly between lo_deflection and hi_deflection (within (−π, π]),
+// where turn A bends sign_a-wards and turn B sign_b-wards.
 template <bool kLoops>
-void solveCappedRoots(const Core& core, const Scan& scan, LineSlot slot, int lo, int hi, CoreSolution& best) {
-  const double sign_a = scan.eval[lo].a.sign, sign_b = scan.eval[lo].b.sign;
+void solveCappedRoots(const Core& core, double sign_a, double sign_b, LineSlot slot, double lo_deflection,
+                      double hi_deflection, CoreSolution& best) {
   const CappedTurn &turn_a = core.shape_a.capped(), &turn_b = core.shape_b.capped();
   const Vec& u_a = core.u_a;
   const Vec& u_b = core.u_b;
@@ -654,7 +728,6 @@ void solveCappedRoots(const Core& core, const Scan& scan, LineSlot slot, int lo,
   // u(δ) = t n ± √(1 − t²) n⊥ with n = (a1, a2)/ρ.
   const Vec n(a1 / rho, a2 / rho), normal(-n.y(), n.x());
   const double across = std::sqrt(1.0 - t * t);
-  const double lo_deflection = scan.deflection[lo], hi_deflection = scan.deflection[hi];
   for (double side : {-1.0, 1.0}) {
     const Vec rotation = t * n + side * across * normal;
     double deflection = std::atan2(rotation.y(), rotation.x());
@@ -675,7 +748,8 @@ void solveBracket(const Core& core, const Scan& scan, const RootBracket& bracket
                   CoreSolution& best) {
   const int lo = bracket.lo, hi = bracket.hi, lowest = bracket.lowest;
   if (cappedBetween(core, scan, lo, hi)) {
-    solveCappedRoots<kLoops>(core, scan, bracket.slot, lo, hi, best);
+    solveCappedRoots<kLoops>(core, scan.eval[lo].a.sign, scan.eval[lo].b.sign, bracket.slot, scan.deflection[lo],
+                             scan.deflection[hi], best);
     return;
   }
   if (lowest < 0) {
@@ -744,10 +818,15 @@ CoreSolution solveWays(const Core& core, double shorter_than) {
   const LineCone cone = kLoops ? LineCone() : LineCone(core);
   const bool line_a = slotAllowed(core, LineSlot::a) && cone.line_a;
   const bool line_b = slotAllowed(core, LineSlot::b) && cone.line_b;
-  // Where only lC can close the core, only its window needs samples.
-  const Scan scan = scanWays<kLoops>(core, true, cone.narrow && !line_a && !line_b ? &cone : nullptr);
+  // Where only lC can close the core, only its window needs samples, and
+  // its capped stretches not even those.
+  const Scan scan = scanWays<kLoops>(core, true, cone.split ? &cone : nullptr);
   CoreSolution best;
   best.length = shorter_than;
+  for (int i = 0; i < cone.capped_count; ++i) {
+    const CappedPiece& piece = cone.capped[i];
+    solveCappedRoots<kLoops>(core, piece.sign_a, piece.sign_b, LineSlot::c, piece.lo, piece.hi, best);
+  }
   // A path without lines: the core closes by its turns alone, as the rest of
   // a plan whose lines are behind the start does (at the samples where a turn
   // vanishes, such as δA = turning for a start on turn B).
