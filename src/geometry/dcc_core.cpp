@@ -168,17 +168,6 @@ bool missesSittingEnd(const End& end, double deflection, const TurnShape& shape)
 
 }  // namespace
 
-// How far a turn of this shape, the short way, can displace its end: below
-// the cap |D| ≤ T, which grows with |δ|; capped, D = c + u(δ) w (CappedTurn).
-// (The turn just past the cap bounds those below it: no Fresnel integral.)
-double turnReach(const TurnShape& shape) {
-  const double cap = shape.kappa_max * shape.kappa_max / shape.sigma_peak;
-  if (cap >= kPi) return makeTurn(kPi, Vec(-1.0, 0.0), shape).length();
-  const CappedTurn& capped = shape.capped();
-  return std::max(makeTurn(cap * (1.0 + 1e-9), Vec(1.0, 0.0), shape).length(),
-                  capped.centre.norm() + capped.end_from_centre.norm());
-}
-
 // An arc of δA, centre ± half_width on the circle.
 struct Arc {
   double centre = 0.0, half_width = kPi;
@@ -223,7 +212,7 @@ struct LineCone {
   LineCone() = default;  // no cone: any line may close the core (loops reach further)
   explicit LineCone(const Core& core) {
     // The rounding of R (a few ulp of the chord) and of the bound itself.
-    reach = (turnReach(core.shape_a) + turnReach(core.shape_b)) * (1.0 + 1e-9) + 1e-9 +
+    reach = (core.shape_a.reach() + core.shape_b.reach()) * (1.0 + 1e-9) + 1e-9 +
             kRoundingSlack * core.chord_length;
     if (!(core.chord_length > reach)) return;
     narrow = true;

@@ -5,18 +5,25 @@
 
 namespace ccpilot::geometry::planning {
 
-CappedTurn cappedTurn(double sigma1, double sigma2, double kappa_max) {
+ShapeGeometry shapeGeometry(double sigma1, double sigma2, double kappa_max) {
   struct Made {
     double sigma1, sigma2, kappa_max;  // the shape it is of
-    CappedTurn turn;
+    ShapeGeometry geometry;
   };
   constexpr std::size_t kKept = 4;
   thread_local std::vector<Made> made;  // the oldest first
   for (const Made& m : made)
-    if (m.sigma1 == sigma1 && m.sigma2 == sigma2 && m.kappa_max == kappa_max) return m.turn;
+    if (m.sigma1 == sigma1 && m.sigma2 == sigma2 && m.kappa_max == kappa_max) return m.geometry;
+  const TurnShape shape(sigma1, sigma2, kappa_max);
+  const CappedTurn capped(sigma1, sigma2, kappa_max);
+  // The turn just past the cap bounds those below it.
+  const double cap = kappa_max * kappa_max / shape.sigma_peak;
+  const double reach = cap >= kPi ? turnLengths(kPi, shape).total()
+                                  : std::max(turnLengths(cap * (1.0 + 1e-9), shape).total(),
+                                             capped.centre.norm() + capped.end_from_centre.norm());
   if (made.size() == kKept) made.erase(made.begin());
-  made.push_back({sigma1, sigma2, kappa_max, CappedTurn(sigma1, sigma2, kappa_max)});
-  return made.back().turn;
+  made.push_back({sigma1, sigma2, kappa_max, {capped, reach}});
+  return made.back().geometry;
 }
 
 Turn makeTurn(double deflection, double sigma1, double sigma2, double kappa_max) {

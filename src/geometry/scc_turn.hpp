@@ -44,11 +44,19 @@ struct CappedTurn {
   Vec end_from_centre;  // the end of a left turn of δ = 0 from the centre, turned by u(δ)
 };
 
-// CappedTurn of a shape, from a small per-thread cache of the last shapes:
-// a planner's queries mostly share their bounds (a benchmark set, a
-// controller's replans, the end treatments and turns of one query), and each
-// costs two Fresnel integrals and two sines.
-CappedTurn cappedTurn(double sigma1, double sigma2, double kappa_max);
+// What all turns of one shape share.
+struct ShapeGeometry {
+  CappedTurn capped;
+  // How far a short-way turn (|δ| ≤ π) can displace its end: below the cap
+  // |D| ≤ T, which grows with |δ|; capped, D = c + u(δ) w.
+  double reach;
+};
+
+// From a small per-thread cache of the last shapes: a planner's queries
+// mostly share their bounds (a benchmark set, a controller's replans, the
+// end treatments and turns of one query), and each costs two Fresnel
+// integrals and two sines.
+ShapeGeometry shapeGeometry(double sigma1, double sigma2, double kappa_max);
 
 // The sharpness of a turn's two clothoids and what follows from it alone.
 struct TurnShape {
@@ -62,20 +70,41 @@ struct TurnShape {
   double scale1, scale2;  // √(π/σ) (eq. 10–11)
   // 1/σ and 1/√(πσ), so that a turn costs multiplications, not divisions
   double inverse_sigma1, inverse_sigma2, inverse_scale1, inverse_scale2;
-  // Computed at the first capped turn: a shape used for one turn only (SCC,
-  // each step of planSmoothDcc) need not pay for it.
-  const CappedTurn& capped() const {
-    if (!capped_) capped_ = cappedTurn(sigma1, sigma2, kappa_max);
-    return *capped_;
-  }
+  // Looked up at the first capped turn: a shape used for one turn only
+  // (SCC, each step of planSmoothDcc) need not pay for it.
+  const CappedTurn& capped() const { return geometry().capped; }
+  double reach() const { return geometry().reach; }
 
  private:
-  mutable std::optional<CappedTurn> capped_;
+  const ShapeGeometry& geometry() const {
+    if (!geometry_) geometry_ = shapeGeometry(sigma1, sigma2, kappa_max);
+    return *geometry_;
+  }
+  mutable std::optional<ShapeGeometry> geometry_;
 };
 
 // Peak curvature of a turn of |deflection| `magnitude` (eq. 6–7), capped at κmax.
 inline double turnPeak(double magnitude, const TurnShape& shape) {
   return std::min(std::sqrt(shape.sigma_peak * magnitude), shape.kappa_max);
+}
+
+// A turn's peak, its pieces' lengths and its clothoids' deflections k²/(2σ)
+// (eq. 6–7, 12), for |deflection| `magnitude` > 0.
+struct TurnLengths {
+  double peak, length1, arc_length, length2;
+  double turn1, arc_turn;
+  double total() const { return length1 + arc_length + length2; }
+};
+inline TurnLengths turnLengths(double magnitude, const TurnShape& shape) {
+  TurnLengths l;
+  l.peak = turnPeak(magnitude, shape);
+  l.length1 = l.peak * shape.inverse_sigma1;
+  l.length2 = l.peak * shape.inverse_sigma2;
+  l.turn1 = 0.5 * l.peak * l.length1;
+  l.arc_turn = magnitude - l.turn1 - 0.5 * l.peak * l.length2;
+  if (l.arc_turn < kRoundingSlack * magnitude) l.arc_turn = 0.0;
+  l.arc_length = l.arc_turn > 0.0 ? l.arc_turn / l.peak : 0.0;
+  return l;
 }
 
 // `rotation` is the unit vector u(deflection), which the caller knows
@@ -89,15 +118,12 @@ inline Turn makeTurn(double deflection, const Vec& rotation, const TurnShape& sh
   t.sign = deflection > 0.0 ? 1.0 : -1.0;
   t.sigma1 = sigma1;
   t.sigma2 = sigma2;
-  // Peak curvature (eq. 6–7) and clothoid deflections k²/(2σ) (eq. 12).
-  t.peak = turnPeak(magnitude, shape);
-  t.length1 = t.peak * shape.inverse_sigma1;
-  t.length2 = t.peak * shape.inverse_sigma2;
-  const double turn1 = 0.5 * t.peak * t.length1;
-  const double turn2 = 0.5 * t.peak * t.length2;
-  double arc_turn = magnitude - turn1 - turn2;
-  if (arc_turn < kRoundingSlack * magnitude) arc_turn = 0.0;
-  t.arc_length = arc_turn > 0.0 ? arc_turn / t.peak : 0.0;
+  const TurnLengths lengths = turnLengths(magnitude, shape);
+  t.peak = lengths.peak;
+  t.length1 = lengths.length1;
+  t.arc_length = lengths.arc_length;
+  t.length2 = lengths.length2;
+  const double turn1 = lengths.turn1, arc_turn = lengths.arc_turn;
   if (t.peak == kappa_max) {
     // A right turn is a left one mirrored: D = mirror(centre + u(|δ|) w) = mirror(centre) + u(δ) mirror(w).
     const CappedTurn& capped = shape.capped();
