@@ -255,7 +255,7 @@ struct LineCone {
     const double cap_a = core.shape_a.kappa_max * core.shape_a.kappa_max / core.shape_a.sigma_peak * (1.0 + 1e-9);
     const double cap_b = core.shape_b.kappa_max * core.shape_b.kappa_max / core.shape_b.sigma_peak * (1.0 + 1e-9);
     const double c = window.centre, w = window.half_width;
-    std::array<double, 9> cuts;  // as offsets from the centre
+    std::array<double, 13> cuts;  // as offsets from the centre
     int count = 0;
     cuts[count++] = -w;
     auto cut = [&](double deflection) {
@@ -266,6 +266,15 @@ struct LineCone {
     if (cap_b < kPi) { cut(core.turning + cap_b); cut(core.turning - cap_b); }
     cut(kPi);
     cut(wrapNear(core.turning - kPi));
+    // Where a turn vanishes and where it first meets a sitting end: a stretch
+    // that misses one holds no path.
+    if (core.sitting_end) {
+      cut(0.0);
+      cut(core.turning);
+    }
+    if (core.start.kind == EndKind::sitting) cut(sittingDeflection(core.start, core.sigma.a1, core.sigma.a2));
+    if (core.goal.kind == EndKind::sitting)
+      cut(wrapNear(core.turning - sittingDeflection(core.goal, core.sigma.b1, core.sigma.b2)));
     cuts[count++] = w;
     std::sort(cuts.begin(), cuts.begin() + count);
     for (int i = 0; i + 1 < count; ++i) {
@@ -273,6 +282,9 @@ struct LineCone {
       if (!(x1 > x0)) continue;
       const double unwrapped = c + 0.5 * (x0 + x1), middle = wrapNear(unwrapped);
       const double deflection_b = wrapNear(core.turning - middle);
+      if (core.sitting_end && (missesSittingEnd(core.start, middle, core.shape_a) ||
+                               missesSittingEnd(core.goal, deflection_b, core.shape_b)))
+        continue;
       if (std::abs(middle) > cap_a && std::abs(deflection_b) > cap_b) {
         // No wrap of turn A inside: the middle's shift into (−π, π] serves the ends.
         const double shift = middle - unwrapped;
