@@ -287,13 +287,14 @@ std::string describe(const Query& q) {
 
 const CurvatureBounds kPaperBounds{1.0, 0.1, 1.0};
 
-enum class Family { general, lane_change, short_goal, random_bounds };
+enum class Family { general, lane_change, short_goal, random_bounds, peer };
 const char* name(Family f) {
   switch (f) {
     case Family::general: return "general poses, paper bounds";
     case Family::lane_change: return "lane changes, paper bounds";
     case Family::short_goal: return "goals within 4 m, paper bounds";
     case Family::random_bounds: return "general poses, random bounds";
+    case Family::peer: return "steering_functions' workload (40 m square, kappa_max 1, sigma 1)";
   }
   return "";
 }
@@ -323,6 +324,13 @@ Query drawQuery(Family family, std::mt19937_64& rng) {
       q.bounds.sigma_max = q.bounds.sigma_min * in(1.0, 10.0);
       break;
     }
+    case Family::peer: {
+      // Chords long against what the turns reach, turns capped from 1 rad:
+      // the searches planDcc narrows to the chord's cone (LineCone).
+      auto far_pose = [&] { return Configuration{in(-20.0, 20.0), in(-20.0, 20.0), in(-kPi, kPi), 0.0}; };
+      q = {far_pose(), far_pose(), CurvatureBounds{1.0, 1.0, 1.0}};
+      break;
+    }
   }
   return q;
 }
@@ -330,7 +338,8 @@ Query drawQuery(Family family, std::mt19937_64& rng) {
 TEST(DccShortest, NoPathOfTheFamilyIsShorterThanThePlan) {
   constexpr std::uint64_t kSeed = 20250611;
   constexpr int kQueriesPerFamily = 400;
-  for (Family family : {Family::general, Family::lane_change, Family::short_goal, Family::random_bounds}) {
+  for (Family family :
+       {Family::general, Family::lane_change, Family::short_goal, Family::random_bounds, Family::peer}) {
     std::mt19937_64 rng(kSeed + std::uint64_t(family));
     int both = 0, neither = 0;
     double worst_excess = 0.0;    // max (plan − brute) / brute
