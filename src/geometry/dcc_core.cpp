@@ -166,8 +166,6 @@ bool missesSittingEnd(const End& end, double deflection, const TurnShape& shape)
          !reaches(end, deflection > 0.0 ? 1.0 : -1.0, turnPeak(magnitude, shape));
 }
 
-}  // namespace
-
 // An arc of δA, centre ± half_width on the circle.
 struct Arc {
   double centre = 0.0, half_width = kPi;
@@ -296,6 +294,8 @@ struct LineCone {
     }
   }
 };
+
+}  // namespace
 
 // scanCore for a core of short-way turns (kLoops false) or with loops. With
 // skip_unmet, samples whose turns miss a sitting end (invalid, both turns
