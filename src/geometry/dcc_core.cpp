@@ -162,8 +162,8 @@ namespace {
 // below the end's curvature.
 bool missesSittingEnd(const End& end, double deflection, const TurnShape& shape) {
   const double magnitude = std::abs(deflection);
-  return end.kind == EndKind::sitting && magnitude > kNegligibleDeflection &&
-         !reaches(end, deflection > 0.0 ? 1.0 : -1.0, turnPeak(magnitude, shape));
+  return end.kind == EndKind::sitting &&
+         ((magnitude > kNegligibleDeflection) & !reaches(end, std::copysign(1.0, deflection), turnPeak(magnitude, shape)));
 }
 
 // An arc of δA, centre ± half_width on the circle.
@@ -222,15 +222,16 @@ struct LineCone {
   }
   // Whether the chord is within ρ of the line l u, l ≥ 0 (|chord| > ρ).
   bool nearRay(const Core& core, const Vec& u) const {
-    return u.dot(core.chord) > 0.0 && std::abs(cross(u, core.chord)) <= reach;
+    return (u.dot(core.chord) > 0.0) & (std::abs(cross(u, core.chord)) <= reach);
   }
   // Whether two lines, lA and lC (lC and lB, lA and lB), can close the core
   // with turn C along u_c: the chord within ρ of one of their cones.
   bool admitsTwoLines(const Core& core, const Vec& u_c) const {
     auto near_cone = [&](const Vec& u1, const Vec& u2) {
       const double turn = cross(u1, u2);
-      const bool inside = turn != 0.0 && cross(u1, core.chord) * turn >= 0.0 && cross(core.chord, u2) * turn >= 0.0;
-      return inside || nearRay(core, u1) || nearRay(core, u2);
+      const bool inside =
+          (turn != 0.0) & (cross(u1, core.chord) * turn >= 0.0) & (cross(core.chord, u2) * turn >= 0.0);
+      return inside | nearRay(core, u1) | nearRay(core, u2);
     };
     const bool a = core.start.line_allowed, b = core.goal.line_allowed;
     return (a && near_cone(core.u_a, u_c)) || (b && near_cone(u_c, core.u_b)) || (a && b && near_cone(core.u_a, core.u_b));
@@ -338,14 +339,14 @@ Scan scanWays(const Core& core, bool skip_unmet, const LineCone* cone = nullptr)
   auto unmet = [&](double deflection, double deflection_b) {
     const double turn_a = kLoops && core.ways.long_a ? longWay(deflection) : deflection;
     const double turn_b = kLoops && core.ways.long_b ? longWay(deflection_b) : deflection_b;
-    return std::abs(turn_a) > kNegligibleDeflection && std::abs(turn_b) > kNegligibleDeflection &&
-           (missesSittingEnd(core.start, turn_a, core.shape_a) || missesSittingEnd(core.goal, turn_b, core.shape_b));
+    return (std::abs(turn_a) > kNegligibleDeflection) & (std::abs(turn_b) > kNegligibleDeflection) &
+           (missesSittingEnd(core.start, turn_a, core.shape_a) | missesSittingEnd(core.goal, turn_b, core.shape_b));
   };
   auto near_sampled = [&](double deflection) {
     if (!cone) return true;
-    for (int i = 0; i < cone->sampled_count; ++i)
-      if (cone->sampled[i].holds(deflection, 3.0 * kUniformSpacing)) return true;
-    return false;
+    bool near = false;
+    for (int i = 0; i < cone->sampled_count; ++i) near |= cone->sampled[i].holds(deflection, 3.0 * kUniformSpacing);
+    return near;
   };
   auto add_known = [&](double deflection, const Vec& rotation, int side = 0) {
     if (cone && !cone->window.holds(deflection) && !near_sampled(deflection) &&

@@ -104,7 +104,7 @@ struct Core {
     // u(θB − θC) from the unit vectors of the headings.
     const Vec rotation_b(u_c.dot(u_b), cross(u_c, u_b));
     e.b = makeTurn(kLoops && ways.long_b ? longWay(deflection_b) : deflection_b, rotation_b, shape_b);
-    e.valid = !sitting_end || e.a.sign == 0.0 || e.b.sign == 0.0 || (turnMeets(e.a, start) && turnMeets(e.b, goal));
+    e.valid = !sitting_end || ((e.a.sign == 0.0) | (e.b.sign == 0.0) | (turnMeets(e.a, start) & turnMeets(e.b, goal)));
     // A loop of a vanished turn is a full circle: never part of a shortest path.
     if (kLoops && ((ways.long_a && std::abs(deflection_a) <= kNegligibleDeflection) ||
                    (ways.long_b && std::abs(deflection_b) <= kNegligibleDeflection)))

@@ -44,8 +44,9 @@ double fixedLength(const End& e);
 
 // Whether a clothoid that bends `sign`-wards up to |κ| = peak can be the one
 // a sitting end is on.
+// (Both tests taken, by & rather than &&: the scan's answers are not predictable.)
 inline bool reaches(const End& e, double sign, double peak) {
-  return sign == e.required_sign && peak >= e.required_peak * (1.0 - kRoundingSlack);
+  return (sign == e.required_sign) & (peak >= e.required_peak * (1.0 - kRoundingSlack));
 }
 
 inline bool turnMeets(const Turn& t, const End& e) {
