@@ -29,12 +29,11 @@ inline Vec rotate(const Vec& v, const Vec& u) { return {u.x() * v.x() - u.y() * 
 inline Vec rotate(const Vec& v, double theta) { return rotate(v, unit(theta)); }
 inline Vec position(const Configuration& q) { return {q.x, q.y}; }
 // wrapAngle without std::remainder for angles within a turn of (−π, π], as
-// differences of wrapped angles are; ±2π is exact there (Sterbenz). The
-// turn is chosen without a branch (which way is not predictable).
+// differences of wrapped angles are; ±2π is exact there (Sterbenz).
 inline double wrapNear(double angle) {
-  const double turns = double(int(angle > kPi) - int(angle <= -kPi));
-  const double wrapped = angle - turns * (2.0 * kPi);
-  return wrapped > -kPi && wrapped <= kPi ? wrapped : wrapAngle(angle);
+  if (angle > kPi && angle <= 3.0 * kPi) return angle - 2.0 * kPi;
+  if (angle <= -kPi && angle > -3.0 * kPi) return angle + 2.0 * kPi;
+  return angle > -kPi && angle <= kPi ? angle : wrapAngle(angle);
 }
 
 // Relative slack for lengths and bounds that come out of rounding.

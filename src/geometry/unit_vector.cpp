@@ -49,13 +49,12 @@ UnitVector unitVector(double theta) {
   const double r2 = r * r;
   const double s = r * detail::estrin(kSinTaylor, r2);
   const double c = detail::estrin(kCosTaylor, r2);
-  // Turned by q quarter turns: (c, s), (−s, c), (−c, −s), (s, −c). By table,
-  // not by branches: the quadrant of the planners' angles is not predictable.
-  const auto quadrant = static_cast<std::uint64_t>(static_cast<std::int64_t>(q));
-  const double parts[2] = {c, s};
-  constexpr double kSign[2] = {1.0, -1.0};
-  const std::uint64_t odd = quadrant & 1;
-  return {kSign[((quadrant + 1) >> 1) & 1] * parts[odd], kSign[(quadrant >> 1) & 1] * parts[odd ^ 1]};
+  switch (static_cast<std::int64_t>(q) & 3) {
+    case 0: return {c, s};
+    case 1: return {-s, c};
+    case 2: return {-c, -s};
+    default: return {s, -c};
+  }
 }
 
 }  // namespace ccpilot::geometry
