@@ -202,9 +202,10 @@ struct LineCone {
   // Where only lC can close the core (split): the window's stretches where
   // both turns reach κmax, and the arcs about the others, to be sampled.
   bool split = false;
-  std::array<CappedPiece, 8> capped;
+  static constexpr int kMaxCuts = 12;  // the window's two ends and up to ten inside (splitWindow)
+  std::array<CappedPiece, kMaxCuts - 1> capped;
   int capped_count = 0;
-  std::array<Arc, 8> sampled;
+  std::array<Arc, kMaxCuts - 1> sampled;
   int sampled_count = 0;
 
   LineCone() = default;  // no cone: any line may close the core (loops reach further)
@@ -254,7 +255,7 @@ struct LineCone {
     const double cap_a = core.shape_a.kappa_max * core.shape_a.kappa_max / core.shape_a.sigma_peak * (1.0 + 1e-9);
     const double cap_b = core.shape_b.kappa_max * core.shape_b.kappa_max / core.shape_b.sigma_peak * (1.0 + 1e-9);
     const double c = window.centre, w = window.half_width;
-    std::array<double, 13> cuts;  // as offsets from the centre
+    std::array<double, kMaxCuts> cuts;  // as offsets from the centre
     int count = 0;
     cuts[count++] = -w;
     auto cut = [&](double deflection) {
