@@ -33,7 +33,7 @@ inline Vec position(const Configuration& q) { return {q.x, q.y}; }
 inline double wrapNear(double angle) {
   if (angle > kPi && angle <= 3.0 * kPi) return angle - 2.0 * kPi;
   if (angle <= -kPi && angle > -3.0 * kPi) return angle + 2.0 * kPi;
-  return angle > -kPi && angle <= kPi ? angle : wrapAngle(angle);
+  return wrapAngle(angle);
 }
 
 // Relative slack for lengths and bounds that come out of rounding.

@@ -14,7 +14,15 @@ struct Configuration {
   double kappa = 0.0;
 };
 
-/// Wraps an angle to (−π, π].
-double wrapAngle(double angle);
+namespace detail {
+/// wrapAngle for angles outside (−π, π], by std::remainder.
+double wrapAngleByRemainder(double angle);
+}  // namespace detail
+
+/// Wraps an angle to (−π, π]. Inline: most angles are there already, and a
+/// path's every segment and the planners' scans wrap one.
+inline double wrapAngle(double angle) {
+  return angle > -kPi && angle <= kPi ? angle : detail::wrapAngleByRemainder(angle);
+}
 
 }  // namespace ccpilot::geometry
