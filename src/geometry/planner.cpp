@@ -18,15 +18,9 @@ using namespace planning;
 namespace {
 
 // ------------------------------------------------------------- validation
+using detail::checkAlpha;
 using detail::checkBounds;
 using detail::checkConfiguration;
-
-std::optional<std::string> checkAlpha(double alpha, const char* name) {
-  if (std::isfinite(alpha) && alpha >= 0.0 && alpha <= 1.0) return std::nullopt;
-  std::ostringstream msg;
-  msg << "alpha " << name << " must be in [0, 1] (got " << alpha << ")";
-  return msg.str();
-}
 
 std::optional<std::string> checkQuery(const Configuration& start, const Configuration& goal,
                                       const CurvatureBounds& bounds,
@@ -46,19 +40,18 @@ PlanResult errorResult(std::string message) { return {PlanStatus::error, std::mo
 constexpr double kPositionRounding = 32.0 * std::numeric_limits<double>::epsilon();
 
 // Every ok path is checked against its goal: a miss is a bug, never a result.
-PlanResult verified(Path path, const Configuration& goal) {
+// The distance is compared squared; its root is taken only for the message.
+std::optional<std::string> goalMiss(const Path& path, const Configuration& goal) {
   const Configuration end = path.end();
-  const double miss = std::hypot(end.x - goal.x, end.y - goal.y);
+  const double dx = end.x - goal.x, dy = end.y - goal.y;
   const double heading_miss = std::abs(wrapAngle(end.theta - goal.theta));
   const double magnitude = std::max({std::abs(path.start().x), std::abs(path.start().y),
                                      std::abs(goal.x), std::abs(goal.y)});
   const double allowed = kClosureTolerance * (1.0 + path.length()) + kPositionRounding * magnitude;
-  if (!(miss <= allowed) || !(heading_miss <= kClosureTolerance)) {
-    std::ostringstream msg;
-    msg << "internal error: path misses the goal by " << miss << " m, " << heading_miss << " rad";
-    return errorResult(msg.str());
-  }
-  return {PlanStatus::ok, "", std::move(path)};
+  if (dx * dx + dy * dy <= allowed * allowed && heading_miss <= kClosureTolerance) return std::nullopt;
+  std::ostringstream msg;
+  msg << "internal error: path misses the goal by " << std::hypot(dx, dy) << " m, " << heading_miss << " rad";
+  return msg.str();
 }
 
 // Ten times the distance plus four full circles and four longest clothoids:
@@ -177,8 +170,12 @@ template <typename Planner>
 PlanResult planFromOrigin(const Configuration& start, const Configuration& goal, Planner&& plan) {
   Draft draft = plan(Configuration{0.0, 0.0, start.theta, start.kappa},
                      Configuration{goal.x - start.x, goal.y - start.y, goal.theta, goal.kappa});
-  if (draft.status != PlanStatus::ok) return {draft.status, std::move(draft.message), {}};
-  return verified(Path(start, std::move(draft.segments)), goal);
+  // The path is laid out in place and the one result returned (no Path moved).
+  PlanResult result{draft.status, std::move(draft.message),
+                    draft.status == PlanStatus::ok ? Path(start, std::move(draft.segments)) : Path()};
+  if (result.ok())
+    if (auto miss = goalMiss(result.path, goal)) result = errorResult(std::move(*miss));
+  return result;
 }
 
 }  // namespace
