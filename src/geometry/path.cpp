@@ -48,14 +48,6 @@ Complex unitDisplacement(double a, double b) {
     // Arc or line: (e^{ib} − 1)/(ib) = e^{ib/2} sinc(b/2), free of cancellation.
     return polar(sinc(0.5 * b), 0.5 * b);
   }
-  if (b == 0.0 && std::abs(a) < kPi) {
-    // From κ = 0 (a clothoid leaving a line): I = √(π/|a|) (C(z) ± i S(z)) with
-    // z = √(|a|/π) is (C(z)/z, (a/π) S(z)/z³), both series in z⁴ = (a/π)²: no
-    // roots, and full relative accuracy down to a = 0.
-    const double t = a / kPi;
-    const FresnelCS sums = detail::fresnelSeriesSums(t * t);
-    return {sums.c, t * sums.s};
-  }
   if (std::abs(a) < kSeriesSharpnessLimit) {
     // Σₙ Σₘ (ia/2)ⁿ (ib)ᵐ / (n! m! (2n+m+1)): both series converge fast for
     // |a| < 1e-2, |b| ≤ 1 and have no cancellation.
@@ -87,6 +79,15 @@ Complex unitDisplacement(double a, double b) {
   return scale * polar(1.0, -0.5 * b * b / a) * Complex(f1.c - f0.c, f1.s - f0.s);
 }
 
+// I(a, 0) for |a| < π: a clothoid piece leaving κ = 0. With z = √(|a|/π),
+// I = √(π/|a|) (C(z) ± i S(z)) = (C(z)/z, (a/π) S(z)/z³), both series in
+// z⁴ = (a/π)²: no roots, and full relative accuracy down to a = 0.
+Complex unitDisplacementFromZero(double a) {
+  const double t = a / kPi;
+  const FresnelCS sums = detail::fresnelSeriesSums(t * t);
+  return {sums.c, t * sums.s};
+}
+
 // A pose and, where the formula that reached it had it anyway, the unit vector
 // of its heading: a line keeps its start's, a clothoid unwinding to κ = 0 is
 // laid out from its end's. Path's walk hands it to the next segment, which
@@ -107,7 +108,9 @@ Complex clothoidEnd(Complex position, double theta, UnitVector u, double kappa, 
   const double piece = s / pieces;
   const double a = sigma * piece * piece;
   for (int i = 0;;) {
-    position += piece * rotated(unitDisplacement(a, kappa * piece), u);
+    // From κ = 0 the piece turns by |a| ≤ kMaxPieceTurn < π.
+    const Complex d = kappa == 0.0 ? unitDisplacementFromZero(a) : unitDisplacement(a, kappa * piece);
+    position += piece * rotated(d, u);
     if (++i == pieces) return position;
     theta += kappa * piece + 0.5 * a;
     kappa += sigma * piece;
@@ -133,10 +136,18 @@ Pose advancePose(const Pose& from, double sigma, double s) {
     const Complex d = polar(s * sinc(0.5 * b), q.theta + 0.5 * b);
     return {{q.x + d.real(), q.y + d.imag(), end_heading, end_kappa}, std::nullopt};
   }
-  if (q.kappa != 0.0 && std::abs(end_kappa) <= kZeroCurvatureEnd * std::abs(q.kappa)) {
-    // A clothoid that unwinds to κ = 0 (a turn's last, an end's transition):
-    // walked back from its end it starts at κ = 0, whose first piece costs one
-    // Fresnel integral instead of two and a phase.
+  // A clothoid that unwinds to κ = 0 (a turn's last, an end's transition) is
+  // walked back from its end, where it starts at κ = 0 with heading θ(u) =
+  // θ_end + σu²/2 at u before the end; its end's unit vector serves the next segment.
+  const bool unwinds = q.kappa != 0.0 && std::abs(end_kappa) <= kZeroCurvatureEnd * std::abs(q.kappa);
+  const double a = sigma * s * s;
+  if ((q.kappa == 0.0 || unwinds) && std::abs(a) <= kMaxPieceTurn) {
+    // One end at κ = 0, one piece: s e^{iθ₀} I(σs², 0), θ₀ the heading at that end.
+    const UnitVector u = unwinds ? unitVector(end_heading) : headingOf(from);
+    const Complex d = s * rotated(unitDisplacementFromZero(a), u);
+    return {{q.x + d.real(), q.y + d.imag(), end_heading, end_kappa}, unwinds ? std::optional(u) : std::nullopt};
+  }
+  if (unwinds) {
     const UnitVector u = unitVector(end_heading);
     const Complex back = clothoidEnd(0.0, end_heading, u, 0.0, sigma, -s);
     return {{q.x - back.real(), q.y - back.imag(), end_heading, end_kappa}, u};

@@ -68,6 +68,27 @@ TEST(Advance, ClothoidUnwindingToZeroMatchesQuadrature) {
   EXPECT_GT(checked, 1000);
 }
 
+// A clothoid leaving κ = 0 (a turn's first, the walk back of one unwinding to
+// it) is the Fresnel series alone: in one piece up to |σ|s² = 1 rad, several
+// beyond; both signs of σ and s, and turns down to 1e-12 rad, where the
+// Fresnel form of the unit displacement lost its digits.
+TEST(Advance, ClothoidFromZeroMatchesQuadrature) {
+  const unsigned seed = 20261219;
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int i = 0; i < 5000; ++i) {
+    const Configuration q = randomPose(rng);
+    const double turn = std::pow(10.0, -12.0 + 13.5 * unit(rng));  // |σ|s², to 30 rad
+    const double s = std::pow(10.0, -2.0 + 4.0 * unit(rng)) * (i % 2 == 0 ? 1.0 : -1.0);
+    const double sigma = turn / (s * s) * (unit(rng) < 0.5 ? -1.0 : 1.0);
+    ASSERT_TRUE(matchesQuadrature(q, sigma, s)) << "seed " << seed << " i " << i;
+    // Far below kExactTolerance: a piece's displacement to a few ulp of its length.
+    const Configuration exact = advance(q, sigma, s), reference = testing::integrateSegment(q, sigma, s);
+    ASSERT_LE(std::hypot(exact.x - reference.x, exact.y - reference.y), 1e-14 * (std::abs(s) + 10.0))
+        << "seed " << seed << " i " << i << " turn " << turn << " s " << s;
+  }
+}
+
 TEST(Advance, ClothoidFromZeroLandsOnFresnelClosedForm) {
   // Annex A: from κ = 0 with sharpness σ, after ℓ: (√(π/σ) C(γ), √(π/σ) S(γ)), γ = ℓ√(σ/π).
   const double sigma = 0.5, length = 3.0;
@@ -103,6 +124,48 @@ TEST(Path, LengthEndAndAtAgree) {
   EXPECT_DOUBLE_EQ(p.sigmaAt(4.0), 0.0);
   EXPECT_DOUBLE_EQ(p.sigmaAt(5.0), -0.4);
   EXPECT_DOUBLE_EQ(p.sigmaAt(6.5), 0.0);
+}
+
+// Path lays its segments out as advance does, each from the one before, to
+// the bit: the unit vector of the heading it hands on (over lines, out of a
+// clothoid unwinding to κ = 0) is the one advance takes afresh, also where
+// the start's heading is outside (−π, π].
+TEST(Path, LaysSegmentsOutAsAdvanceDoes) {
+  const unsigned seed = 20261220;
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int i = 0; i < 2000; ++i) {
+    Configuration start = randomPose(rng);
+    if (i % 3 == 0) start.theta += 2 * kPi * (unit(rng) < 0.5 ? -1.0 : 1.0);
+    // Turns of line, clothoid up, arc, clothoid down to 0, in random order of kind.
+    std::vector<Segment> segments;
+    double kappa = 0.0;
+    for (int k = 0; k < 9; ++k) {
+      const double length = 0.1 + 5.0 * unit(rng);
+      const int kind = int(4 * unit(rng));
+      if (kappa == 0.0 && kind < 2) {
+        segments.push_back({length, 0.0, 0.0});  // line
+      } else if (kappa == 0.0) {
+        const double sigma = (0.01 + unit(rng)) * (unit(rng) < 0.5 ? -1.0 : 1.0);
+        segments.push_back({length, 0.0, sigma});  // from κ = 0
+        kappa = sigma * length;
+      } else if (kind < 2) {
+        segments.push_back({length, kappa, 0.0});  // arc
+      } else {
+        segments.push_back({length, kappa, -kappa / length});  // back to κ = 0
+        kappa = 0.0;
+      }
+    }
+    const Path path(start, segments);
+    Configuration q = start;
+    for (const Segment& seg : segments) {
+      q.kappa = seg.kappa;
+      q = advance(q, seg.sigma, seg.length);
+    }
+    ASSERT_EQ(path.end().x, q.x) << "seed " << seed << " i " << i;
+    ASSERT_EQ(path.end().y, q.y) << "seed " << seed << " i " << i;
+    ASSERT_EQ(path.end().theta, q.theta) << "seed " << seed << " i " << i;
+  }
 }
 
 TEST(Path, SampleCoversPathAndEndsAtEnd) {
