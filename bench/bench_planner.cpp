@@ -225,6 +225,31 @@ void BM_DCC_PeerCurved(benchmark::State& state) {
   runQueries(state, queries, planPeer);
 }
 
+// Laying a planned path out alone (Path's constructor, as planFromOrigin does
+// with the planner's segments): planDcc's paths for the peer workload in turn.
+// Each iteration copies the segments first (one allocation), as a Path takes them by value.
+void runPathLayout(benchmark::State& state, bool curved) {
+  struct Plan {
+    Configuration start;
+    std::vector<ccpilot::geometry::Segment> segments;
+  };
+  std::vector<Plan> plans;
+  for (const Query& q : peerQueries(curved)) {
+    const PlanResult r = planPeer(q);
+    if (r.ok()) plans.push_back({r.path.start(), r.path.segments()});
+  }
+  std::size_t i = 0;
+  for (auto _ : state) {
+    ccpilot::geometry::Path path(plans[i].start, plans[i].segments);
+    benchmark::DoNotOptimize(path);
+    if (++i == plans.size()) i = 0;
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+
+void BM_Path_PeerFlat(benchmark::State& state) { runPathLayout(state, false); }
+void BM_Path_PeerCurved(benchmark::State& state) { runPathLayout(state, true); }
+
 }  // namespace
 
 BENCHMARK(BM_SCC);
@@ -233,6 +258,8 @@ BENCHMARK(BM_DCC_General);
 BENCHMARK(BM_DCC_CurvedEnds);
 BENCHMARK(BM_DCC_PeerFlat);
 BENCHMARK(BM_DCC_PeerCurved);
+BENCHMARK(BM_Path_PeerFlat);
+BENCHMARK(BM_Path_PeerCurved);
 BENCHMARK(BM_DCC_LaneChangeRoad);
 BENCHMARK(BM_SmoothDcc_LaneChangeRoad);
 BENCHMARK(BM_DCC_ReplanRoad);

@@ -21,7 +21,8 @@ using detail::sinc;
 // the power series in a converges in a handful of terms instead.
 constexpr double kSeriesSharpnessLimit = 1e-2;
 // Longest heading change integrated in one piece: keeps the series in b and
-// the Fresnel arguments small, so every piece is accurate to rounding.
+// the Fresnel arguments small, so every piece is accurate to rounding (from
+// κ = 0, |a| ≤ 1 < π keeps the piece inside the Fresnel series).
 constexpr double kMaxPieceTurn = 1.0;  // [rad]
 // A clothoid whose end curvature is this small against its start's ends at
 // κ = 0 but for the rounding of κ0 + σs (a few ulp): walked back from there
@@ -118,6 +119,7 @@ Complex clothoidEnd(Complex position, double theta, UnitVector u, double kappa, 
   }
 }
 
+// advance, from and to a Pose.
 Pose advancePose(const Pose& from, double sigma, double s) {
   const Configuration& q = from.q;
   const double end_heading = wrapAngle(q.theta + q.kappa * s + 0.5 * sigma * s * s);  // exact, not accumulated
@@ -147,7 +149,7 @@ Pose advancePose(const Pose& from, double sigma, double s) {
     const Complex d = s * rotated(unitDisplacementFromZero(a), u);
     return {{q.x + d.real(), q.y + d.imag(), end_heading, end_kappa}, unwinds ? std::optional(u) : std::nullopt};
   }
-  if (unwinds) {
+  if (unwinds) {  // longer: walked back in pieces
     const UnitVector u = unitVector(end_heading);
     const Complex back = clothoidEnd(0.0, end_heading, u, 0.0, sigma, -s);
     return {{q.x - back.real(), q.y - back.imag(), end_heading, end_kappa}, u};
