@@ -51,32 +51,22 @@ Complex unitDisplacement(double a, double b) {
   }
   if (std::abs(a) < kSeriesSharpnessLimit) {
     // Σₙ Σₘ (ia/2)ⁿ (ib)ᵐ / (n! m! (2n+m+1)): both series converge fast for
-    // |a| < 1e-2, |b| ≤ 1 and have no cancellation. In real arithmetic: the
-    // powers of i only turn each term by quarter turns.
+    // |a| < 1e-2, |b| ≤ 1 and have no cancellation.
     Complex sum = 0.0;
-    double a_power = 1.0;  // (a/2)ⁿ / n!
+    Complex a_power = 1.0;  // (ia/2)ⁿ / n!
     for (int n = 0; n < 12; ++n) {
-      double b_power = 1.0;     // bᵐ / m!
-      double re = 0.0, im = 0.0;  // Σₘ (ib)ᵐ / (m! (2n+m+1))
+      Complex b_power = 1.0;  // (ib)ᵐ / m!
+      Complex inner = 0.0;
       for (int m = 0; m < 40; ++m) {
-        const double term = b_power / double(2 * n + m + 1);
-        switch (m & 3) {
-          case 0: re += term; break;
-          case 1: im += term; break;
-          case 2: re -= term; break;
-          default: im -= term;
-        }
-        if (term * term < 1e-36) break;  // |term| < 1e-18, without a square root
-        b_power *= b / double(m + 1);
+        const Complex term = b_power / double(2 * n + m + 1);
+        inner += term;
+        if (std::norm(term) < 1e-36) break;  // |term| < 1e-18, without a square root
+        b_power *= Complex(0.0, b) / double(m + 1);
       }
-      const Complex inner = n % 4 == 0 ? Complex(re, im)
-                            : n % 4 == 1 ? Complex(-im, re)
-                            : n % 4 == 2 ? Complex(-re, -im)
-                                         : Complex(im, -re);  // iⁿ Σₘ
       const Complex contribution = a_power * inner;
       sum += contribution;
       if (std::norm(contribution) < 1e-36) break;
-      a_power *= 0.5 * a / double(n + 1);
+      a_power *= Complex(0.0, 0.5 * a) / double(n + 1);
     }
     return sum;
   }
