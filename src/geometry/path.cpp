@@ -3,12 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
-#include <optional>
 
 #include "ccpilot/geometry/fresnel.hpp"
 #include "ccpilot/geometry/unit_vector.hpp"
 
-#include "fresnel_series.hpp"
 #include "sinc.hpp"
 
 namespace ccpilot::geometry {
@@ -21,19 +19,12 @@ using detail::sinc;
 // the power series in a converges in a handful of terms instead.
 constexpr double kSeriesSharpnessLimit = 1e-2;
 // Longest heading change integrated in one piece: keeps the series in b and
-// the Fresnel arguments small, so every piece is accurate to rounding (from
-// κ = 0, |a| ≤ 1 < π keeps the piece inside the Fresnel series).
+// the Fresnel arguments small, so every piece is accurate to rounding.
 constexpr double kMaxPieceTurn = 1.0;  // [rad]
 // A clothoid whose end curvature is this small against its start's ends at
 // κ = 0 but for the rounding of κ0 + σs (a few ulp): walked back from there
 // it moves by below 1e-15 ℓ²|κ0| from the piece taken exactly.
 constexpr double kZeroCurvatureEnd = 1e-15;
-
-// d·e^{iθ} for u = (cos θ, sin θ): the complex product written out, without
-// std::complex's rescue of NaN products (a branch per product).
-Complex rotated(Complex d, UnitVector u) {
-  return {u.cos * d.real() - u.sin * d.imag(), u.sin * d.real() + u.cos * d.imag()};
-}
 
 // r·e^{iθ}, as std::polar but by unitVector.
 Complex polar(double r, double theta) {
@@ -73,6 +64,11 @@ Complex unitDisplacement(double a, double b) {
   if (a < 0.0) return std::conj(unitDisplacement(-a, -b));
   // Complete the square: aτ²/2 + bτ = (π/2) z² − b²/(2a), z = √(a/π) (τ + b/a).
   const double scale = std::sqrt(kPi / a);
+  if (b == 0.0) {
+    // From κ = 0 (a clothoid leaving a line): F(0) = 0, no phase.
+    const FresnelCS f = fresnel(std::sqrt(a / kPi));
+    return scale * Complex(f.c, f.s);
+  }
   const double z0 = b / std::sqrt(kPi * a);
   const double z1 = z0 + std::sqrt(a / kPi);
   const FresnelCS f0 = fresnel(z0);
@@ -80,99 +76,52 @@ Complex unitDisplacement(double a, double b) {
   return scale * polar(1.0, -0.5 * b * b / a) * Complex(f1.c - f0.c, f1.s - f0.s);
 }
 
-// I(a, 0) for |a| < π: a clothoid piece leaving κ = 0. With z = √(|a|/π),
-// I = √(π/|a|) (C(z) ± i S(z)) = (C(z)/z, (a/π) S(z)/z³), both series in
-// z⁴ = (a/π)²: no roots, and full relative accuracy down to a = 0.
-Complex unitDisplacementFromZero(double a) {
-  const double t = a / kPi;
-  const FresnelCS sums = detail::fresnelSeriesSums(t * t);
-  return {sums.c, t * sums.s};
-}
-
-// A pose and, where the formula that reached it had it anyway, the unit vector
-// of its heading: a line keeps its start's, a clothoid unwinding to κ = 0 is
-// laid out from its end's. Path's walk hands it to the next segment, which
-// then takes no sine and cosine of its own (the same bits as unitVector(q.theta)).
-struct Pose {
-  Configuration q;
-  std::optional<UnitVector> heading;
-};
-
-UnitVector headingOf(const Pose& pose) { return pose.heading ? *pose.heading : unitVector(pose.q.theta); }
-
-// The position reached from `position` along a clothoid (σ ≠ 0) that starts
-// with heading theta (unit vector u) and curvature kappa, after arc length s
-// (negative: walking back), in pieces that turn at most kMaxPieceTurn each.
-Complex clothoidEnd(Complex position, double theta, UnitVector u, double kappa, double sigma, double s) {
-  const double turn = std::max(std::abs(kappa), std::abs(kappa + sigma * s)) * std::abs(s);
-  const int pieces = turn > kMaxPieceTurn ? int(std::ceil(turn / kMaxPieceTurn)) : 1;
-  const double piece = s / pieces;
-  const double a = sigma * piece * piece;
-  for (int i = 0;;) {
-    // From κ = 0 the piece turns by |a| ≤ kMaxPieceTurn < π.
-    const Complex d = kappa == 0.0 ? unitDisplacementFromZero(a) : unitDisplacement(a, kappa * piece);
-    position += piece * rotated(d, u);
-    if (++i == pieces) return position;
-    theta += kappa * piece + 0.5 * a;
-    kappa += sigma * piece;
-    u = unitVector(theta);
-  }
-}
-
-// advance, from and to a Pose.
-Pose advancePose(const Pose& from, double sigma, double s) {
-  const Configuration& q = from.q;
-  const double end_heading = wrapAngle(q.theta + q.kappa * s + 0.5 * sigma * s * s);  // exact, not accumulated
-  const double end_kappa = q.kappa + sigma * s;
-  if (sigma == 0.0) {
-    if (q.kappa == 0.0) {
-      // A line: its unit displacement is exactly 1, and its heading stays.
-      const UnitVector u = headingOf(from);
-      Pose to{{q.x + s * u.cos, q.y + s * u.sin, end_heading, end_kappa}, std::nullopt};
-      if (end_heading == q.theta) to.heading = u;  // not where wrapAngle moved an unwrapped start
-      return to;
-    }
-    // An arc, exact at any turn: (e^{ib} − 1)/(ib) = e^{ib/2} sinc(b/2), b = κs,
-    // turns with the heading in one unit vector.
-    const double b = q.kappa * s;
-    const Complex d = polar(s * sinc(0.5 * b), q.theta + 0.5 * b);
-    return {{q.x + d.real(), q.y + d.imag(), end_heading, end_kappa}, std::nullopt};
-  }
-  // A clothoid that unwinds to κ = 0 (a turn's last, an end's transition) is
-  // walked back from its end, where it starts at κ = 0 with heading θ(u) =
-  // θ_end + σu²/2 at u before the end; its end's unit vector serves the next segment.
-  const bool unwinds = q.kappa != 0.0 && std::abs(end_kappa) <= kZeroCurvatureEnd * std::abs(q.kappa);
-  const double a = sigma * s * s;
-  if ((q.kappa == 0.0 || unwinds) && std::abs(a) <= kMaxPieceTurn) {
-    // One end at κ = 0, one piece: s e^{iθ₀} I(σs², 0), θ₀ the heading at that end.
-    const UnitVector u = unwinds ? unitVector(end_heading) : headingOf(from);
-    const Complex d = s * rotated(unitDisplacementFromZero(a), u);
-    return {{q.x + d.real(), q.y + d.imag(), end_heading, end_kappa}, unwinds ? std::optional(u) : std::nullopt};
-  }
-  if (unwinds) {  // longer: walked back in pieces
-    const UnitVector u = unitVector(end_heading);
-    const Complex back = clothoidEnd(0.0, end_heading, u, 0.0, sigma, -s);
-    return {{q.x - back.real(), q.y - back.imag(), end_heading, end_kappa}, u};
-  }
-  const Complex end = clothoidEnd({q.x, q.y}, q.theta, headingOf(from), q.kappa, sigma, s);
-  return {{end.real(), end.imag(), end_heading, end_kappa}, std::nullopt};
-}
-
 }  // namespace
 
-Configuration advance(const Configuration& q, double sigma, double s) { return advancePose({q, std::nullopt}, sigma, s).q; }
+Configuration advance(const Configuration& q, double sigma, double s) {
+  const double end_heading = q.theta + q.kappa * s + 0.5 * sigma * s * s;
+  if (sigma != 0.0 && q.kappa != 0.0 && std::abs(q.kappa + sigma * s) <= kZeroCurvatureEnd * std::abs(q.kappa)) {
+    // A clothoid that unwinds to κ = 0 (a turn's last, an end's transition):
+    // walked back from its end it starts at κ = 0, whose first piece costs one
+    // Fresnel integral instead of two and a phase.
+    const Configuration back = advance({0.0, 0.0, end_heading, 0.0}, sigma, -s);
+    return {q.x - back.x, q.y - back.y, wrapAngle(end_heading), q.kappa + sigma * s};
+  }
+  // Split a clothoid so each piece turns at most kMaxPieceTurn; s may be negative (walking back).
+  const double kappa_end = q.kappa + sigma * s;
+  const double turn = std::max(std::abs(q.kappa), std::abs(kappa_end)) * std::abs(s);
+  // An arc's closed form (unitDisplacement at a = 0) is exact at any turn.
+  const int pieces = sigma == 0.0 ? 1 : std::max(1, int(std::ceil(turn / kMaxPieceTurn)));
+  const double piece = s / pieces;
+  Configuration r = q;
+  for (int i = 0; i < pieces; ++i) {
+    const double a = sigma * piece * piece;
+    const double b = r.kappa * piece;
+    // A line's unit displacement is exactly 1; an arc's, e^{ib/2} sinc(b/2),
+    // turns with the heading in one unit vector.
+    const Complex d = a == 0.0 ? polar(piece * sinc(0.5 * b), r.theta + 0.5 * b)
+                               : piece * polar(1.0, r.theta) * unitDisplacement(a, b);
+    r.x += d.real();
+    r.y += d.imag();
+    r.theta += b + 0.5 * a;
+    r.kappa += sigma * piece;
+  }
+  r.theta = wrapAngle(end_heading);  // exact, not accumulated
+  r.kappa = kappa_end;
+  return r;
+}
 
 Path::Path(Configuration start, std::vector<Segment> segments)
     : start_(start), segments_(std::move(segments)) {
   segment_starts_.reserve(segments_.size());
-  Pose pose{start_, std::nullopt};
+  Configuration q = start_;
   for (const Segment& seg : segments_) {
-    pose.q.kappa = seg.kappa;
-    segment_starts_.push_back(pose.q);
-    pose = advancePose(pose, seg.sigma, seg.length);
+    q.kappa = seg.kappa;
+    segment_starts_.push_back(q);
+    q = advance(q, seg.sigma, seg.length);
     length_ += seg.length;
   }
-  end_ = pose.q;
+  end_ = q;
 }
 
 std::size_t Path::locate(double s, double& segment_start) const {
