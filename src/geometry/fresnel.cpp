@@ -15,7 +15,6 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "fresnel_series.hpp"
 #include "polynomial.hpp"
 
 namespace ccpilot::geometry {
@@ -210,12 +209,7 @@ Aux auxiliary(double x) {
   return {r * horner(kFarF, v), r * r2 * horner(kFarG, v)};
 }
 
-// C(x)/x and S(x)/x³ from w = x⁴ (see detail::fresnelSeriesSums), inlined in fresnel().
-inline FresnelCS seriesSums(double w) { return {detail::estrin(kSeriesC, w), detail::estrin(kSeriesS, w)}; }
-
 }  // namespace
-
-FresnelCS detail::fresnelSeriesSums(double w) { return seriesSums(w); }
 
 FresnelCS fresnel(double x) {
   if (std::isnan(x)) return {x, x};
@@ -223,8 +217,8 @@ FresnelCS fresnel(double x) {
   FresnelCS result;
   if (ax < kSeriesEnd) {
     const double x2 = ax * ax;
-    const FresnelCS sums = seriesSums(x2 * x2);
-    result = {ax * sums.c, ax * x2 * sums.s};
+    const double x4 = x2 * x2;
+    result = {ax * detail::estrin(kSeriesC, x4), ax * x2 * detail::estrin(kSeriesS, x4)};
   } else if (ax < kNegligibleAuxStart) {
     const Aux aux = auxiliary(ax);
     const SinCos phase = sinCosHalfPiSquare(ax);
