@@ -826,13 +826,16 @@ CoreSolution solveWays(const Core& core, double shorter_than) {
   const Scan scan = scanWays<kLoops>(core, true, cone.split ? &cone : nullptr);
   CoreSolution best;
   best.length = shorter_than;
+  // The capped stretches' single-line paths first, in closed form: the best
+  // of them prunes the brackets below.
   for (int i = 0; i < cone.capped_count; ++i) {
     const CappedPiece& piece = cone.capped[i];
     solveCappedRoots<kLoops>(core, piece.sign_a, piece.sign_b, LineSlot::c, piece.lo, piece.hi, best);
   }
   // A path without lines: the core closes by its turns alone, as the rest of
   // a plan whose lines are behind the start does (at the samples where a turn
-  // vanishes, such as δA = turning for a start on turn B).
+  // vanishes, such as δA = turning for a start on turn B); none where the
+  // chord is longer than the turns reach (LineCone).
   for (int i = 0; i < scan.size && !cone.narrow; ++i) {
     LineLengths none;
     if (scan.eval[i].valid && scan.eval[i].residual.norm() <= kDegenerateMiss &&
