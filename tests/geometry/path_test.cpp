@@ -127,9 +127,9 @@ TEST(Path, LengthEndAndAtAgree) {
 }
 
 // Path lays its segments out as advance does, each from the one before, to
-// the bit: the unit vector of the heading it hands on (over lines, out of a
-// clothoid unwinding to κ = 0) is the one advance takes afresh, also where
-// the start's heading is outside (−π, π].
+// the bit, also where the start's heading is outside (−π, π]: a faster
+// layout (one that hands the heading's unit vector on from segment to
+// segment, tried in issue 16) must still give the very poses advance does.
 TEST(Path, LaysSegmentsOutAsAdvanceDoes) {
   const unsigned seed = 20261220;
   std::mt19937_64 rng(seed);
