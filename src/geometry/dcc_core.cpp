@@ -166,6 +166,13 @@ bool missesSittingEnd(const End& end, double deflection, const TurnShape& shape)
          ((magnitude > kNegligibleDeflection) & !reaches(end, std::copysign(1.0, deflection), turnPeak(magnitude, shape)));
 }
 
+// Whether turns of these deflections, both present, miss a sitting end of
+// the core: then no path has them (with a vanished turn, endsMet decides).
+inline bool turnsMissSittingEnds(const Core& core, double turn_a, double turn_b) {
+  return (std::abs(turn_a) > kNegligibleDeflection) & (std::abs(turn_b) > kNegligibleDeflection) &
+         (missesSittingEnd(core.start, turn_a, core.shape_a) | missesSittingEnd(core.goal, turn_b, core.shape_b));
+}
+
 // An arc of δA, centre ± half_width on the circle.
 struct Arc {
   double centre = 0.0, half_width = kPi;
@@ -282,9 +289,7 @@ struct LineCone {
       if (!(x1 > x0)) continue;
       const double unwrapped = c + 0.5 * (x0 + x1), middle = wrapNear(unwrapped);
       const double deflection_b = wrapNear(core.turning - middle);
-      if (core.sitting_end && (missesSittingEnd(core.start, middle, core.shape_a) ||
-                               missesSittingEnd(core.goal, deflection_b, core.shape_b)))
-        continue;
+      if (core.sitting_end && turnsMissSittingEnds(core, middle, deflection_b)) continue;
       if (std::abs(middle) > cap_a && std::abs(deflection_b) > cap_b) {
         // No wrap of turn A inside: the middle's shift into (−π, π] serves the ends.
         const double shift = middle - unwrapped;
@@ -332,16 +337,13 @@ Scan scanWays(const Core& core, bool skip_unmet, const LineCone* cone = nullptr)
     bool operator==(const Sample& other) const { return deflection == other.deflection && side == other.side; }
   };
   std::array<Sample, kMaxScanSamples> samples;
-  const bool skip_sitting =
-      skip_unmet && (core.start.kind == EndKind::sitting || core.goal.kind == EndKind::sitting);
-  // Whether the turns at θC = θA + δ, both present, miss a sitting end (turn
-  // B's deflection given): then the sample is no path, the search reads
-  // nothing of it.
+  const bool skip_sitting = skip_unmet && core.sitting_end;
+  // Whether the turns at θC = θA + δ (turn B's deflection given), the ways
+  // `ways` says, miss a sitting end: then the sample is no path, the search
+  // reads nothing of it.
   auto unmet = [&](double deflection, double deflection_b) {
-    const double turn_a = kLoops && core.ways.long_a ? longWay(deflection) : deflection;
-    const double turn_b = kLoops && core.ways.long_b ? longWay(deflection_b) : deflection_b;
-    return (std::abs(turn_a) > kNegligibleDeflection) & (std::abs(turn_b) > kNegligibleDeflection) &
-           (missesSittingEnd(core.start, turn_a, core.shape_a) | missesSittingEnd(core.goal, turn_b, core.shape_b));
+    return turnsMissSittingEnds(core, kLoops && core.ways.long_a ? longWay(deflection) : deflection,
+                                kLoops && core.ways.long_b ? longWay(deflection_b) : deflection_b);
   };
   auto near_sampled = [&](double deflection) {
     if (!cone) return true;
