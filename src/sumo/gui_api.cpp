@@ -159,6 +159,9 @@ double Gui::Simulation::getDeltaT() {
 std::vector<std::string> Gui::Simulation::getLoadedIDList() {
   return guarded([&] { return libtraci::Simulation::getLoadedIDList(); });
 }
+int Gui::Simulation::getMinExpectedNumber() {
+  return guarded([&] { return libtraci::Simulation::getMinExpectedNumber(); });
+}
 double Gui::Simulation::getEndTime() {
   return guarded([&] { return libtraci::Simulation::getEndTime(); });
 }

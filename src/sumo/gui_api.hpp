@@ -39,6 +39,7 @@ struct Gui {
     static double getTime();
     static double getDeltaT();
     static std::vector<std::string> getLoadedIDList();
+    static int getMinExpectedNumber();
     static double getEndTime();
     static std::vector<std::string> getStartingTeleportIDList();
   };

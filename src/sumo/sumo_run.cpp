@@ -28,6 +28,9 @@ namespace ccpilot::sumo {
 
 namespace {
 
+// An unknown ego's message names this many of the vehicles SUMO loaded.
+constexpr std::size_t kLoadedIdsNamed = 8;
+
 json readJson(const fs::path& file) {
   std::ifstream in(file);
   if (!in) throw std::runtime_error("cannot read " + file.string());
@@ -253,21 +256,38 @@ RunResult runWith(const Scenario& scenario, const RunOptions& options) {
                                                                    : kInf;
     summary["end_time"] = std::isfinite(end_time) ? json(end_time) : json(nullptr);
     summary["step_length_s"] = dt;
-    // Wait for the ego to depart.
-    const auto loaded = Api::Simulation::getLoadedIDList();
-    if (std::find(loaded.begin(), loaded.end(), ego) == loaded.end()) {
-      std::string known;
-      for (const auto& id : loaded) known += (known.empty() ? "" : ", ") + id;
-      throw std::runtime_error("unknown ego id '" + ego + "' (vehicles loaded at start: " + known + ")");
-    }
+    // Wait for the ego to depart. SUMO reads a route file as its departures
+    // draw near and getLoadedIDList names a step's new vehicles only: a
+    // late ego among many is loaded steps after the start. It is unknown
+    // once the run would end (or SUMO expects no vehicle more) without it.
+    bool ego_loaded = false;
+    std::vector<std::string> loaded;  // the first few, for the message
+    std::size_t loaded_count = 0;
+    auto note_loaded = [&] {
+      for (const auto& id : Api::Simulation::getLoadedIDList()) {
+        ego_loaded = ego_loaded || id == ego;
+        if (loaded.size() < kLoadedIdsNamed) loaded.push_back(id);
+        ++loaded_count;
+      }
+    };
     auto ego_present = [&] {
       const auto ids = Api::Vehicle::getIDList();
       return std::find(ids.begin(), ids.end(), ego) != ids.end();
     };
+    note_loaded();
     while (!ego_present()) {
-      if (Api::Simulation::getTime() >= end_time)
+      const double now = Api::Simulation::getTime();
+      if (!ego_loaded && (now >= end_time || Api::Simulation::getMinExpectedNumber() == 0)) {
+        std::string known;
+        for (const auto& id : loaded) known += (known.empty() ? "" : ", ") + id;
+        if (loaded_count > loaded.size()) known += " and " + std::to_string(loaded_count - loaded.size()) + " more";
+        throw std::runtime_error("unknown ego id '" + ego + "' (vehicles loaded by t = " + fixed(now, 1) +
+                                 " s: " + (known.empty() ? "none" : known) + ")");
+      }
+      if (now >= end_time)
         throw std::runtime_error("ego '" + ego + "' never departed before t = " + fixed(end_time, 1) + " s");
       Api::Simulation::step();
+      note_loaded();
     }
     const std::string vclass = Api::Vehicle::getVehicleClass(ego);
     summary["ego_length_m"] = Api::Vehicle::getLength(ego);

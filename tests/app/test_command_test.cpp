@@ -91,10 +91,10 @@ TEST(TestCommand, EgoFromExpectJsonOrTheCommandLine) {
   const fs::path unnamed = renamedEgoScenario(dir.path() / "unnamed", "car7", std::string(kShortExpect) + "}");
   const auto unknown = runCcpilot("test '" + unnamed.string() + "'" + runs);
   EXPECT_EQ(unknown.exit_code, 1) << unknown.out << unknown.err;
-  EXPECT_NE(unknown.out.find("FAIL lane_change (dcc): did not finish: unknown ego id 'ego' (vehicles loaded at start: "
-                             "car7)"),
+  EXPECT_NE(unknown.out.find("FAIL lane_change (dcc): did not finish: unknown ego id 'ego' (vehicles loaded by t = "),
             std::string::npos)
       << unknown.out;
+  EXPECT_NE(unknown.out.find(" s: car7)"), std::string::npos) << unknown.out;
   // --ego names it for every scenario.
   const auto told = runCcpilot("test '" + unnamed.string() + "' --ego car7" + runs);
   EXPECT_EQ(told.exit_code, 0) << told.out << told.err;

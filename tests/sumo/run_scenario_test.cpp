@@ -118,6 +118,35 @@ TEST(RunScenario, UnknownEgoIsAnErrorWithSummary) {
   EXPECT_EQ(r.summary["status"], "error");
 }
 
+TEST(RunScenario, AnEgoDepartingLateAmongManyIsWaitedFor) {
+  // lane_change with sixty cars every 2 s and the ego the 37th (as in a
+  // randomTrips route file): SUMO reads such a file as departures draw near,
+  // so at the start only the first cars are loaded.
+  const fs::path dir = outDir("late_ego_scenario");
+  fs::copy(kScenarios / "lane_change", dir);
+  {
+    std::ofstream routes(dir / "lane_change.rou.xml");
+    routes << "<routes>\n  <vType id=\"car\" vClass=\"passenger\" length=\"5\" width=\"1.8\" sigma=\"0\"/>\n"
+              "  <route id=\"through\" edges=\"road\"/>\n";
+    for (int i = 0; i < 60; ++i)
+      routes << "  <vehicle id=\"" << (i == 36 ? std::string("ego") : "car" + std::to_string(i))
+             << "\" type=\"car\" route=\"through\" depart=\"" << 2 * i << "\" departLane=\"" << (i == 36 ? 0 : 1)
+             << "\" departPos=\"20\" departSpeed=\"25\"/>\n";
+    routes << "</routes>\n";
+  }
+  RunOptions o;
+  o.end_time = 90.0;
+  o.out_dir = outDir("late_ego");
+  o.progress = false;
+  const RunResult r = runScenario(loadScenario(dir), o);
+  ASSERT_TRUE(r.ok) << r.message;
+  std::ifstream ego_csv(r.out_dir / "ego.csv");
+  std::string header, first;
+  std::getline(ego_csv, header);
+  std::getline(ego_csv, first);
+  EXPECT_EQ(first.substr(0, first.find(',')), "72") << first;  // ego.csv starts at its departure
+}
+
 TEST(RunScenario, MissingOrMalformedScenarioIsRejected) {
   EXPECT_THROW(loadScenario("/nonexistent/scenario"), std::runtime_error);
   const fs::path dir = outDir("malformed");
