@@ -431,7 +431,8 @@ Scan scanWays(const Core& core, bool skip_unmet, const LineCone* cone = nullptr)
       kLoops && core.ways.long_a ? nullptr : &uniformTurns(core.shape_a, rotations);
   for (int i = 0; i < scan.size; ++i) {
     const auto [deflection, side, at_break, uniform, rotation_a] = merged[i];
-    scan.at_break[i] = at_break;
+    scan.breaks[scan.break_count] = static_cast<signed char>(i);  // kept only at a break
+    scan.break_count += at_break;
     scan.deflection[i] = deflection;
     scan.side[i] = side;
     // Turn B at turn A's half turns, as the limit from inside (−π, π): for
@@ -480,9 +481,8 @@ namespace {
 // that refines them all. The lines cover at least |R|: a break whose turns
 // and |R| cannot beat the best has no two-line path worth solving.
 void keepTwoLinePaths(const Core& core, const Scan& scan, CoreSolution& best) {
-  for (int i = 0; i < scan.size; ++i) {
-    if (!scan.at_break[i]) continue;
-    const Core::Eval& e = scan.eval[i];
+  for (int k = 0; k < scan.break_count; ++k) {
+    const Core::Eval& e = scan.eval[scan.breaks[k]];
     if (!e.valid || e.a.length() + e.b.length() + core.fixed_length + e.residual.norm() >= best.length) continue;
     for (ZeroLine zero : {ZeroLine::b, ZeroLine::a, ZeroLine::c})
       if (const auto l = lineLengths(core, e, zero)) keepIfShorter(best, core, e, *l);

@@ -171,7 +171,10 @@ constexpr int kMaxScanSamples = kUniformSamples + kChordSamples + kBreakSamples;
 struct Scan {
   int size = 0;
   std::array<double, kMaxScanSamples> deflection;
-  std::array<bool, kMaxScanSamples> at_break;
+  // The indices of the breaks, ascending: the two-line paths are looked for
+  // there alone (one slot more, written past the last break and not counted).
+  std::array<signed char, kBreakSamples + 1> breaks;
+  int break_count = 0;
   // At turn B's wrap, the side the sample belongs to: −1 for turn B = −π (the
   // limit from below), +1 for +π; 0 elsewhere.
   std::array<int, kMaxScanSamples> side;

@@ -102,8 +102,10 @@ inline TurnLengths turnLengths(double magnitude, const TurnShape& shape) {
   l.length2 = l.peak * shape.inverse_sigma2;
   l.turn1 = 0.5 * l.peak * l.length1;
   l.arc_turn = magnitude - l.turn1 - 0.5 * l.peak * l.length2;
-  if (l.arc_turn < kRoundingSlack * magnitude) l.arc_turn = 0.0;
-  l.arc_length = l.arc_turn > 0.0 ? l.arc_turn / l.peak : 0.0;
+  // Selects and a division rather than branches: whether a turn has an arc
+  // is data the scan cannot predict (0 / peak is exactly 0).
+  l.arc_turn = l.arc_turn < kRoundingSlack * magnitude ? 0.0 : l.arc_turn;
+  l.arc_length = l.arc_turn / l.peak;
   return l;
 }
 
@@ -115,7 +117,7 @@ inline Turn makeTurn(double deflection, const Vec& rotation, const TurnShape& sh
   const double magnitude = std::abs(deflection);
   if (magnitude <= kNegligibleDeflection) return t;
   const double sigma1 = shape.sigma1, sigma2 = shape.sigma2, kappa_max = shape.kappa_max;
-  t.sign = deflection > 0.0 ? 1.0 : -1.0;
+  t.sign = std::copysign(1.0, deflection);
   t.sigma1 = sigma1;
   t.sigma2 = sigma2;
   const TurnLengths lengths = turnLengths(magnitude, shape);
