@@ -366,10 +366,12 @@ Scan scanWays(const Core& core, bool skip_unmet, const LineCone* cone = nullptr)
     if (skip_sitting && unmet(deflection, wrapNear(core.turning - deflection))) return;
     samples[scan.size++] = {deflection, 0, false, uniform, rotation};
   };
-  if (skip_sitting || cone) {
+  // With no arc to sample, a split cone leaves only the breaks.
+  const bool between = !cone || cone->sampled_count > 0;
+  if (between && (skip_sitting || cone)) {
     for (int i = 0; i < kUniformSamples; ++i)
       add_between(ScanRotations::uniformDeflection(i), rotations.uniform[i], static_cast<signed char>(i));
-  } else {
+  } else if (between) {
     for (int i = 0; i < kUniformSamples; ++i)
       samples[i] = {ScanRotations::uniformDeflection(i), 0, false, static_cast<signed char>(i), rotations.uniform[i]};
     scan.size = kUniformSamples;
@@ -379,7 +381,7 @@ Scan scanWays(const Core& core, bool skip_unmet, const LineCone* cone = nullptr)
   // cosines, with a margin far above the rounding of atan2): no chord samples,
   // and no atan2 for θchord.
   const double near_chord = ScanRotations::nearChordCosine() * chord_length;
-  if (!(core.u_a.dot(core.chord) < near_chord && core.u_b.dot(core.chord) < near_chord)) {
+  if (between && !(core.u_a.dot(core.chord) < near_chord && core.u_b.dot(core.chord) < near_chord)) {
     const double theta_chord = chord_length > 0 ? std::atan2(core.chord.y(), core.chord.x()) : theta_a;
     // u(θchord − θA)
     const Vec chord_rotation = chord_length > 0 ? Vec(core.u_a.dot(core.chord) / chord_length,
@@ -825,7 +827,6 @@ CoreSolution solveWays(const Core& core, double shorter_than) {
   const bool line_b = slotAllowed(core, LineSlot::b) && cone.line_b;
   // Where only lC can close the core, only its window needs samples, and
   // its capped stretches not even those.
-  const Scan scan = scanWays<kLoops>(core, true, cone.split ? &cone : nullptr);
   CoreSolution best;
   best.length = shorter_than;
   // The capped stretches' single-line paths first, in closed form: the best
@@ -834,6 +835,12 @@ CoreSolution solveWays(const Core& core, double shorter_than) {
     const CappedPiece& piece = cone.capped[i];
     solveCappedRoots<kLoops>(core, piece.sign_a, piece.sign_b, LineSlot::c, piece.lo, piece.hi, best);
   }
+  // Where both ends sit on their turns (no lA, no lB) and the cone leaves no
+  // arc to sample, that was all: a break could only hold a single-line path
+  // between two stretches that miss a sitting end, or one with a vanished
+  // turn, which a sitting end beside it admits only without lC (endsMet).
+  if (cone.split && cone.sampled_count == 0 && !core.start.line_allowed && !core.goal.line_allowed) return best;
+  const Scan scan = scanWays<kLoops>(core, true, cone.split ? &cone : nullptr);
   // A path without lines: the core closes by its turns alone, as the rest of
   // a plan whose lines are behind the start does (at the samples where a turn
   // vanishes, such as δA = turning for a start on turn B); none where the
