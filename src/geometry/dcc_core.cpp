@@ -194,6 +194,35 @@ struct CappedPiece {
   double sign_a, sign_b;  // the way the turns bend there
 };
 
+// A stretch of lC's window where a turn stays below κmax but lC's
+// misalignment falls all the way across (fallsAcross): its one root, if
+// any, from the signs at its ends, no samples.
+struct FallingPiece {
+  double lo, hi;     // δA, lo < hi in [−π, π]
+  double b_at_lo;    // turn B's deflection at lo: θB − θA − δA unwrapped across the stretch
+};
+
+// Bounds on a turn's displacement D and on how fast it moves with the
+// deflection δ, over |δ| up to `largest`, where the turn is capped
+// throughout or below the cap throughout. |D| is at most the turn's length
+// and its reach. Capped, D = c + u(δ) w turns about the arc's centre:
+// |D'| = |w|. Below the cap D' = u(δ) T' + ∫ u⊥(θ) ∂θ/∂δ ds along the turn:
+// its first term lies along the turn's end heading, and every piece's length
+// scales with √|δ| (T' = T/(2|δ|)); in the second, ∂θ/∂δ is 0 on the first
+// clothoid (its shape is fixed by σ1), within [0, ½] on the arc and within
+// [0, 1] on the last clothoid.
+struct TurnBounds {
+  double displacement;
+  double bend_rate;     // |D'| less its first term (all of it, capped)
+  double stretch_rate;  // |sin δ| |T'| ≤ T/2: the first term across the turn's start heading
+};
+TurnBounds turnBounds(const TurnShape& shape, bool capped, double largest) {
+  if (capped) return {shape.reach(), shape.capped().end_from_centre.norm(), 0.0};
+  const TurnLengths longest = turnLengths(largest, shape);
+  return {std::min(shape.reach(), longest.total()), 0.5 * longest.arc_length + longest.length2,
+          0.5 * longest.total()};
+}
+
 // Which lines can close a core of short-way turns, from what the turns can
 // reach: R = chord − D_A turned by θA − D_B turned by θC (eq. 17) lies
 // within ρ = reach_A + reach_B of the chord. Where the chord is longer than
@@ -212,6 +241,8 @@ struct LineCone {
   static constexpr int kMaxCuts = 12;  // the window's two ends and up to ten inside (splitWindow)
   std::array<CappedPiece, kMaxCuts - 1> capped;
   int capped_count = 0;
+  std::array<FallingPiece, kMaxCuts - 1> falling;
+  int falling_count = 0;
   std::array<Arc, kMaxCuts - 1> sampled;
   int sampled_count = 0;
 
@@ -254,6 +285,25 @@ struct LineCone {
   }
 
  private:
+  // Whether lC's misalignment g = cross(u_c, R) falls strictly across the
+  // window's stretch from offset x0 to x1 (middle its δA, deflection_b turn
+  // B's there), so that it has a root there only where its ends differ in
+  // sign. Differentiating eq. 17, g' = −u_c·R + cross(u_c, R'), where
+  // u_c·R ≥ |chord| cos(angle of u_c to the chord) − |D_A| − |D_B| and R'
+  // takes turn A's D_A' turned by θA (its first term along u_c itself, so
+  // only bend_rate crosses it), and turn B's D_B turned by θC, which turns
+  // with θC (|D_B| across u_c at most) while δB shrinks (bend_rate and
+  // stretch_rate across u_c, u(δB) being B's end heading from θC).
+  bool fallsAcross(const Core& core, double x0, double x1, double middle, double deflection_b, double cap_a,
+                   double cap_b) const {
+    const double half = 0.5 * (x1 - x0), a = std::abs(middle), b = std::abs(deflection_b);
+    const TurnBounds turn_a = turnBounds(core.shape_a, a > cap_a, a + half);
+    const TurnBounds turn_b = turnBounds(core.shape_b, b > cap_b, b + half);
+    const double lever = core.chord_length * std::cos(std::max(std::abs(x0), std::abs(x1))) -
+                         turn_a.displacement - turn_b.displacement;
+    const double rate = turn_a.bend_rate + turn_b.displacement + turn_b.bend_rate + turn_b.stretch_rate;
+    return lever > rate * (1.0 + 1e-6) + 1e-9;
+  }
   // The window cut where a turn reaches κmax (|δ| = κmax²/σ, eq. 6–7, a
   // little beyond for rounding), where turn A wraps (±π) and where turn B
   // does: each stretch between two cuts is capped or not throughout.
@@ -291,10 +341,14 @@ struct LineCone {
       const double deflection_b = wrapNear(core.turning - middle);
       if (core.sitting_end && turnsMissSittingEnds(core, middle, deflection_b)) continue;
       if (std::abs(middle) > cap_a && std::abs(deflection_b) > cap_b) {
-        // No wrap of turn A inside: the middle's shift into (−π, π] serves the ends.
+        // No wrap of turn A inside: the middle's shift into (−π, π] serves the ends
+        // (of the falling pieces too).
         const double shift = middle - unwrapped;
         capped[capped_count++] = {c + x0 + shift, c + x1 + shift, middle > 0.0 ? 1.0 : -1.0,
                                   deflection_b > 0.0 ? 1.0 : -1.0};
+      } else if (fallsAcross(core, x0, x1, middle, deflection_b, cap_a, cap_b)) {
+        const double lo = c + x0 + (middle - unwrapped);
+        falling[falling_count++] = {lo, c + x1 + (middle - unwrapped), deflection_b + (middle - lo)};
       } else {
         sampled[sampled_count++] = {middle, 0.5 * (x1 - x0)};
       }
@@ -593,16 +647,17 @@ double loopExcess(const TurnShape& shape) {
   return half.length() - half.displacement.norm();
 }
 
-// No path with θC between scan samples lo and hi is shorter than this. Turn
+// No path with θC between the evaluations first and last (consecutive scan
+// samples, or a stretch's ends) is shorter than this. Turn
 // lengths T grow with |δ| and so does the excess T − |D| of a turn's length
 // over its displacement (checked on a grid of 20000 deflections for 100
 // shapes, σ1, σ2 in [0.01, 3], κmax in [0.05, 5]); no turn vanishes strictly
 // between samples (where one does is a sample). The lines cover at least
 // |chord| − |D_A| − |D_B|, so the core is at least |chord| plus both excesses.
-double lengthBound(const Core& core, const Scan& scan, int lo, int hi) {
+double lengthBound(const Core& core, const Core::Eval* first, const Core::Eval* last) {
   double turn_a = kInf, turn_b = kInf, excess_a = kInf, excess_b = kInf;
-  for (int i = lo; i <= hi; ++i) {
-    const Turn &a = scan.eval[i].a, &b = scan.eval[i].b;
+  for (const Core::Eval* e = first; e <= last; ++e) {
+    const Turn &a = e->a, &b = e->b;
     turn_a = std::min(turn_a, a.length());
     turn_b = std::min(turn_b, b.length());
     excess_a = std::min(excess_a, a.length() - a.displacement.norm());
@@ -655,7 +710,7 @@ void findSingleLines(const Core& core, const Scan& scan, LineSlot slot, const Li
   // lC alone closes the core only within the cone's window.
   auto push = [&](int lo, int hi, int lowest) {
     if (slot != LineSlot::c || cone.admitsC(scan.deflection[lo], scan.deflection[hi]))
-      brackets.push_back({slot, lo, hi, lowest, lengthBound(core, scan, lo, hi)});
+      brackets.push_back({slot, lo, hi, lowest, lengthBound(core, &scan.eval[lo], &scan.eval[hi])});
   };
   for (int i = 0; i + 1 < scan.size; ++i) {
     if (!joined[i]) continue;
@@ -748,6 +803,24 @@ void solveCappedRoots(const Core& core, double sign_a, double sign_b, LineSlot s
   }
 }
 
+// The single-line path of a falling piece: the misalignment falls across it,
+// so a root lies inside only where it is positive at lo and negative at hi.
+// Its ends are evaluated as the limits from inside (turn B's deflection
+// unwrapped across the piece, as at a wrap of turn B).
+template <bool kLoops>
+void solveFallingPiece(const Core& core, const FallingPiece& piece, CoreSolution& best) {
+  std::array<Core::Eval, 2> ends;
+  const std::array<double, 2> deflection{piece.lo, piece.hi};
+  for (int i = 0; i < 2; ++i) {
+    const Vec rotation = unit(deflection[i]);
+    core.evaluate<kLoops>(ends[i], deflection[i], piece.b_at_lo - (deflection[i] - piece.lo), rotation,
+                          rotate(core.u_a, rotation));
+  }
+  if (lengthBound(core, &ends[0], &ends[1]) >= best.length) return;
+  const double g_lo = misalignment(core, ends[0], LineSlot::c), g_hi = misalignment(core, ends[1], LineSlot::c);
+  if (g_lo > 0.0 && g_hi < 0.0) solveRoot<kLoops>(core, LineSlot::c, piece.lo, g_lo, piece.hi, g_hi, best);
+}
+
 // The single-line paths of a bracket. A dip is searched for a sign change
 // first (Brent's minimisation), and both of its roots are solved.
 template <bool kLoops>
@@ -835,6 +908,7 @@ CoreSolution solveWays(const Core& core, double shorter_than) {
     const CappedPiece& piece = cone.capped[i];
     solveCappedRoots<kLoops>(core, piece.sign_a, piece.sign_b, LineSlot::c, piece.lo, piece.hi, best);
   }
+  for (int i = 0; i < cone.falling_count; ++i) solveFallingPiece<kLoops>(core, cone.falling[i], best);
   // Where both ends sit on their turns (no lA, no lB) and the cone leaves no
   // arc to sample, that was all: a break could only hold a single-line path
   // between two stretches that miss a sitting end, or one with a vanished
