@@ -234,6 +234,8 @@ struct LineCone {
   double reach = kInf;                // ρ
   bool narrow = false;                // |chord| > ρ: what follows applies
   bool line_a = true, line_b = true;  // lA (lB) alone may close the core
+  bool ray_a = true, ray_b = true;    // the chord is within ρ of lA's (lB's) ray
+  bool lines_ab = true;               // lA and lB together may close it
   Arc window;                         // of δA, for lC alone
   // Where only lC can close the core (split): the window's stretches where
   // both turns reach κmax, and the arcs about the others, to be sampled.
@@ -253,8 +255,11 @@ struct LineCone {
             kRoundingSlack * core.chord_length;
     if (!(core.chord_length > reach)) return;
     narrow = true;
-    line_a = nearRay(core, core.u_a) && core.start.line_allowed;
-    line_b = nearRay(core, core.u_b) && core.goal.line_allowed;
+    ray_a = nearRay(core, core.u_a);
+    ray_b = nearRay(core, core.u_b);
+    line_a = ray_a && core.start.line_allowed;
+    line_b = ray_b && core.goal.line_allowed;
+    lines_ab = core.start.line_allowed && core.goal.line_allowed && nearCone(core, core.u_a, core.u_b, ray_a, ray_b);
     window.centre = std::atan2(cross(core.u_a, core.chord), core.u_a.dot(core.chord));
     window.half_width = std::asin(reach / core.chord_length) * (1.0 + 1e-9) + 1e-12;
     if (!line_a && !line_b) splitWindow(core);
@@ -263,17 +268,21 @@ struct LineCone {
   bool nearRay(const Core& core, const Vec& u) const {
     return (u.dot(core.chord) > 0.0) & (std::abs(cross(u, core.chord)) <= reach);
   }
+  // Whether the chord is within ρ of the cone of l1 u1 + l2 u2 (l1, l2 ≥ 0),
+  // given whether it is of each ray.
+  static bool nearCone(const Core& core, const Vec& u1, const Vec& u2, bool ray_1, bool ray_2) {
+    const double turn = cross(u1, u2);
+    const bool inside =
+        (turn != 0.0) & (cross(u1, core.chord) * turn >= 0.0) & (cross(core.chord, u2) * turn >= 0.0);
+    return inside | ray_1 | ray_2;
+  }
   // Whether two lines, lA and lC (lC and lB, lA and lB), can close the core
-  // with turn C along u_c: the chord within ρ of one of their cones.
+  // with turn C along u_c: the chord within ρ of one of their cones (of lA
+  // and lB's, whatever u_c: lines_ab).
   bool admitsTwoLines(const Core& core, const Vec& u_c) const {
-    auto near_cone = [&](const Vec& u1, const Vec& u2) {
-      const double turn = cross(u1, u2);
-      const bool inside =
-          (turn != 0.0) & (cross(u1, core.chord) * turn >= 0.0) & (cross(core.chord, u2) * turn >= 0.0);
-      return inside | nearRay(core, u1) | nearRay(core, u2);
-    };
-    const bool a = core.start.line_allowed, b = core.goal.line_allowed;
-    return (a && near_cone(core.u_a, u_c)) || (b && near_cone(u_c, core.u_b)) || (a && b && near_cone(core.u_a, core.u_b));
+    const bool ray_c = nearRay(core, u_c);
+    return (core.start.line_allowed & nearCone(core, core.u_a, u_c, ray_a, ray_c)) |
+           (core.goal.line_allowed & nearCone(core, u_c, core.u_b, ray_c, ray_b)) | lines_ab;
   }
   // Whether a root search for lC alone over δA in [lo, hi] can find a path.
   bool admitsC(double lo, double hi) const {
