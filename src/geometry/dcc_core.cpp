@@ -114,7 +114,6 @@ struct ScanRotations {
     for (int i = 0; i < kUniformSamples; ++i) uniform[i] = unit(uniformDeflection(i));
     for (int k = 0; k < kChordSamples / 2; ++k) chord_offset[k] = unit(chordOffset(k));
   }
-  Vec left_half_turn = unit(kPi), right_half_turn = unit(-kPi);  // u(±π) of the breaks
   static double uniformDeflection(int i) { return -kPi + (i + 0.5) * kUniformSpacing; }
   static constexpr double chordOffset(int k) { return kPi / double(2 << k); }  // π/2^(k+1)
   // The first offset finer than the uniform spacing: coarser ones add nothing.
@@ -367,6 +366,62 @@ struct LineCone {
 
 }  // namespace
 
+// A break of the core (see Scan): δA, u(δA) and, at turn B's wrap, the side
+// (−1 for turn B = −π, the limit from below; +1 for +π; 0 elsewhere).
+struct Break {
+  double deflection;
+  Vec rotation;
+  int side;
+};
+struct Breaks {
+  std::array<Break, kBreakSamples> items;
+  int size = 0;
+  double b_wrap = kInf;  // δA where turn B wraps, if within (−π, π)
+};
+
+Breaks coreBreaks(const Core& core) {
+  static const Vec right_half_turn = unit(-kPi), left_half_turn = unit(kPi);
+  Breaks breaks;
+  auto add = [&](double deflection, const Vec& rotation, int side = 0) {
+    breaks.items[breaks.size++] = {deflection, rotation, side};
+  };
+  add(-kPi, right_half_turn);  // a right half turn, the limit from above of turn A's wrap
+  add(kPi, left_half_turn);
+  // Turn B wraps at θC = θB − π; away from turn A's own wrap, both of its half turns.
+  // u(θB − θA) from the headings' unit vectors, and u(θB − θA − π) = −u(θB − θA).
+  const Vec turning_rotation(core.u_a.dot(core.u_b), cross(core.u_a, core.u_b));
+  const double b_wrap = wrapNear(core.turning - kPi);
+  if (std::abs(b_wrap) < kPi) {
+    breaks.b_wrap = b_wrap;
+    add(b_wrap, -turning_rotation, -1);
+    add(b_wrap, -turning_rotation, 1);
+  }
+  add(0.0, Vec(1.0, 0.0));
+  add(core.turning, turning_rotation);
+  // Where a turn first reaches a sitting end's curvature, |δ| = κ²/σ. A turn
+  // the long way reaches it beyond 2π − |δ| in the scan's coordinate where
+  // κ²/σ is in [π, 2π) (below π every loop reaches it).
+  auto loop_break = [](double deflection, bool long_way) {
+    return long_way && std::abs(deflection) >= kPi && std::abs(deflection) < 2.0 * kPi ? longWay(deflection)
+                                                                                        : deflection;
+  };
+  auto add_at = [&](double deflection) { add(deflection, unit(deflection)); };
+  if (core.start.kind == EndKind::sitting)
+    add_at(loop_break(sittingDeflection(core.start, core.sigma.a1, core.sigma.a2), core.ways.long_a));
+  if (core.goal.kind == EndKind::sitting)
+    add_at(wrapNear(core.turning -
+                    loop_break(sittingDeflection(core.goal, core.sigma.b1, core.sigma.b2), core.ways.long_b)));
+  return breaks;
+}
+
+// Turn B's deflection at δA, `side` a sample's at turn B's wrap: there the
+// side's half turn; at turn A's half turns the limit from inside (−π, π),
+// so for turning 0 it is −π at δA = π, where wrapNear would give +π.
+double turnBAt(const Core& core, double deflection, int side) {
+  if (side != 0) return side * kPi;
+  return deflection == kPi && core.turning == 0.0 ? -kPi : wrapNear(core.turning - deflection);
+}
+
 // scanCore for a core of short-way turns (kLoops false) or with loops. With
 // skip_unmet, samples whose turns miss a sitting end (invalid, both turns
 // present) are not evaluated: their eval is invalid, with a zero residual
@@ -420,7 +475,6 @@ Scan scanWays(const Core& core, bool skip_unmet, const LineCone* cone = nullptr)
       return;
     samples[scan.size++] = {deflection, side, true, -1, rotation};
   };
-  auto add = [&](double deflection) { add_known(deflection, unit(deflection)); };
   // The samples between the breaks are left out where they would be unmet:
   // they only bracket roots, and no root of an unmet stretch is a path. A
   // sitting end's turn is met on one interval of δ, whose ends are breaks.
@@ -460,31 +514,9 @@ Scan scanWays(const Core& core, bool skip_unmet, const LineCone* cone = nullptr)
       add_between(wrapNear(theta_chord - offset - theta_a), rotate(chord_rotation, Vec(u.x(), -u.y())));
     }
   }
-  add_known(-kPi, rotations.right_half_turn);  // a right half turn, the limit from above of turn A's wrap
-  add_known(kPi, rotations.left_half_turn);
-  // Turn B wraps at θC = θB − π; away from turn A's own wrap, both of its half turns.
-  // u(θB − θA) from the headings' unit vectors, and u(θB − θA − π) = −u(θB − θA).
-  const Vec turning_rotation(core.u_a.dot(core.u_b), cross(core.u_a, core.u_b));
-  const double b_wrap = wrapNear(core.turning - kPi);
-  if (std::abs(b_wrap) < kPi) {
-    scan.b_wrap = b_wrap;
-    add_known(b_wrap, -turning_rotation, -1);
-    add_known(b_wrap, -turning_rotation, 1);
-  }
-  add_known(0.0, Vec(1.0, 0.0));
-  add_known(core.turning, turning_rotation);
-  // Where a turn first reaches a sitting end's curvature, |δ| = κ²/σ. A turn
-  // the long way reaches it beyond 2π − |δ| in the scan's coordinate where
-  // κ²/σ is in [π, 2π) (below π every loop reaches it).
-  auto loop_break = [](double deflection, bool long_way) {
-    return long_way && std::abs(deflection) >= kPi && std::abs(deflection) < 2.0 * kPi ? longWay(deflection)
-                                                                                        : deflection;
-  };
-  if (core.start.kind == EndKind::sitting)
-    add(loop_break(sittingDeflection(core.start, core.sigma.a1, core.sigma.a2), core.ways.long_a));
-  if (core.goal.kind == EndKind::sitting)
-    add(wrapNear(core.turning -
-                 loop_break(sittingDeflection(core.goal, core.sigma.b1, core.sigma.b2), core.ways.long_b)));
+  const Breaks breaks = coreBreaks(core);
+  scan.b_wrap = breaks.b_wrap;
+  for (int i = 0; i < breaks.size; ++i) add_known(breaks.items[i].deflection, breaks.items[i].rotation, breaks.items[i].side);
   // The uniform samples come first and in order: sort the rest and merge.
   std::sort(samples.begin() + uniform_count, samples.begin() + scan.size);
   std::array<Sample, kMaxScanSamples> merged;
@@ -500,10 +532,7 @@ Scan scanWays(const Core& core, bool skip_unmet, const LineCone* cone = nullptr)
     scan.break_count += at_break;
     scan.deflection[i] = deflection;
     scan.side[i] = side;
-    // Turn B at turn A's half turns, as the limit from inside (−π, π): for
-    // turning 0 it is −π at δA = π, where wrapNear would give +π.
-    double deflection_b = side * kPi;
-    if (side == 0) deflection_b = deflection == kPi && core.turning == 0.0 ? -kPi : wrapNear(core.turning - deflection);
+    const double deflection_b = turnBAt(core, deflection, side);
     if (skip_sitting && unmet(deflection, deflection_b)) {
       Core::Eval& e = scan.eval[i];
       e.valid = false;
@@ -545,13 +574,14 @@ namespace {
 // tests/geometry/shortest_test.cpp checks the planner against a dense search
 // that refines them all. The lines cover at least |R|: a break whose turns
 // and |R| cannot beat the best has no two-line path worth solving.
+void keepTwoLinePathsAt(const Core& core, const Core::Eval& e, CoreSolution& best) {
+  if (!e.valid || e.a.length() + e.b.length() + core.fixed_length + e.residual.norm() >= best.length) return;
+  for (ZeroLine zero : {ZeroLine::b, ZeroLine::a, ZeroLine::c})
+    if (const auto l = lineLengths(core, e, zero)) keepIfShorter(best, core, e, *l);
+}
+
 void keepTwoLinePaths(const Core& core, const Scan& scan, CoreSolution& best) {
-  for (int k = 0; k < scan.break_count; ++k) {
-    const Core::Eval& e = scan.eval[scan.breaks[k]];
-    if (!e.valid || e.a.length() + e.b.length() + core.fixed_length + e.residual.norm() >= best.length) continue;
-    for (ZeroLine zero : {ZeroLine::b, ZeroLine::a, ZeroLine::c})
-      if (const auto l = lineLengths(core, e, zero)) keepIfShorter(best, core, e, *l);
-  }
+  for (int k = 0; k < scan.break_count; ++k) keepTwoLinePathsAt(core, scan.eval[scan.breaks[k]], best);
 }
 
 // Where the shortest path has a single line, the minimum of eq. 18 sits on the
@@ -902,6 +932,28 @@ void solveBracket(const Core& core, const Scan& scan, const RootBracket& bracket
 }
 
 
+// Where a split cone leaves no arc to sample, the paths besides its pieces'
+// lie at the breaks: a single line exactly there, or two lines where the
+// cone admits them. These are what the scan of the breaks alone would give
+// (the breaks it keeps, findSingleLines at its samples, keepTwoLinePaths),
+// without the scan.
+template <bool kLoops>
+void keepBreakPaths(const Core& core, const LineCone& cone, CoreSolution& best) {
+  const Breaks breaks = coreBreaks(core);
+  for (int i = 0; i < breaks.size; ++i) {
+    const Break& at = breaks.items[i];
+    const Vec u_c = rotate(core.u_a, at.rotation);
+    if (!cone.window.holds(at.deflection) && !cone.admitsTwoLines(core, u_c)) continue;
+    const double deflection_b = turnBAt(core, at.deflection, at.side);
+    if (core.sitting_end && turnsMissSittingEnds(core, at.deflection, deflection_b)) continue;
+    Core::Eval e;
+    core.evaluate<kLoops>(e, at.deflection, deflection_b, at.rotation, u_c);
+    if (std::abs(misalignment(core, e, LineSlot::c)) <= kDegenerateMiss)
+      keepSingleLine(core, e, LineSlot::c, kDegenerateMiss, best);
+    keepTwoLinePathsAt(core, e, best);
+  }
+}
+
 template <bool kLoops>
 CoreSolution solveWays(const Core& core, double shorter_than) {
   const LineCone cone = kLoops ? LineCone() : LineCone(core);
@@ -922,7 +974,10 @@ CoreSolution solveWays(const Core& core, double shorter_than) {
   // arc to sample, that was all: a break could only hold a single-line path
   // between two stretches that miss a sitting end, or one with a vanished
   // turn, which a sitting end beside it admits only without lC (endsMet).
-  if (cone.split && cone.sampled_count == 0 && !core.start.line_allowed && !core.goal.line_allowed) return best;
+  if (cone.split && cone.sampled_count == 0) {
+    if (core.start.line_allowed || core.goal.line_allowed) keepBreakPaths<kLoops>(core, cone, best);
+    return best;
+  }
   const Scan scan = scanWays<kLoops>(core, true, cone.split ? &cone : nullptr);
   // A path without lines: the core closes by its turns alone, as the rest of
   // a plan whose lines are behind the start does (at the samples where a turn
