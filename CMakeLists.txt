@@ -34,6 +34,9 @@ function(ccpilot_layer name)
 endfunction()
 
 ccpilot_layer(geometry DEPS Eigen3::Eigen)
+# The planner never reads errno: a square root is then one instruction, with
+# no test and call of libm's sqrt for errno on every one of them.
+target_compile_options(ccpilot_geometry PRIVATE -fno-math-errno)
 ccpilot_layer(control DEPS ccpilot_geometry nlohmann_json::nlohmann_json)
 ccpilot_layer(sumo DEPS ccpilot_control SUMO::libsumocpp SUMO::libtracicpp nlohmann_json::nlohmann_json pugixml::pugixml
   X11::X11)
