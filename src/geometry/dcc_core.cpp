@@ -201,27 +201,6 @@ struct FallingPiece {
   double b_at_lo;    // turn B's deflection at lo: θB − θA − δA unwrapped across the stretch
 };
 
-// Bounds on a turn's displacement D and on how fast it moves with the
-// deflection δ, over |δ| up to `largest`, where the turn is capped
-// throughout or below the cap throughout. |D| is at most the turn's length
-// and its reach. Capped, D = c + u(δ) w turns about the arc's centre:
-// |D'| = |w|. Below the cap D' = u(δ) T' + ∫ u⊥(θ) ∂θ/∂δ ds along the turn:
-// its first term lies along the turn's end heading, and every piece's length
-// scales with √|δ| (T' = T/(2|δ|)); in the second, ∂θ/∂δ is 0 on the first
-// clothoid (its shape is fixed by σ1), within [0, ½] on the arc and within
-// [0, 1] on the last clothoid.
-struct TurnBounds {
-  double displacement;
-  double bend_rate;     // |D'| less its first term (all of it, capped)
-  double stretch_rate;  // |sin δ| |T'| ≤ T/2: the first term across the turn's start heading
-};
-TurnBounds turnBounds(const TurnShape& shape, bool capped, double largest) {
-  if (capped) return {shape.reach(), shape.capped().end_from_centre.norm(), 0.0};
-  const TurnLengths longest = turnLengths(largest, shape);
-  return {std::min(shape.reach(), longest.total()), 0.5 * longest.arc_length + longest.length2,
-          0.5 * longest.total()};
-}
-
 // Which lines can close a core of short-way turns, from what the turns can
 // reach: R = chord − D_A turned by θA − D_B turned by θC (eq. 17) lies
 // within ρ = reach_A + reach_B of the chord. Where the chord is longer than
@@ -856,6 +835,9 @@ void solveFallingPiece(const Core& core, const FallingPiece& piece, CoreSolution
                           rotate(core.u_a, rotation));
   }
   if (lengthBound(core, &ends[0], &ends[1]) >= best.length) return;
+  // A root at an end, as the scan keeps one at a sample: a cut where a turn
+  // reaches κmax is no sample of the scan nor a break.
+  for (const Core::Eval& e : ends) keepSingleLine(core, e, LineSlot::c, kDegenerateMiss, best);
   const double g_lo = misalignment(core, ends[0], LineSlot::c), g_hi = misalignment(core, ends[1], LineSlot::c);
   if (g_lo > 0.0 && g_hi < 0.0) solveRoot<kLoops>(core, LineSlot::c, piece.lo, g_lo, piece.hi, g_hi, best);
 }
@@ -930,7 +912,6 @@ void solveBracket(const Core& core, const Scan& scan, const RootBracket& bracket
     }
   }
 }
-
 
 // Where a split cone leaves no arc to sample, the paths besides its pieces'
 // lie at the breaks: a single line exactly there, or two lines where the

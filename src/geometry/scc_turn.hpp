@@ -109,6 +109,27 @@ inline TurnLengths turnLengths(double magnitude, const TurnShape& shape) {
   return l;
 }
 
+// Bounds on a turn's displacement D and on how fast it moves with the
+// deflection δ, over |δ| up to `largest`, where the turn is capped
+// throughout or below the cap throughout. |D| is at most the turn's length
+// and its reach. Capped, D = c + u(δ) w turns about the arc's centre:
+// |D'| = |w|. Below the cap D' = u(δ) T' + ∫ u⊥(θ) ∂θ/∂δ ds along the turn:
+// its first term lies along the turn's end heading, and every piece's length
+// scales with √|δ| (T' = T/(2|δ|)); in the second, ∂θ/∂δ is 0 on the first
+// clothoid (its shape is fixed by σ1), within [0, ½] on the arc and within
+// [0, 1] on the last clothoid.
+struct TurnBounds {
+  double displacement;
+  double bend_rate;     // |D'| less its first term (all of it, capped)
+  double stretch_rate;  // |sin δ| |T'| ≤ T/2: the first term across the turn's start heading
+};
+inline TurnBounds turnBounds(const TurnShape& shape, bool capped, double largest) {
+  if (capped) return {shape.reach(), shape.capped().end_from_centre.norm(), 0.0};
+  const TurnLengths longest = turnLengths(largest, shape);
+  return {std::min(shape.reach(), longest.total()), 0.5 * longest.arc_length + longest.length2,
+          0.5 * longest.total()};
+}
+
 // `rotation` is the unit vector u(deflection), which the caller knows
 // without trigonometry. Inline: the scan and the root searches make a million
 // turns a second, and the call alone cost an eighth of each.
