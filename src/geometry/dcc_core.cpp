@@ -201,6 +201,28 @@ struct FallingPiece {
   double b_at_lo;    // turn B's deflection at lo: θB − θA − δA unwrapped across the stretch
 };
 
+}  // namespace
+
+// With A, B the turns' displacements turned by θA and θC (eq. 17:
+// R = chord − A − B) and δB = θB − θA − δA, g' = −u_c·R + cross(u_c, R'),
+// R' = −A' − B⊥ + D_B' turned by θC. Turn B turning with θC moves R by −B⊥,
+// across u_c by −u_c·B, which cancels the u_c·B in u_c·R: so
+//   g' = −u_c·chord + u_c·A − cross(u_c, A') + (D_B')_y (in B's frame),
+// turn B's own displacement gone. u_c·chord ≥ |chord| cos(angle of u_c to
+// the chord), u_c·A ≤ |D_A|; A' crosses u_c by its bend_rate alone (its
+// first term lies along turn A's end heading, u_c); D_B' leaves B's start
+// heading by bend_rate and stretch_rate (turnBounds).
+bool misalignmentFallsAcross(const Core& core, double x0, double x1, double middle, bool capped_a, bool capped_b) {
+  const double half = 0.5 * (x1 - x0);
+  const TurnBounds turn_a = turnBounds(core.shape_a, capped_a, std::abs(middle) + half);
+  const TurnBounds turn_b = turnBounds(core.shape_b, capped_b, std::abs(wrapNear(core.turning - middle)) + half);
+  const double lever = core.chord_length * std::cos(std::max(std::abs(x0), std::abs(x1))) - turn_a.displacement;
+  const double rate = turn_a.bend_rate + turn_b.bend_rate + turn_b.stretch_rate;
+  return lever > rate * (1.0 + 1e-6) + 1e-9;
+}
+
+namespace {
+
 // Which lines can close a core of short-way turns, from what the turns can
 // reach: R = chord − D_A turned by θA − D_B turned by θC (eq. 17) lies
 // within ρ = reach_A + reach_B of the chord. Where the chord is longer than
@@ -272,25 +294,6 @@ struct LineCone {
   }
 
  private:
-  // Whether lC's misalignment g = cross(u_c, R) falls strictly across the
-  // window's stretch from offset x0 to x1 (middle its δA, deflection_b turn
-  // B's there), so that it has a root there only where its ends differ in
-  // sign. Differentiating eq. 17, g' = −u_c·R + cross(u_c, R'), where
-  // u_c·R ≥ |chord| cos(angle of u_c to the chord) − |D_A| − |D_B| and R'
-  // takes turn A's D_A' turned by θA (its first term along u_c itself, so
-  // only bend_rate crosses it), and turn B's D_B turned by θC, which turns
-  // with θC (|D_B| across u_c at most) while δB shrinks (bend_rate and
-  // stretch_rate across u_c, u(δB) being B's end heading from θC).
-  bool fallsAcross(const Core& core, double x0, double x1, double middle, double deflection_b, double cap_a,
-                   double cap_b) const {
-    const double half = 0.5 * (x1 - x0), a = std::abs(middle), b = std::abs(deflection_b);
-    const TurnBounds turn_a = turnBounds(core.shape_a, a > cap_a, a + half);
-    const TurnBounds turn_b = turnBounds(core.shape_b, b > cap_b, b + half);
-    const double lever = core.chord_length * std::cos(std::max(std::abs(x0), std::abs(x1))) -
-                         turn_a.displacement - turn_b.displacement;
-    const double rate = turn_a.bend_rate + turn_b.displacement + turn_b.bend_rate + turn_b.stretch_rate;
-    return lever > rate * (1.0 + 1e-6) + 1e-9;
-  }
   // The window cut where a turn reaches κmax (|δ| = κmax²/σ, eq. 6–7, a
   // little beyond for rounding), where turn A wraps (±π) and where turn B
   // does: each stretch between two cuts is capped or not throughout.
@@ -310,12 +313,12 @@ struct LineCone {
     if (cap_b < kPi) { cut(core.turning + cap_b); cut(core.turning - cap_b); }
     cut(kPi);
     cut(wrapNear(core.turning - kPi));
-    // Where a turn vanishes and where it first meets a sitting end: a stretch
-    // that misses one holds no path.
-    if (core.sitting_end) {
-      cut(0.0);
-      cut(core.turning);
-    }
+    // Where a turn vanishes (so that a stretch's turns are least at its ends,
+    // as lengthBound takes them; outside the window but where the chord is
+    // within a rounding of ρ from θA or θB) and where it first meets a
+    // sitting end (a stretch that misses one holds no path).
+    cut(0.0);
+    cut(core.turning);
     if (core.start.kind == EndKind::sitting) cut(sittingDeflection(core.start, core.sigma.a1, core.sigma.a2));
     if (core.goal.kind == EndKind::sitting)
       cut(wrapNear(core.turning - sittingDeflection(core.goal, core.sigma.b1, core.sigma.b2)));
@@ -333,7 +336,8 @@ struct LineCone {
         const double shift = middle - unwrapped;
         capped[capped_count++] = {c + x0 + shift, c + x1 + shift, middle > 0.0 ? 1.0 : -1.0,
                                   deflection_b > 0.0 ? 1.0 : -1.0};
-      } else if (fallsAcross(core, x0, x1, middle, deflection_b, cap_a, cap_b)) {
+      } else if (misalignmentFallsAcross(core, x0, x1, middle, std::abs(middle) > cap_a,
+                                         std::abs(deflection_b) > cap_b)) {
         const double lo = c + x0 + (middle - unwrapped);
         falling[falling_count++] = {lo, c + x1 + (middle - unwrapped), deflection_b + (middle - lo)};
       } else {

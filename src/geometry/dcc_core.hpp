@@ -188,6 +188,13 @@ struct Scan {
 
 Scan scanCore(const Core& core);
 
+// Whether lC's misalignment g = cross(u_c, R) falls strictly as δA goes
+// from the window's offset x0 to x1 (x0 < x1: θC − θchord, within ±π/2),
+// over a stretch about δA = middle where each turn is capped throughout
+// (capped_a, capped_b) or below the cap throughout and neither wraps: then g
+// has a root there only where its values at the ends differ in sign.
+bool misalignmentFallsAcross(const Core& core, double x0, double x1, double middle, bool capped_a, bool capped_b);
+
 // The shortest path of the core if it is shorter than `shorter_than` (the
 // best of the other end treatments, which bounds the search); otherwise
 // length ≥ shorter_than.
