@@ -216,7 +216,8 @@ bool misalignmentFallsAcross(const Core& core, double x0, double x1, double midd
   const double half = 0.5 * (x1 - x0);
   const TurnBounds turn_a = turnBounds(core.shape_a, capped_a, std::abs(middle) + half);
   const TurnBounds turn_b = turnBounds(core.shape_b, capped_b, std::abs(wrapNear(core.turning - middle)) + half);
-  const double lever = core.chord_length * std::cos(std::max(std::abs(x0), std::abs(x1))) - turn_a.displacement;
+  const double offset = std::max(std::abs(x0), std::abs(x1));
+  const double lever = core.chord_length * (1.0 - 0.5 * offset * offset) - turn_a.displacement;  // cos x ≥ 1 − x²/2
   const double rate = turn_a.bend_rate + turn_b.bend_rate + turn_b.stretch_rate;
   return lever > rate * (1.0 + 1e-6) + 1e-9;
 }
