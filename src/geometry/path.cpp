@@ -2,17 +2,16 @@
 
 #include <algorithm>
 #include <cmath>
-#include <complex>
 
 #include "ccpilot/geometry/fresnel.hpp"
 #include "ccpilot/geometry/unit_vector.hpp"
 
+#include "planning_basics.hpp"
 #include "sinc.hpp"
 
 namespace ccpilot::geometry {
 namespace {
 
-using Complex = std::complex<double>;
 using detail::sinc;
 
 // Below this |a| = |σ|ℓ² the Fresnel form loses digits (it divides by √a) and
@@ -26,89 +25,131 @@ constexpr double kMaxPieceTurn = 1.0;  // [rad]
 // it moves by below 1e-15 ℓ²|κ0| from the piece taken exactly.
 constexpr double kZeroCurvatureEnd = 1e-15;
 
-// r·e^{iθ}, as std::polar but by unitVector.
-Complex polar(double r, double theta) {
+// A point or displacement of the plane, x + iy. Products are std::complex's
+// written out, rounded alike, without its test of every product for NaN
+// (a compare and branch each, and the __muldc3 rescue behind them).
+struct Planar {
+  double x = 0.0;
+  double y = 0.0;
+};
+
+Planar times(const Planar& u, const Planar& v) { return {u.x * v.x - u.y * v.y, u.x * v.y + u.y * v.x}; }
+
+// r·e^{iθ}, by unitVector.
+Planar polar(double r, double theta) {
   const UnitVector u = unitVector(theta);
   return {r * u.cos, r * u.sin};
 }
 
-
-// I(a, b) = ∫₀¹ exp(i (a τ²/2 + b τ)) dτ: the unit displacement of a piece with
-// a = σℓ² and b = κ0 ℓ (paper annex A, generalised to κ0 ≠ 0).
-Complex unitDisplacement(double a, double b) {
-  if (a == 0.0) {
-    // Arc or line: (e^{ib} − 1)/(ib) = e^{ib/2} sinc(b/2), free of cancellation.
-    return polar(sinc(0.5 * b), 0.5 * b);
-  }
+// I(a, b) = ∫₀¹ exp(i (a τ²/2 + b τ)) dτ for a ≠ 0: the unit displacement of
+// a piece with a = σℓ² and b = κ0 ℓ (paper annex A, generalised to κ0 ≠ 0).
+Planar unitDisplacement(double a, double b) {
   if (std::abs(a) < kSeriesSharpnessLimit) {
     // Σₙ Σₘ (ia/2)ⁿ (ib)ᵐ / (n! m! (2n+m+1)): both series converge fast for
-    // |a| < 1e-2, |b| ≤ 1 and have no cancellation.
-    Complex sum = 0.0;
-    Complex a_power = 1.0;  // (ia/2)ⁿ / n!
+    // |a| < 1e-2, |b| ≤ 1 and have no cancellation. A power of i only turns
+    // a term by a quarter: times i·c is (x, y) → (−c y, c x).
+    Planar sum;
+    Planar a_power{1.0, 0.0};  // (ia/2)ⁿ / n!
     for (int n = 0; n < 12; ++n) {
-      Complex b_power = 1.0;  // (ib)ᵐ / m!
-      Complex inner = 0.0;
+      Planar b_power{1.0, 0.0};  // (ib)ᵐ / m!
+      Planar inner;
       for (int m = 0; m < 40; ++m) {
-        const Complex term = b_power / double(2 * n + m + 1);
-        inner += term;
-        if (std::norm(term) < 1e-36) break;  // |term| < 1e-18, without a square root
-        b_power *= Complex(0.0, b) / double(m + 1);
+        const double divisor = double(2 * n + m + 1);
+        const Planar term{b_power.x / divisor, b_power.y / divisor};
+        inner.x += term.x;
+        inner.y += term.y;
+        if (term.x * term.x + term.y * term.y < 1e-36) break;  // |term| < 1e-18, without a square root
+        const double c = b / double(m + 1);
+        b_power = {-c * b_power.y, c * b_power.x};
       }
-      const Complex contribution = a_power * inner;
-      sum += contribution;
-      if (std::norm(contribution) < 1e-36) break;
-      a_power *= Complex(0.0, 0.5 * a) / double(n + 1);
+      const Planar contribution = times(a_power, inner);
+      sum.x += contribution.x;
+      sum.y += contribution.y;
+      if (contribution.x * contribution.x + contribution.y * contribution.y < 1e-36) break;
+      const double c = 0.5 * a / double(n + 1);
+      a_power = {-c * a_power.y, c * a_power.x};
     }
     return sum;
   }
-  if (a < 0.0) return std::conj(unitDisplacement(-a, -b));
+  // I(a, b) is the complex conjugate of I(−a, −b).
+  const bool mirrored = a < 0.0;
+  if (mirrored) {
+    a = -a;
+    b = -b;
+  }
   // Complete the square: aτ²/2 + bτ = (π/2) z² − b²/(2a), z = √(a/π) (τ + b/a).
   const double scale = std::sqrt(kPi / a);
+  Planar d;
   if (b == 0.0) {
     // From κ = 0 (a clothoid leaving a line): F(0) = 0, no phase.
     const FresnelCS f = fresnel(std::sqrt(a / kPi));
-    return scale * Complex(f.c, f.s);
+    d = {scale * f.c, scale * f.s};
+  } else {
+    const double z0 = b / std::sqrt(kPi * a);
+    const double z1 = z0 + std::sqrt(a / kPi);
+    const FresnelCS f0 = fresnel(z0);
+    const FresnelCS f1 = fresnel(z1);
+    d = times(polar(scale, -0.5 * b * b / a), {f1.c - f0.c, f1.s - f0.s});
   }
-  const double z0 = b / std::sqrt(kPi * a);
-  const double z1 = z0 + std::sqrt(a / kPi);
-  const FresnelCS f0 = fresnel(z0);
-  const FresnelCS f1 = fresnel(z1);
-  return scale * polar(1.0, -0.5 * b * b / a) * Complex(f1.c - f0.c, f1.s - f0.s);
+  return {d.x, mirrored ? -d.y : d.y};
+}
+
+// The displacement along a clothoid piece of sharpness sigma ≠ 0 and length
+// s (negative: walking back) from heading theta and curvature kappa:
+// s e^{iθ} I(σs², κs).
+Planar clothoidPiece(double theta, double kappa, double sigma, double s) {
+  const double a = sigma * s * s;
+  const double b = kappa * s;
+  // a = 0 where σs² underflows: the piece is an arc to rounding.
+  if (a == 0.0) return polar(s * sinc(0.5 * b), theta + 0.5 * b);
+  return times(polar(s, theta), unitDisplacement(a, b));
+}
+
+// The point reached from p after arc length s (negative: walking back) along
+// a clothoid of sharpness sigma ≠ 0 that starts with heading theta and
+// curvature kappa, in pieces that turn at most kMaxPieceTurn each.
+Planar clothoidEnd(Planar p, double theta, double kappa, double sigma, double s) {
+  const double turn = std::max(std::abs(kappa), std::abs(kappa + sigma * s)) * std::abs(s);
+  if (!(turn > kMaxPieceTurn)) {
+    const Planar d = clothoidPiece(theta, kappa, sigma, s);
+    return {p.x + d.x, p.y + d.y};
+  }
+  const int pieces = int(std::ceil(turn / kMaxPieceTurn));
+  const double piece = s / pieces;
+  for (int i = 0; i < pieces; ++i) {
+    const Planar d = clothoidPiece(theta, kappa, sigma, piece);
+    p.x += d.x;
+    p.y += d.y;
+    theta += kappa * piece + 0.5 * sigma * piece * piece;
+    kappa += sigma * piece;
+  }
+  return p;
 }
 
 }  // namespace
 
 Configuration advance(const Configuration& q, double sigma, double s) {
-  const double end_heading = q.theta + q.kappa * s + 0.5 * sigma * s * s;
-  if (sigma != 0.0 && q.kappa != 0.0 && std::abs(q.kappa + sigma * s) <= kZeroCurvatureEnd * std::abs(q.kappa)) {
+  // Heading and curvature exact, not accumulated; an end heading is within a
+  // turn of (−π, π] when the start is and the piece turns less than π.
+  const double unwrapped_end_heading = q.theta + q.kappa * s + 0.5 * sigma * s * s;
+  const double end_heading = planning::wrapNear(unwrapped_end_heading);
+  const double kappa_end = q.kappa + sigma * s;
+  if (sigma == 0.0) {
+    // A line's unit displacement is exactly 1; an arc's, e^{ib/2} sinc(b/2),
+    // b = κs, is exact at any turn and turns with the heading in one unit vector.
+    const double b = q.kappa * s;
+    const Planar d = polar(s * sinc(0.5 * b), q.theta + 0.5 * b);
+    return {q.x + d.x, q.y + d.y, end_heading, kappa_end};
+  }
+  if (q.kappa != 0.0 && std::abs(kappa_end) <= kZeroCurvatureEnd * std::abs(q.kappa)) {
     // A clothoid that unwinds to κ = 0 (a turn's last, an end's transition):
     // walked back from its end it starts at κ = 0, whose first piece costs one
     // Fresnel integral instead of two and a phase.
-    const Configuration back = advance({0.0, 0.0, end_heading, 0.0}, sigma, -s);
-    return {q.x - back.x, q.y - back.y, wrapAngle(end_heading), q.kappa + sigma * s};
+    const Planar back = clothoidEnd({}, unwrapped_end_heading, 0.0, sigma, -s);
+    return {q.x - back.x, q.y - back.y, end_heading, kappa_end};
   }
-  // Split a clothoid so each piece turns at most kMaxPieceTurn; s may be negative (walking back).
-  const double kappa_end = q.kappa + sigma * s;
-  const double turn = std::max(std::abs(q.kappa), std::abs(kappa_end)) * std::abs(s);
-  // An arc's closed form (unitDisplacement at a = 0) is exact at any turn.
-  const int pieces = sigma == 0.0 ? 1 : std::max(1, int(std::ceil(turn / kMaxPieceTurn)));
-  const double piece = s / pieces;
-  Configuration r = q;
-  for (int i = 0; i < pieces; ++i) {
-    const double a = sigma * piece * piece;
-    const double b = r.kappa * piece;
-    // A line's unit displacement is exactly 1; an arc's, e^{ib/2} sinc(b/2),
-    // turns with the heading in one unit vector.
-    const Complex d = a == 0.0 ? polar(piece * sinc(0.5 * b), r.theta + 0.5 * b)
-                               : piece * polar(1.0, r.theta) * unitDisplacement(a, b);
-    r.x += d.real();
-    r.y += d.imag();
-    r.theta += b + 0.5 * a;
-    r.kappa += sigma * piece;
-  }
-  r.theta = wrapAngle(end_heading);  // exact, not accumulated
-  r.kappa = kappa_end;
-  return r;
+  const Planar end = clothoidEnd({q.x, q.y}, q.theta, q.kappa, sigma, s);
+  return {end.x, end.y, end_heading, kappa_end};
 }
 
 Path::Path(Configuration start, std::vector<Segment> segments)
