@@ -1,12 +1,15 @@
 #include "ccpilot/geometry/path.hpp"
 
 #include <algorithm>
+#include <array>
+#include <cstddef>
 #include <cmath>
 
 #include "ccpilot/geometry/fresnel.hpp"
 #include "ccpilot/geometry/unit_vector.hpp"
 
 #include "planning_basics.hpp"
+#include "polynomial.hpp"
 #include "sinc.hpp"
 
 namespace ccpilot::geometry {
@@ -41,36 +44,67 @@ Planar polar(double r, double theta) {
   return {r * u.cos, r * u.sin};
 }
 
-// I(a, b) = ∫₀¹ exp(i (a τ²/2 + b τ)) dτ for a ≠ 0: the unit displacement of
-// a piece with a = σℓ² and b = κ0 ℓ (paper annex A, generalised to κ0 ≠ 0).
-Planar unitDisplacement(double a, double b) {
-  if (std::abs(a) < kSeriesSharpnessLimit) {
-    // Σₙ Σₘ (ia/2)ⁿ (ib)ᵐ / (n! m! (2n+m+1)): both series converge fast for
-    // |a| < 1e-2, |b| ≤ 1 and have no cancellation. A power of i only turns
-    // a term by a quarter: times i·c is (x, y) → (−c y, c x).
-    Planar sum;
-    Planar a_power{1.0, 0.0};  // (ia/2)ⁿ / n!
-    for (int n = 0; n < 12; ++n) {
-      Planar b_power{1.0, 0.0};  // (ib)ᵐ / m!
-      Planar inner;
-      for (int m = 0; m < 40; ++m) {
-        const double divisor = double(2 * n + m + 1);
-        const Planar term{b_power.x / divisor, b_power.y / divisor};
-        inner.x += term.x;
-        inner.y += term.y;
-        if (term.x * term.x + term.y * term.y < 1e-36) break;  // |term| < 1e-18, without a square root
-        const double c = b / double(m + 1);
-        b_power = {-c * b_power.y, c * b_power.x};
-      }
-      const Planar contribution = times(a_power, inner);
-      sum.x += contribution.x;
-      sum.y += contribution.y;
-      if (contribution.x * contribution.x + contribution.y * contribution.y < 1e-36) break;
-      const double c = 0.5 * a / double(n + 1);
-      a_power = {-c * a_power.y, c * a_power.x};
+// I(a, b) = ∫₀¹ exp(i (a τ²/2 + b τ)) dτ for |a| < kSeriesSharpnessLimit,
+// |b| ≤ 1: Σₙ Σₘ (ia/2)ⁿ (ib)ᵐ / (n! m! (2n+m+1)). Both series converge fast
+// there and have no cancellation. A power of i only turns a term by a
+// quarter: times i·c is (x, y) → (−c y, c x).
+Planar seriesDisplacement(double a, double b) {
+  Planar sum;
+  Planar a_power{1.0, 0.0};  // (ia/2)ⁿ / n!
+  for (int n = 0; n < 12; ++n) {
+    Planar b_power{1.0, 0.0};  // (ib)ᵐ / m!
+    Planar inner;
+    for (int m = 0; m < 40; ++m) {
+      const double divisor = double(2 * n + m + 1);
+      const Planar term{b_power.x / divisor, b_power.y / divisor};
+      inner.x += term.x;
+      inner.y += term.y;
+      if (term.x * term.x + term.y * term.y < 1e-36) break;  // |term| < 1e-18, without a square root
+      const double c = b / double(m + 1);
+      b_power = {-c * b_power.y, c * b_power.x};
     }
-    return sum;
+    const Planar contribution = times(a_power, inner);
+    sum.x += contribution.x;
+    sum.y += contribution.y;
+    if (contribution.x * contribution.x + contribution.y * contribution.y < 1e-36) break;
+    const double c = 0.5 * a / double(n + 1);
+    a_power = {-c * a_power.y, c * a_power.x};
   }
+  return sum;
+}
+
+// I(a, 0) = Σₙ (ia)ⁿ / (2ⁿ n! (2n+1)), the series above at b = 0, as two
+// polynomials in a² with i's powers folded into the signs: Re I =
+// Σₖ c[k] a²ᵏ over even n = 2k, Im I = a Σₖ c[k] a²ᵏ over odd n = 2k + 1.
+// Each 2ⁿ n! (2n+1) to n = 15 is exact in a double, so each c is rounded once.
+template <std::size_t N>
+constexpr std::array<double, N> fromZeroCoefficients(int first) {
+  std::array<double, N> c{};
+  for (std::size_t k = 0; k < N; ++k) {
+    const int n = first + 2 * int(k);
+    double denominator = 2.0 * n + 1.0;
+    for (int j = 1; j <= n; ++j) denominator *= 2.0 * j;
+    c[k] = (k % 2 == 0 ? 1.0 : -1.0) / denominator;
+  }
+  return c;
+}
+// At |a| ≤ kMaxPieceTurn the first terms left out (n = 16, 17) are below 3e-20.
+constexpr auto kFromZeroEven = fromZeroCoefficients<8>(0);
+constexpr auto kFromZeroOdd = fromZeroCoefficients<8>(1);
+
+// I(a, 0) for |a| ≤ kMaxPieceTurn: a clothoid piece leaving κ = 0 (a turn's
+// first, or one unwinding to κ = 0 walked back from its end). Full relative
+// accuracy down to a → 0, for either sign of a, without roots or divisions.
+Planar fromZeroDisplacement(double a) {
+  const double t = a * a;
+  return {detail::estrin(kFromZeroEven, t), a * detail::estrin(kFromZeroOdd, t)};
+}
+
+// I(a, b) for a ≠ 0: the unit displacement of a piece with a = σℓ² and
+// b = κ0 ℓ (paper annex A, generalised to κ0 ≠ 0); |a| ≤ kMaxPieceTurn where b = 0.
+Planar unitDisplacement(double a, double b) {
+  if (b == 0.0) return fromZeroDisplacement(a);
+  if (std::abs(a) < kSeriesSharpnessLimit) return seriesDisplacement(a, b);
   // I(a, b) is the complex conjugate of I(−a, −b).
   const bool mirrored = a < 0.0;
   if (mirrored) {
@@ -79,18 +113,11 @@ Planar unitDisplacement(double a, double b) {
   }
   // Complete the square: aτ²/2 + bτ = (π/2) z² − b²/(2a), z = √(a/π) (τ + b/a).
   const double scale = std::sqrt(kPi / a);
-  Planar d;
-  if (b == 0.0) {
-    // From κ = 0 (a clothoid leaving a line): F(0) = 0, no phase.
-    const FresnelCS f = fresnel(std::sqrt(a / kPi));
-    d = {scale * f.c, scale * f.s};
-  } else {
-    const double z0 = b / std::sqrt(kPi * a);
-    const double z1 = z0 + std::sqrt(a / kPi);
-    const FresnelCS f0 = fresnel(z0);
-    const FresnelCS f1 = fresnel(z1);
-    d = times(polar(scale, -0.5 * b * b / a), {f1.c - f0.c, f1.s - f0.s});
-  }
+  const double z0 = b / std::sqrt(kPi * a);
+  const double z1 = z0 + std::sqrt(a / kPi);
+  const FresnelCS f0 = fresnel(z0);
+  const FresnelCS f1 = fresnel(z1);
+  const Planar d = times(polar(scale, -0.5 * b * b / a), {f1.c - f0.c, f1.s - f0.s});
   return {d.x, mirrored ? -d.y : d.y};
 }
 

@@ -2,8 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
+#include <utility>
 
 #include "path_checks.hpp"
 
@@ -98,6 +101,59 @@ TEST(Advance, ClothoidFromZeroLandsOnFresnelClosedForm) {
   EXPECT_NEAR(q.y, reference.y, 1e-12);
   EXPECT_NEAR(q.theta, sigma * length * length / 2, 1e-15);
   EXPECT_NEAR(q.kappa, sigma * length, 1e-15);
+}
+
+// I(a, 0) = ∫₀¹ exp(i a τ²/2) dτ by its power series Σₙ (ia/2)ⁿ / (n! (2n+1))
+// in long double (64-bit significands on x86-64, 113 on aarch64): some 2000
+// times finer than the double rounding under test.
+std::pair<long double, long double> fromZeroReference(long double a) {
+  long double power_x = 1, power_y = 0, sum_x = 0, sum_y = 0;  // power = (ia/2)ⁿ / n!
+  for (int n = 0; n < 40; ++n) {
+    sum_x += power_x / (2 * n + 1);
+    sum_y += power_y / (2 * n + 1);
+    const long double c = a / (2 * (n + 1));
+    const long double next_x = -power_y * c;
+    power_y = power_x * c;
+    power_x = next_x;
+  }
+  return {sum_x, sum_y};
+}
+
+// A clothoid piece from κ = 0 is s·I(σs², 0), summed as two polynomials in
+// (σs²)²: each part to a few rounding units of itself, also as σs² → 0 and
+// for both signs of σ and s (the Fresnel form reached 4.5 and 10.5 units
+// here). A clothoid unwinding to κ = 0, walked back from its end, moves by
+// that piece turned to its end heading: a few units of its length.
+TEST(Advance, ClothoidFromZeroIsRoundedToUlps) {
+  static_assert(std::numeric_limits<long double>::digits >= 64, "the reference needs extended long double");
+  constexpr double kUnit = 0x1p-53;          // a rounding unit, relative
+  constexpr double kCosineTolerance = 3.0;   // polynomial ~1.5 units, the product by s 0.5
+  constexpr double kSineTolerance = 6.0;     // and the roundings of σs² and of the factor a
+  constexpr double kWalkBackTolerance = 6.0; // of |s|: the end heading's unit vector adds its few
+  const unsigned seed = 20261221;
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int i = 0; i < 20000; ++i) {
+    const double turn = i % 2 == 0 ? unit(rng) : std::pow(10.0, -12.0 + 12.0 * unit(rng));  // |σ|s² ≤ 1 rad
+    const double s = (i % 4 < 2 ? 1.0 : 0.1 + 10.0 * unit(rng)) * (unit(rng) < 0.5 ? -1.0 : 1.0);
+    const double sigma = turn / (s * s) * (unit(rng) < 0.5 ? -1.0 : 1.0);
+    const Configuration q = advance({0, 0, 0, 0}, sigma, s);
+    const auto [ix, iy] = fromZeroReference(static_cast<long double>(sigma) * s * s);
+    ASSERT_LE(double(std::abs(q.x - s * ix) / std::abs(s * ix)), kCosineTolerance * kUnit)
+        << "seed " << seed << " i " << i << " sigma " << sigma << " s " << s;
+    ASSERT_LE(double(std::abs(q.y - s * iy) / std::abs(s * iy)), kSineTolerance * kUnit)
+        << "seed " << seed << " i " << i << " sigma " << sigma << " s " << s;
+    // Unwinding from κ over s at heading 0: the end heading is κs/2, and the
+    // piece walked back from there is −s e^{iκs/2} I(−κs, 0).
+    const double kappa = 2.0 * turn / std::abs(s) * (unit(rng) < 0.5 ? -1.0 : 1.0);
+    const Configuration w = advance({0, 0, 0, kappa}, -kappa / s, s);
+    const auto [bx, by] = fromZeroReference(-static_cast<long double>(kappa) * s);
+    const long double end_heading = 0.5L * kappa * s;
+    const long double x = s * (std::cos(end_heading) * bx - std::sin(end_heading) * by);
+    const long double y = s * (std::sin(end_heading) * bx + std::cos(end_heading) * by);
+    ASSERT_LE(double(std::max(std::abs(w.x - x), std::abs(w.y - y)) / std::abs(s)), kWalkBackTolerance * kUnit)
+        << "seed " << seed << " i " << i << " kappa " << kappa << " s " << s;
+  }
 }
 
 TEST(WrapAngle, MapsIntoHalfOpenInterval) {
