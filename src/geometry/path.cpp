@@ -112,9 +112,11 @@ Planar unitDisplacement(double a, double b) {
     b = -b;
   }
   // Complete the square: aτ²/2 + bτ = (π/2) z² − b²/(2a), z = √(a/π) (τ + b/a).
-  const double scale = std::sqrt(kPi / a);
-  const double z0 = b / std::sqrt(kPi * a);
-  const double z1 = z0 + std::sqrt(a / kPi);
+  // One root serves all three: √(π/a) = π/√(πa), √(a/π) = √(πa)/π.
+  const double root = std::sqrt(kPi * a);
+  const double scale = kPi / root;
+  const double z0 = b / root;
+  const double z1 = z0 + root / kPi;
   const FresnelCS f0 = fresnel(z0);
   const FresnelCS f1 = fresnel(z1);
   const Planar d = times(polar(scale, -0.5 * b * b / a), {f1.c - f0.c, f1.s - f0.s});
