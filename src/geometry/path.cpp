@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <array>
-#include <cstddef>
 #include <cmath>
+#include <cstddef>
 
 #include "ccpilot/geometry/fresnel.hpp"
 #include "ccpilot/geometry/unit_vector.hpp"
@@ -158,8 +158,9 @@ Planar clothoidEnd(Planar p, double theta, double kappa, double sigma, double s)
 }  // namespace
 
 Configuration advance(const Configuration& q, double sigma, double s) {
-  // Heading and curvature exact, not accumulated; an end heading is within a
-  // turn of (−π, π] when the start is and the piece turns less than π.
+  // Heading and curvature exact, not accumulated. The end heading is within
+  // a turn of (−π, π] where the start is there and the piece turns less than
+  // 2π, and wrapNear moves it back without std::remainder.
   const double unwrapped_end_heading = q.theta + q.kappa * s + 0.5 * sigma * s * s;
   const double end_heading = planning::wrapNear(unwrapped_end_heading);
   const double kappa_end = q.kappa + sigma * s;
@@ -172,8 +173,8 @@ Configuration advance(const Configuration& q, double sigma, double s) {
   }
   if (q.kappa != 0.0 && std::abs(kappa_end) <= kZeroCurvatureEnd * std::abs(q.kappa)) {
     // A clothoid that unwinds to κ = 0 (a turn's last, an end's transition):
-    // walked back from its end it starts at κ = 0, whose first piece costs one
-    // Fresnel integral instead of two and a phase.
+    // walked back from its end it starts at κ = 0, whose first piece is the
+    // polynomial I(a, 0) instead of two Fresnel integrals and a phase.
     const Planar back = clothoidEnd({}, unwrapped_end_heading, 0.0, sigma, -s);
     return {q.x - back.x, q.y - back.y, end_heading, kappa_end};
   }
@@ -185,12 +186,14 @@ Path::Path(Configuration start, std::vector<Segment> segments)
     : start_(start), segments_(std::move(segments)) {
   segment_starts_.reserve(segments_.size());
   Configuration q = start_;
+  double length = 0.0;  // summed in a register: the calls below could read length_
   for (const Segment& seg : segments_) {
     q.kappa = seg.kappa;
     segment_starts_.push_back(q);
     q = advance(q, seg.sigma, seg.length);
-    length_ += seg.length;
+    length += seg.length;
   }
+  length_ = length;
   end_ = q;
 }
 
