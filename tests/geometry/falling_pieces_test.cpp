@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <random>
 
 #include "../../src/geometry/dcc_core.hpp"
@@ -20,12 +21,13 @@ using planning::makeTurn;
 using planning::TurnShape;
 using planning::Vec;
 
+// By the out-of-line makeTurn, which makes the shape itself.
 Vec displacement(double deflection, const TurnShape& shape) {
-  return makeTurn(deflection, planning::unit(deflection), shape).displacement;
+  return makeTurn(deflection, shape.sigma1, shape.sigma2, shape.kappa_max).displacement;
 }
 
 double length(double deflection, const TurnShape& shape) {
-  return makeTurn(deflection, planning::unit(deflection), shape).length();
+  return makeTurn(deflection, shape.sigma1, shape.sigma2, shape.kappa_max).length();
 }
 
 TEST(TurnBounds, BoundTheDisplacementAndItsRateOverRandomShapes) {
@@ -34,8 +36,11 @@ TEST(TurnBounds, BoundTheDisplacementAndItsRateOverRandomShapes) {
   double worst_bend = 0.0, worst_stretch = 0.0, worst_capped = 0.0;  // largest share of a bound used
   for (int shape_index = 0; shape_index < 200; ++shape_index) {
     const double kappa_max = std::exp(uniform(std::log(0.05), std::log(5.0)));
-    const TurnShape shape(std::exp(uniform(std::log(0.01), std::log(3.0))),
-                          std::exp(uniform(std::log(0.01), std::log(3.0))), kappa_max);
+    // On the heap: GCC 12 warns, wrongly, that a local shape's lazily made
+    // geometry may be read uninitialised.
+    const auto made = std::make_unique<TurnShape>(std::exp(uniform(std::log(0.01), std::log(3.0))),
+                                                  std::exp(uniform(std::log(0.01), std::log(3.0))), kappa_max);
+    const TurnShape& shape = *made;
     const double cap = kappa_max * kappa_max / shape.sigma_peak;  // |δ| from which the turn is capped
     for (bool capped : {false, true}) {
       const double low = capped ? cap : 0.0, high = std::min(capped ? kPi : cap, kPi);
