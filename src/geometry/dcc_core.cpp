@@ -194,7 +194,7 @@ struct CappedPiece {
 };
 
 // A stretch of lC's window where a turn stays below κmax but lC's
-// misalignment falls all the way across (fallsAcross): its one root, if
+// misalignment falls all the way across (misalignmentFallsAcross): its one root, if
 // any, from the signs at its ends, no samples.
 struct FallingPiece {
   double lo, hi;     // δA, lo < hi in [−π, π]
@@ -350,6 +350,8 @@ struct LineCone {
 
 }  // namespace
 
+namespace {
+
 // A break of the core (see Scan): δA, u(δA) and, at turn B's wrap, the side
 // (−1 for turn B = −π, the limit from below; +1 for +π; 0 elsewhere).
 struct Break {
@@ -405,6 +407,8 @@ double turnBAt(const Core& core, double deflection, int side) {
   if (side != 0) return side * kPi;
   return deflection == kPi && core.turning == 0.0 ? -kPi : wrapNear(core.turning - deflection);
 }
+
+}  // namespace
 
 // scanCore for a core of short-way turns (kLoops false) or with loops. With
 // skip_unmet, samples whose turns miss a sitting end (invalid, both turns
@@ -467,12 +471,10 @@ Scan scanWays(const Core& core, bool skip_unmet, const LineCone* cone = nullptr)
     if (skip_sitting && unmet(deflection, wrapNear(core.turning - deflection))) return;
     samples[scan.size++] = {deflection, 0, false, uniform, rotation};
   };
-  // With no arc to sample, a split cone leaves only the breaks.
-  const bool between = !cone || cone->sampled_count > 0;
-  if (between && (skip_sitting || cone)) {
+  if (skip_sitting || cone) {
     for (int i = 0; i < kUniformSamples; ++i)
       add_between(ScanRotations::uniformDeflection(i), rotations.uniform[i], static_cast<signed char>(i));
-  } else if (between) {
+  } else {
     for (int i = 0; i < kUniformSamples; ++i)
       samples[i] = {ScanRotations::uniformDeflection(i), 0, false, static_cast<signed char>(i), rotations.uniform[i]};
     scan.size = kUniformSamples;
@@ -482,7 +484,7 @@ Scan scanWays(const Core& core, bool skip_unmet, const LineCone* cone = nullptr)
   // cosines, with a margin far above the rounding of atan2): no chord samples,
   // and no atan2 for θchord.
   const double near_chord = ScanRotations::nearChordCosine() * chord_length;
-  if (between && !(core.u_a.dot(core.chord) < near_chord && core.u_b.dot(core.chord) < near_chord)) {
+  if (!(core.u_a.dot(core.chord) < near_chord && core.u_b.dot(core.chord) < near_chord)) {
     const double theta_chord = chord_length > 0 ? std::atan2(core.chord.y(), core.chord.x()) : theta_a;
     // u(θchord − θA)
     const Vec chord_rotation = chord_length > 0 ? Vec(core.u_a.dot(core.chord) / chord_length,
@@ -500,7 +502,10 @@ Scan scanWays(const Core& core, bool skip_unmet, const LineCone* cone = nullptr)
   }
   const Breaks breaks = coreBreaks(core);
   scan.b_wrap = breaks.b_wrap;
-  for (int i = 0; i < breaks.size; ++i) add_known(breaks.items[i].deflection, breaks.items[i].rotation, breaks.items[i].side);
+  for (int i = 0; i < breaks.size; ++i) {
+    const Break& at = breaks.items[i];
+    add_known(at.deflection, at.rotation, at.side);
+  }
   // The uniform samples come first and in order: sort the rest and merge.
   std::sort(samples.begin() + uniform_count, samples.begin() + scan.size);
   std::array<Sample, kMaxScanSamples> merged;
@@ -946,7 +951,7 @@ CoreSolution solveWays(const Core& core, double shorter_than) {
   const bool line_a = slotAllowed(core, LineSlot::a) && cone.line_a;
   const bool line_b = slotAllowed(core, LineSlot::b) && cone.line_b;
   // Where only lC can close the core, only its window needs samples, and
-  // its capped stretches not even those.
+  // its capped and falling stretches not even those.
   CoreSolution best;
   best.length = shorter_than;
   // The capped stretches' single-line paths first, in closed form: the best
@@ -956,10 +961,11 @@ CoreSolution solveWays(const Core& core, double shorter_than) {
     solveCappedRoots<kLoops>(core, piece.sign_a, piece.sign_b, LineSlot::c, piece.lo, piece.hi, best);
   }
   for (int i = 0; i < cone.falling_count; ++i) solveFallingPiece<kLoops>(core, cone.falling[i], best);
-  // Where both ends sit on their turns (no lA, no lB) and the cone leaves no
-  // arc to sample, that was all: a break could only hold a single-line path
-  // between two stretches that miss a sitting end, or one with a vanished
-  // turn, which a sitting end beside it admits only without lC (endsMet).
+  // Where the cone leaves no arc to sample, the rest lies at the breaks; and
+  // where both ends sit on their turns (no lA, no lB) there is no rest: a
+  // break could only hold a single-line path between two stretches that
+  // miss a sitting end, or one with a vanished turn, which a sitting end
+  // beside it admits only without lC (endsMet).
   if (cone.split && cone.sampled_count == 0) {
     if (core.start.line_allowed || core.goal.line_allowed) keepBreakPaths<kLoops>(core, cone, best);
     return best;

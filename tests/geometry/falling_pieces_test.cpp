@@ -114,7 +114,9 @@ TEST(MisalignmentFallsAcross, CertifiedStretchesFall) {
       double x0 = uniform(-half_width, half_width), x1 = uniform(-half_width, half_width);
       if (x0 > x1) std::swap(x0, x1);
       // Each turn on one side of its cap, bending one way, not wrapping.
-      auto side = [](double deflection, double cap) { return deflection > cap ? 2 : deflection > 0 ? 1 : deflection > -cap ? -1 : -2; };
+      auto side = [](double deflection, double cap) {
+        return deflection > cap ? 2 : deflection > 0 ? 1 : deflection > -cap ? -1 : -2;
+      };
       const double middle = wrapNear(centre + 0.5 * (x0 + x1));
       const int side_a = side(middle, cap_a), side_b = side(wrapNear(core.turning - middle), cap_b);
       bool one_piece = true;
